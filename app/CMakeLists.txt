@@ -1,0 +1,20 @@
+find_package(CLI11 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  set_target_properties(CLI11::CLI11 PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${CLI11_INCLUDE_DIR})
+endif()
+
+# Each subcommand is one file in cli/; cli/sources.cmake lists them.
+set(CLI_SOURCES)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/sources.cmake)
+add_executable(cropcloud-cli main_cli.cpp ${CLI_SOURCES})
+target_include_directories(cropcloud-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cropcloud-cli PRIVATE cropcloud_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(cropcloud-cli PRIVATE -Wall -Wextra)
+
+if(CROPCLOUD_BUILD_GUI)
+  add_executable(cropcloud main_gui.cpp)
+  target_link_libraries(cropcloud PRIVATE cropcloud_ui)
+  vtk_module_autoinit(TARGETS cropcloud MODULES ${CROPCLOUD_VTK_MODULES})
+endif()

@@ -1,0 +1,52 @@
+#include "cli/common.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cropcloud/error.h"
+
+namespace cc::cli {
+
+StderrProgress::StderrProgress() : tty_(::isatty(STDERR_FILENO) == 1) {}
+
+StderrProgress::~StderrProgress() {
+  if (tty_ && lastPermille_ >= 0) std::fputs("\r\033[K", stderr);
+}
+
+void StderrProgress::report(double fraction, std::string_view stage) {
+  if (!tty_) return;
+  const int permille = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000.0);
+  if (permille / 5 == lastPermille_ / 5 && stage == lastStage_) return;
+  lastPermille_ = permille;
+  lastStage_ = std::string(stage);
+  constexpr int width = 30;
+  const int filled = permille * width / 1000;
+  std::string bar(filled, '#');
+  bar.resize(width, '.');
+  std::fprintf(stderr, "\r\033[K[%s] %5.1f%% %s", bar.c_str(), permille / 10.0, lastStage_.c_str());
+  std::fflush(stderr);
+}
+
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const Error& e) {
+    std::cerr << "cropcloud-cli: " << e.what() << "\n";
+    switch (e.kind()) {
+      case ErrorKind::Input: return kBadInput;
+      case ErrorKind::Usage: return kUsage;
+      default: return kFailed;
+    }
+  } catch (const std::bad_alloc&) {
+    std::cerr << "cropcloud-cli: out of memory\n";
+    return kFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "cropcloud-cli: " << e.what() << "\n";
+    return kFailed;
+  }
+}
+
+}  // namespace cc::cli

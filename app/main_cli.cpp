@@ -1,0 +1,26 @@
+// cropcloud-cli: the cropcloud core run headless. Each subcommand lives in cli/<name>.cpp.
+#include <CLI/CLI.hpp>
+
+#include "cli/common.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cropcloud-cli: LiDAR maps of fields, plots and trees, headless"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "cropcloud-cli 0.1.0");
+  cc::cli::Runner run;
+  cc::cli::addInfo(app, run);
+  cc::cli::addConvert(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return cc::cli::kUsage;
+  }
+  return cc::cli::guarded(run);
+}

@@ -1,0 +1,16 @@
+// Helpers shared by the tests: scratch folders and the optional third-party data of ../shared.
+#pragma once
+#include <string>
+
+namespace cc::test {
+
+// A fresh folder under the build tree, removed and recreated on each call with the same name.
+std::string scratchDir(const std::string& name);
+// ../shared/data/<sub> if it exists, else "" (tests then GTEST_SKIP with a message).
+std::string sharedData(const std::string& sub);
+
+}  // namespace cc::test
+
+#define CC_REQUIRE_SHARED(var, sub)                                                              \
+  const std::string var = ::cc::test::sharedData(sub);                                           \
+  if (var.empty()) GTEST_SKIP() << "../shared/data/" << sub << " is not here; skipping real-data test"

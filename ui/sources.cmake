@@ -1,0 +1,1 @@
+list(APPEND UI_SOURCES view/CloudView.cpp view/CloudView.h MainWindow.cpp MainWindow.h)
