@@ -1,0 +1,49 @@
+#include <algorithm>
+#include <cmath>
+
+#include "cropcloud/error.h"
+#include "cropcloud/ground.h"
+
+namespace cc {
+
+GroundModel planeModel(const Eigen::Vector3d& normal, double d, const std::string& method) {
+  const double len = normal.norm();
+  if (!(len > 0) || !std::isfinite(len)) throwProcessing(method, "degenerate plane (zero normal)");
+  GroundModel g;
+  g.kind = GroundModel::Kind::Plane;
+  g.method = method;
+  g.normal = normal / len;
+  g.d = d / len;
+  if (g.normal.z() < 0) {
+    g.normal = -g.normal;
+    g.d = -g.d;
+  }
+  if (std::abs(g.normal.z()) < 1e-6) throwProcessing(method, "the plane is vertical; it cannot be a ground");
+  return g;
+}
+
+double GroundModel::groundZAt(double x, double y) const {
+  if (kind == Kind::Plane) return -(normal.x() * x + normal.y() * y + d) / normal.z();
+  if (nx <= 0 || ny <= 0 || gridZ.empty()) return 0.0;
+  const double fx = std::clamp((x - x0) / cellM, 0.0, double(nx - 1));
+  const double fy = std::clamp((y - y0) / cellM, 0.0, double(ny - 1));
+  const int i = std::min(int(fx), std::max(nx - 2, 0));
+  const int j = std::min(int(fy), std::max(ny - 2, 0));
+  const int i1 = std::min(i + 1, nx - 1), j1 = std::min(j + 1, ny - 1);
+  const double tx = fx - i, ty = fy - j;
+  auto at = [&](int a, int b) { return double(gridZ[size_t(b) * nx + a]); };
+  return (1 - ty) * ((1 - tx) * at(i, j) + tx * at(i1, j)) + ty * ((1 - tx) * at(i, j1) + tx * at(i1, j1));
+}
+
+double GroundModel::heightOf(const Eigen::Vector3f& p) const {
+  if (kind == Kind::Plane) return normal.dot(p.cast<double>()) + d;
+  return double(p.z()) - groundZAt(p.x(), p.y());
+}
+
+std::vector<float> heightsAboveGround(const Map& map, const Indices& idx, const GroundModel& g) {
+  std::vector<float> h(idx.size());
+  for (size_t k = 0; k < idx.size(); ++k) h[k] = static_cast<float>(g.heightOf(map.points[idx[k]]));
+  return h;
+}
+
+}  // namespace cc

@@ -1,0 +1,1 @@
+list(APPEND CORE_SOURCES src/ground/ground_model.cpp)
