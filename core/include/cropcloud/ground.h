@@ -35,6 +35,13 @@ struct GroundModel {
   double heightOf(const Eigen::Vector3f& p) const;    // height above ground (signed)
 };
 
+// Fits the named ground model ("ransac-plane", "weighted-sum", "local"; defaults from METHODS.md) to the points
+// idx of map. The seam other modules (heights, trees, plots, CLI, GUI) use to let the user choose the method.
+GroundModel fitGroundByName(const Map& map, const Indices& idx, const std::string& method,
+                            Progress& progress = noProgress());
+// Method names fitGroundByName accepts.
+std::vector<std::string> groundMethodNames();
+
 // A plane model from n.p + d = 0 (normal flipped to face up, normalised).
 GroundModel planeModel(const Eigen::Vector3d& normal, double d, const std::string& method);
 // Heights above ground of the given points (all points when idx is empty is NOT implied: pass allIndices).
