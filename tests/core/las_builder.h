@@ -1,6 +1,7 @@
 // A test-side LAS byte builder, written from the ASPRS tables independently of core's writer, so reader tests do
 // not check the reader against itself. Also used by the corrupted-file corpus generator.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
