@@ -1,6 +1,7 @@
 // Parsing and validating the LAS public header, VLRs and EVLRs. Every size and offset is checked against the file
 // size before anything is allocated from it, so a lying header is an Input error, never a huge allocation.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -13,6 +14,12 @@ namespace {
 
 constexpr size_t kVlrHeader = 54, kEvlrHeader = 60, kDescriptorSize = 192;
 constexpr char kLazHint[] = "decompress it first: laszip -i F.laz -o F.las, or pdal translate F.laz F.las";
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 std::string fixedString(const uint8_t* p, size_t n) {
   size_t len = 0;
@@ -94,11 +101,11 @@ void checkFixedFields(const Header& h, const std::string& path) {
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(h.scale[k]) || h.scale[k] == 0.0)
       throwInput(path,
-                 std::string(axis[k]) + " scale factor is " + std::to_string(h.scale[k]) +
+                 std::string(axis[k]) + " scale factor is " + num(h.scale[k]) +
                      ", it must be a finite non-zero number",
                  "the header is corrupt");
     if (!std::isfinite(h.offset[k]))
-      throwInput(path, std::string(axis[k]) + " offset is " + std::to_string(h.offset[k]) + ", not a finite number",
+      throwInput(path, std::string(axis[k]) + " offset is " + num(h.offset[k]) + ", not a finite number",
                  "the header is corrupt");
   }
 }
@@ -226,8 +233,8 @@ void parseExtraBytes(const Vlr& v, Header& h, const std::string& path) {
       if (options & 16) f.offset = get<double>(d + 136 + 8 * k);
       if (!std::isfinite(f.scale) || f.scale == 0.0 || !std::isfinite(f.offset))
         throwInput(path,
-                   "extra-bytes field '" + f.name + "' has scale " + std::to_string(f.scale) + " and offset " +
-                       std::to_string(f.offset),
+                   "extra-bytes field '" + f.name + "' has scale " + num(f.scale) + " and offset " +
+                       num(f.offset),
                    "the extra-bytes VLR is corrupt");
       h.layout.extra.push_back(f);
     }
