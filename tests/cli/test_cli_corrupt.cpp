@@ -19,8 +19,8 @@ struct CliRun {
 };
 
 CliRun runInfo(const std::string& file, const std::string& errPath) {
-  const std::string cmd = std::string("'") + CC_BIN_DIR + "/cropcloud-cli' info '" + file + "' >/dev/null 2>'" +
-                          errPath + "'";
+  const std::string cmd =
+      std::string("'") + CC_BIN_DIR + "/cropcloud-cli' info '" + file + "' >/dev/null 2>'" + errPath + "'";
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
