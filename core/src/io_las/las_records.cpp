@@ -1,6 +1,9 @@
 // Decoding raw LAS point records into a cc::Map. One tight loop over the records of a block; the format's layout
 // is resolved once per block, so there is no per-point dispatch beyond predictable branches.
+#include <sys/mman.h>
+
 #include <cmath>
+#include <cstdint>
 
 #include "io_las/las_bytes.h"
 #include "io_las/las_format.h"
@@ -49,6 +52,22 @@ Eigen::Vector3d chooseMapOffset(const uint8_t* first, const Header& h) {
   return chooseOffset(p);
 }
 
+// Freshly reserved memory is paged in 4 KB at a time on first write, which costs more than decoding on some
+// virtual machines; asking for transparent huge pages on the aligned interior of a large buffer cuts the faults
+// 512-fold. Purely advisory: nothing changes if the kernel says no.
+template <class T>
+void adviseHugePages(const std::vector<T>& v) {
+  constexpr uintptr_t huge = uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<uintptr_t>(v.data());
+  const uintptr_t end = begin + v.capacity() * sizeof(T);
+  const uintptr_t lo = (begin + huge - 1) & ~(huge - 1), hi = end & ~(huge - 1);
+#ifdef MADV_HUGEPAGE
+  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#else
+  (void)lo, (void)hi;
+#endif
+}
+
 }  // namespace
 
 void beginMap(const Header& h, Map& m, size_t expectedPoints) {
@@ -67,32 +86,30 @@ void beginMap(const Header& h, Map& m, size_t expectedPoints) {
   if (h.layout.rgbOffset >= 0) m.rgb.reserve(expectedPoints);
   if (h.layout.gpsOffset >= 0) m.gpsTime.reserve(expectedPoints);
   for (auto& f : m.extra) f.values.reserve(expectedPoints);
+  adviseHugePages(m.points);
+  adviseHugePages(m.intensity);
+  adviseHugePages(m.classification);
+  adviseHugePages(m.returnNumber);
+  adviseHugePages(m.numberOfReturns);
+  adviseHugePages(m.rgb);
+  adviseHugePages(m.gpsTime);
+  for (const auto& f : m.extra) adviseHugePages(f.values);
 }
 
-void appendRecords(const uint8_t* records, size_t count, const Header& h, Map& m) {
-  if (count == 0) return;
+namespace {
+
+// One instantiation per (extended, GPS, RGB) combination so the per-point loop has no format branches. Values are
+// appended with push_back into reserved vectors: resizing first would zero (and page in) the memory twice.
+template <bool Extended, bool HasGps, bool HasRgb>
+void decode(const uint8_t* records, size_t count, const Header& h, Map& m) {
   const RecordLayout& L = h.layout;
   const size_t rl = h.recordLength;
-  if (m.points.empty()) m.offset = chooseMapOffset(records, h);
-
-  const size_t n0 = m.points.size();
-  const size_t n = n0 + count;
-  m.points.resize(n);
-  m.intensity.resize(n);
-  m.classification.resize(n);
-  m.returnNumber.resize(n);
-  m.numberOfReturns.resize(n);
-  const bool hasRgb = L.rgbOffset >= 0, hasGps = L.gpsOffset >= 0;
-  if (hasRgb) m.rgb.resize(n);
-  if (hasGps) m.gpsTime.resize(n);
-  for (auto& f : m.extra) f.values.resize(n);
-
   const double sx = h.scale[0], sy = h.scale[1], sz = h.scale[2];
   // (X * scale + offset) - mapOffset in double, in that order: folding the offsets first would round
   // UTM-sized values differently from the original-frame coordinate a user sees.
   const double hx = h.offset[0], hy = h.offset[1], hz = h.offset[2];
   const double mx = m.offset[0], my = m.offset[1], mz = m.offset[2];
-  size_t w = n0;
+  const size_t nExtra = L.extra.size();
   for (size_t i = 0; i < count; ++i) {
     const uint8_t* r = records + i * rl;
     const double x = (get<int32_t>(r) * sx + hx) - mx;
@@ -102,39 +119,53 @@ void appendRecords(const uint8_t* records, size_t count, const Header& h, Map& m
       ++m.droppedInvalid;
       continue;
     }
-    m.points[w] = Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-    m.intensity[w] = get<uint16_t>(r + 12);
+    m.points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+    m.intensity.push_back(get<uint16_t>(r + 12));
     const uint8_t flags = r[14];
-    if (L.extended) {
-      m.returnNumber[w] = flags & 0x0F;
-      m.numberOfReturns[w] = flags >> 4;
-      m.classification[w] = r[16];
+    if constexpr (Extended) {
+      m.returnNumber.push_back(flags & 0x0F);
+      m.numberOfReturns.push_back(flags >> 4);
+      m.classification.push_back(r[16]);
     } else {
-      m.returnNumber[w] = flags & 0x07;
-      m.numberOfReturns[w] = (flags >> 3) & 0x07;
-      m.classification[w] = r[15] & 0x1F;
+      m.returnNumber.push_back(flags & 0x07);
+      m.numberOfReturns.push_back((flags >> 3) & 0x07);
+      m.classification.push_back(r[15] & 0x1F);
     }
-    if (hasGps) m.gpsTime[w] = get<double>(r + L.gpsOffset);
-    if (hasRgb) {
+    if constexpr (HasGps) m.gpsTime.push_back(get<double>(r + L.gpsOffset));
+    if constexpr (HasRgb) {
       const uint8_t* c = r + L.rgbOffset;
-      m.rgb[w] = {get<uint16_t>(c), get<uint16_t>(c + 2), get<uint16_t>(c + 4)};
+      m.rgb.push_back({get<uint16_t>(c), get<uint16_t>(c + 2), get<uint16_t>(c + 4)});
     }
-    for (size_t e = 0; e < L.extra.size(); ++e) {
+    for (size_t e = 0; e < nExtra; ++e) {
       const ExtraField& f = L.extra[e];
-      m.extra[e].values[w] = extraValue(r + f.offsetInRecord, f.dataType) * f.scale + f.offset;
+      m.extra[e].values.push_back(extraValue(r + f.offsetInRecord, f.dataType) * f.scale + f.offset);
     }
-    ++w;
   }
-  if (w != n) {
-    m.points.resize(w);
-    m.intensity.resize(w);
-    m.classification.resize(w);
-    m.returnNumber.resize(w);
-    m.numberOfReturns.resize(w);
-    if (hasRgb) m.rgb.resize(w);
-    if (hasGps) m.gpsTime.resize(w);
-    for (auto& f : m.extra) f.values.resize(w);
-  }
+}
+
+template <bool Extended>
+void decodeFormat(const uint8_t* records, size_t count, const Header& h, Map& m) {
+  const bool gps = h.layout.gpsOffset >= 0, rgb = h.layout.rgbOffset >= 0;
+  if (gps && rgb)
+    decode<Extended, true, true>(records, count, h, m);
+  else if (gps)
+    decode<Extended, true, false>(records, count, h, m);
+  else if (rgb)
+    decode<Extended, false, true>(records, count, h, m);
+  else
+    decode<Extended, false, false>(records, count, h, m);
+}
+
+}  // namespace
+
+void appendRecords(const uint8_t* records, size_t count, const Header& h, Map& m) {
+  if (count == 0) return;
+  if (m.points.empty()) m.offset = chooseMapOffset(records, h);
+  // Past what beginMap reserved (a LAZ decoder may not know the count up front) the vectors simply grow.
+  if (h.layout.extended)
+    decodeFormat<true>(records, count, h, m);
+  else
+    decodeFormat<false>(records, count, h, m);
 }
 
 }  // namespace cc::las
