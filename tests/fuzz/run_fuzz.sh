@@ -13,7 +13,9 @@ case $what in
       rm -f "$out.probe.cpp"; echo "clang++ has no libFuzzer runtime: fuzzing skipped"; exit 77
     fi
     rm -f "$out.probe.cpp" "$out.probe"
-    cmake -S "$src/tests/fuzz" -B "$out" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    launcher=
+    command -v ccache >/dev/null 2>&1 && launcher=-DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+    cmake -S "$src/tests/fuzz" -B "$out" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher >/dev/null
     cmake --build "$out" -j2
     rm -rf "$out/corpus"
     "$out/make_corpus" "$out/corpus"
