@@ -1,6 +1,8 @@
 // The ASPRS LAS file format (1.0-1.4, point formats 0-10) as cropcloud parses it: the public header, the
 // (extended) variable-length records, the byte layout of one point record, and the decoding of raw records into a
-// cc::Map. Private to core; the seam a LAZ decoder uses is parseLasHeader() + beginLasMap() + appendLasRecords().
+// cc::Map. Private to core. The seam for a LAZ decoder: las::parseHeader() (compressed = true, sizes not checked
+// against the points), then las::beginMap(), then appendLasRecords() per block of decompressed raw records; see
+// las::readFrom() in las_reader.cpp for the uncompressed path it mirrors.
 // Seed: ASPRS "LAS Specification 1.4 R15" (header table, point data record formats, extra-bytes VLR).
 #pragma once
 #include <array>
