@@ -1,4 +1,5 @@
 // cropcloud-cli info MAP [--json]: what a map holds, in its original frame.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -10,6 +11,10 @@
 namespace cc::cli {
 namespace {
 
+// Local coordinates are floats, so bounds carry float noise below 0.1 mm at field extents; round it away so
+// the figures read like the file header's.
+double tidy(double v) { return std::round(v * 1e4) / 1e4; }
+
 nlohmann::json describe(const Map& m) {
   nlohmann::json j;
   const Bounds b = originalBounds(m);
@@ -17,7 +22,8 @@ nlohmann::json describe(const Map& m) {
   j["points"] = static_cast<uint64_t>(m.size());
   j["dropped_invalid"] = m.droppedInvalid;
   if (b.valid)
-    j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
+    j["bounds"] = {{"min", {tidy(b.min.x()), tidy(b.min.y()), tidy(b.min.z())}},
+                   {"max", {tidy(b.max.x()), tidy(b.max.y()), tidy(b.max.z())}}};
   else
     j["bounds"] = nullptr;
   j["offset"] = {m.offset.x(), m.offset.y(), m.offset.z()};
