@@ -19,7 +19,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# Clones in other folders (CI) reuse the compiler cache: ccache rewrites paths under the root to relative ones.
+export CCACHE_BASEDIR="$root"
 jobs="${CROPCLOUD_JOBS:-$(nproc)}"
+# Quiet when configuring works; on failure configure again so the error shows.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${CROPCLOUD_CMAKE_ARGS:-} >/dev/null \
-  || { mkdir -p build; cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${CROPCLOUD_CMAKE_ARGS:-}; }
+  || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${CROPCLOUD_CMAKE_ARGS:-}
 cmake --build build -j "$jobs"
