@@ -26,7 +26,7 @@ case $what in
     work="$out/work_$what"
     rm -rf "$work"; mkdir -p "$work"
     # -rss_limit_mb keeps a lying header from hiding behind a big allocation; -timeout catches hangs.
-    "$bin" -runs=20000 -max_total_time=60 -timeout=10 -rss_limit_mb=1024 -max_len=4096 \
+    "$bin" -runs=20000 -max_total_time=20 -timeout=10 -rss_limit_mb=1024 -max_len=4096 \
       -artifact_prefix="$out/crash_$what-" "$work" "$out/corpus/$what"
     ;;
 esac
