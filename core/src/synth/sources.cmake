@@ -1,0 +1,2 @@
+list(APPEND CORE_SOURCES src/synth/synth_util.cpp src/synth/wheat_plots.cpp src/synth/orchard.cpp
+     src/synth/cabbage_strip.cpp src/synth/truth_csv.cpp)
