@@ -56,7 +56,7 @@ struct PlotTruth {
   double p99HeightM = 0;  // 99th percentile (linear interpolation between order statistics) of the plot's
                           // noiseless canopy point heights above ground, as generated; ground points excluded
   // The same percentile of the canopy points as they are in the map (with the sensor noise) above the true
-  // ground. With 3 cm noise it lies ~3-4 cm above p99HeightM (noise widens the sharp canopy top); an estimator
+  // ground. With 3 cm noise it lies ~3 cm above p99HeightM (noise widens the canopy top); an estimator
   // of the map's points can at best recover this one; lower common.noiseM to bring the two together.
   double p99PointsHeightM = 0;
   size_t canopyPoints = 0;  // generated canopy (non-ground) points in the plot

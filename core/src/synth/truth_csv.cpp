@@ -21,7 +21,7 @@ std::string num(double v) {
 void writeText(const std::string& path, const std::string& text) {
   writeAtomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throwInput(path, "cannot create the truth file", "check that the folder exists and is writable");
+    if (!out) throwProcessing(path, "cannot create the truth file", "check that the folder exists and is writable");
     out << text;
     out.close();
     if (!out) throwProcessing(path, "writing the truth file failed (disk full?)");
