@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "cropcloud/error.h"
 #include "cropcloud/synth.h"
@@ -17,8 +18,11 @@ MaizeRowsParams small(uint64_t seed = 6) {
 }  // namespace
 
 TEST(SynthMaize, Reproducible) {
-  EXPECT_TRUE(makeMaizeRows(small(1)).map.points == makeMaizeRows(small(1)).map.points);
-  EXPECT_FALSE(makeMaizeRows(small(1)).map.points == makeMaizeRows(small(2)).map.points);
+  MaizeRowsParams a = small(1), b = small(2);
+  a.common.points = b.common.points = 10'000;
+  const MaizeRowsScene first = makeMaizeRows(a);
+  EXPECT_TRUE(first.map.points == makeMaizeRows(a).map.points);
+  EXPECT_FALSE(first.map.points == makeMaizeRows(b).map.points);
 }
 
 TEST(SynthMaize, FortyOnePlantsPerRowAtGaussianSpacing) {
@@ -87,4 +91,26 @@ TEST(SynthMaize, BadParametersAreUsageErrors) {
   MaizeRowsParams p = small();
   p.plantsPerRow = 0;
   EXPECT_THROW(makeMaizeRows(p), Error);
+}
+
+TEST(SynthMaize, PlantCentroidsStayNearTheStems) {
+  MaizeRowsParams p = small();
+  const MaizeRowsScene s = makeMaizeRows(p);
+  std::vector<Eigen::Vector2d> sum(s.plants.size(), Eigen::Vector2d::Zero());
+  std::vector<int> count(s.plants.size(), 0);
+  for (size_t i = 0; i < s.map.size(); ++i) {
+    if (s.isGround[i]) continue;
+    const Eigen::Vector2d q = s.map.toOriginal(s.map.points[i]).head<2>();
+    size_t best = 0;
+    for (size_t k = 1; k < s.plants.size(); ++k)
+      if ((q - s.plants[k].head<2>()).squaredNorm() < (q - s.plants[best].head<2>()).squaredNorm()) best = k;
+    sum[best] += q;
+    ++count[best];
+  }
+  double ss = 0;
+  for (size_t k = 0; k < s.plants.size(); ++k) ss += (sum[k] / count[k] - s.plants[k].head<2>()).squaredNorm();
+  const double rmse = std::sqrt(ss / s.plants.size());
+  std::cout << "[ info ] RMSE of per-plant point centroids to the stems: " << rmse << " m\n";
+  // Seed 004 takes the cluster centroid as the plant position; the scene must let that reach the 3 cm bar.
+  EXPECT_LT(rmse, 0.02);
 }

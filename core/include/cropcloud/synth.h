@@ -212,7 +212,8 @@ struct MaizeRowsScene {
   std::vector<uint8_t> isGround;
 };
 // Row r runs along +x at y = margin + (r-1) rowSpacingM; consecutive plants are N(plantSpacingM, spacingSdM)
-// apart. A plant is a thin stem, a rolled whorl up to its height and 3-5 arching leaves, seen as a lidar tilted
+// apart. A plant is a thin stem, a rolled whorl up to its height and 3-5 arching leaves (alternate, mostly across
+// the row, so a plant's point centroid stays within ~1.5 cm of its stem), seen as a lidar tilted
 // 30 degrees down from the alley sees it: scan lines ~1 cm apart, faces turned to the sensor.
 MaizeRowsScene makeMaizeRows(const MaizeRowsParams& p = {}, Progress& progress = noProgress());
 

@@ -68,7 +68,8 @@ MaizeRowsScene makeMaizeRows(const MaizeRowsParams& p, Progress& progress) {
       m.stemTopZ = 0.55 * m.heightM;
       m.stemRadiusM = rng.uniform(0.004, 0.007);
       const int nLeaves = 3 + static_cast<int>(rng.below(3));
-      const double az0 = rng.uniform(0, 2 * M_PI);
+      // Leaves mostly stand across the row (they grow towards the light of the alleys), never exactly.
+      const double az0 = M_PI / 2 + rng.gauss(0.6);
       for (int j = 0; j < nLeaves; ++j) {
         Leaf l;
         l.baseZ = m.heightM * (0.12 + 0.4 * j / nLeaves);
