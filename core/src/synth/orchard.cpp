@@ -55,11 +55,17 @@ OrchardScene makeOrchard(const OrchardParams& p, Progress& progress) {
   const double fieldX = 2 * margin + (p.treesPerFurrow - 1) * p.inRowSpacingM;
   const double fieldY = 2 * margin + (p.furrows - 1) * p.furrowSpacingM;
 
+  // Only the trees of the nearest planting slots can cover (x, y): crowns are smaller than the spacing allows.
+  const long reachT = static_cast<long>(std::ceil(p.maxCrownRadiusM / p.inRowSpacingM)) + 1;
+  const long reachF = static_cast<long>(std::ceil(p.maxCrownRadiusM / p.furrowSpacingM)) + 1;
   auto underCrown = [&](double x, double y) {
-    for (const Tree& t : trees) {
-      const double dx = x - t.x, dy = y - t.y;
-      if (dx * dx + dy * dy < t.radiusM * t.radiusM) return true;
-    }
+    const long tc = std::lround((x - margin) / p.inRowSpacingM), fc = std::lround((y - margin) / p.furrowSpacingM);
+    for (long f = std::max(0L, fc - reachF); f <= std::min<long>(p.furrows - 1, fc + reachF); ++f)
+      for (long k = std::max(0L, tc - reachT); k <= std::min<long>(p.treesPerFurrow - 1, tc + reachT); ++k) {
+        const Tree& t = trees[f * p.treesPerFurrow + k];
+        const double dx = x - t.x, dy = y - t.y;
+        if (dx * dx + dy * dy < t.radiusM * t.radiusM) return true;
+      }
     return false;
   };
 
