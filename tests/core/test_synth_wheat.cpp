@@ -1,6 +1,7 @@
 // wheat-plots: the scene matches its parameters (seed 000's trial geometry) and is reproducible from its seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -164,6 +165,27 @@ TEST(SynthWheat, NoiseWidensTheCanopyTopAboveTheNoiselessPercentile) {
   for (const PlotTruth& t : s.plots) bias += t.p99PointsHeightM - t.p99HeightM;
   bias /= s.plots.size();
   std::cout << "[ info ] mean p99 of noisy canopy points minus noiseless p99: " << bias << " m\n";
+  // What an ideal extractor sees: every point in the plot's box (ground included) above the true plane.
+  std::vector<std::vector<float>> inBox(s.plots.size());
+  const Eigen::Vector3d n = s.groundPlane.head<3>();
+  for (size_t i = 0; i < s.map.size(); ++i) {
+    const Eigen::Vector2d q = s.map.toOriginal(s.map.points[i]).head<2>();
+    for (size_t k = 0; k < s.plots.size(); ++k)
+      if (insideRect(s.plots[k].corners, q, 0.0)) {
+        inBox[k].push_back(static_cast<float>(n.dot(s.map.points[i].cast<double>()) + s.groundPlane[3]));
+        break;
+      }
+  }
+  double mapd = 0;
+  for (size_t k = 0; k < s.plots.size(); ++k) {
+    std::sort(inBox[k].begin(), inBox[k].end());
+    const double pos = 0.99 * (inBox[k].size() - 1);
+    const size_t lo = static_cast<size_t>(pos);
+    const double p99 = inBox[k][lo] + (pos - lo) * (inBox[k][std::min(lo + 1, inBox[k].size() - 1)] - inBox[k][lo]);
+    mapd += std::abs(p99 - s.plots[k].p99HeightM) / s.plots[k].p99HeightM;
+  }
+  std::cout << "[ info ] p99 of all points in each true box over the true plane vs p99HeightM: mean abs diff "
+            << 100 * mapd / s.plots.size() << " %\n";
   EXPECT_GT(bias, 0.0);
   EXPECT_LT(bias, 0.06);
 }

@@ -56,8 +56,9 @@ struct PlotTruth {
   double p99HeightM = 0;  // 99th percentile (linear interpolation between order statistics) of the plot's
                           // noiseless canopy point heights above ground, as generated; ground points excluded
   // The same percentile of the canopy points as they are in the map (with the sensor noise) above the true
-  // ground. With 3 cm noise it lies ~3 cm above p99HeightM (noise widens the canopy top); an estimator
-  // of the map's points can at best recover this one; lower common.noiseM to bring the two together.
+  // ground: what an estimator working on the map's points can at best recover. Noise widens the canopy top, so
+  // it lies above p99HeightM: by 3.0 cm at noiseM 0.03 (the p99 of every point in the true box over the true
+  // plane then differs from p99HeightM by 3.7 % on average), 1.5 cm / 1.8 % at 0.02, 1.0 cm / 1.1 % at 0.015.
   double p99PointsHeightM = 0;
   size_t canopyPoints = 0;  // generated canopy (non-ground) points in the plot
 };
