@@ -80,3 +80,35 @@ TEST(SynthLettuce, BadParametersAreUsageErrors) {
   p.potHeightM = -1;
   EXPECT_THROW(makeLettucePots(p), Error);
 }
+
+TEST(SynthLettuce, AnIdealSegmentationMeetsSeed001sBars) {
+  // Per plant, the points nearest its centre (true segmentation), measured the seed's way: h = Zmax - Zfloor -
+  // h_pot and the largest XY extent. With the default 4 mm noise this must sit well inside issue 3's bars
+  // (height RMSE 1.5 cm, crown width RMSE 3 cm), or no algorithm could meet them on this scene.
+  const LettucePotsScene s = makeLettucePots(small());
+  std::vector<std::vector<Eigen::Vector3d>> pts(s.plants.size());
+  for (size_t i = 0; i < s.map.size(); ++i) {
+    if (s.isGround[i]) continue;
+    const Eigen::Vector3d q = s.map.toOriginal(s.map.points[i]);
+    size_t best = 0;
+    for (size_t k = 1; k < s.plants.size(); ++k)
+      if ((q.head<2>() - s.plants[k].centre).norm() < (q.head<2>() - s.plants[best].centre).norm()) best = k;
+    pts[best].push_back(q);
+  }
+  double ssH = 0, ssW = 0;
+  for (size_t k = 0; k < s.plants.size(); ++k) {
+    double top = -1e9;
+    for (const auto& q : pts[k]) top = std::max(top, q.z());
+    double width = 0;
+    for (int a = 0; a < 360; ++a) {  // extent along 360 directions: the diameter to within cos(0.25 deg)
+      const Eigen::Vector2d d(std::cos(a * M_PI / 360), std::sin(a * M_PI / 360));
+      double lo = 1e18, hi = -1e18;
+      for (const auto& q : pts[k]) lo = std::min(lo, q.head<2>().dot(d)), hi = std::max(hi, q.head<2>().dot(d));
+      width = std::max(width, hi - lo);
+    }
+    ssH += std::pow(top - s.floorZ - s.potHeightM - s.plants[k].heightM, 2);
+    ssW += std::pow(width - s.plants[k].crownWidthM, 2);
+  }
+  EXPECT_LT(std::sqrt(ssH / s.plants.size()), 0.01);
+  EXPECT_LT(std::sqrt(ssW / s.plants.size()), 0.02);
+}

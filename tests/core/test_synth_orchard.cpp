@@ -91,3 +91,19 @@ TEST(SynthOrchard, BadParametersAreUsageErrors) {
   p.maxCrownRadiusM = 0.5;
   EXPECT_THROW(makeOrchard(p), Error);
 }
+
+TEST(SynthOrchard, CylinderMaximumMeetsSeed002sBarWithDefaultNoise) {
+  // Seed 002's measure with true centres and radii: max z in the cylinder minus z_ref. Issue 3 asks for an
+  // RMSE under 10 cm; the scene's noise and leaf layer must leave room for it.
+  const OrchardScene s = makeOrchard(small());
+  double ss = 0;
+  for (const TreeTruth& t : s.trees) {
+    double top = -1e9;
+    for (size_t i = 0; i < s.map.size(); ++i) {
+      const Eigen::Vector3d q = s.map.toOriginal(s.map.points[i]);
+      if ((q.head<2>() - t.centre).norm() < t.crownDiameterM / 2) top = std::max(top, q.z());
+    }
+    ss += std::pow(top - s.groundZ - t.heightM, 2);
+  }
+  EXPECT_LT(std::sqrt(ss / s.trees.size()), 0.06);
+}
