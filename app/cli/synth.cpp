@@ -1,12 +1,13 @@
 // cropcloud-cli synth SCENE: writes a deterministic synthetic scene (map + truth CSV) for tests, benchmarks and
 // the demo; the scenes mimic the five seeds' acquisitions (see cropcloud/synth.h).
+#include "cropcloud/synth.h"
+
 #include <iostream>
 #include <memory>
 
 #include "cli/common.h"
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
-#include "cropcloud/synth.h"
 
 namespace cc::cli {
 namespace {

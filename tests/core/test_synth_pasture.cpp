@@ -72,4 +72,6 @@ TEST(SynthPasture, TiltedSoilPlaneCarriesTheBandAndTheSward) {
   EXPECT_NEAR(static_cast<double>(ns) / s.map.size(), 9.144 * 9.144 / (12.144 * 12.144), 0.01);
 }
 
-TEST(SynthPasture, BadWeekIsAUsageError) { EXPECT_THROW(makePasture(small(0)), Error); }
+TEST(SynthPasture, BadWeekIsAUsageError) {
+  EXPECT_THROW(makePasture(small(0)), Error);
+}

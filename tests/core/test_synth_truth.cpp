@@ -37,8 +37,8 @@ TEST(SynthTruth, WheatPlotsCsvHoldsEveryPlotInTheOriginalFrame) {
   writeSynthTruthCsv(s, path);
   const auto rows = readCsv(path);
   ASSERT_EQ(rows.size(), 13u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"plot_id", "row", "col", "center_x", "center_y", "height",
-                                               "p99_height", "x1", "y1", "x2", "y2", "x3", "y3", "x4", "y4"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"plot_id", "row", "col", "center_x", "center_y", "height", "p99_height",
+                                               "x1", "y1", "x2", "y2", "x3", "y3", "x4", "y4"}));
   EXPECT_EQ(rows[1][0], "R01C01");
   EXPECT_EQ(rows[12][0], "R03C04");
   EXPECT_EQ(rows[12][1], "3");
@@ -76,8 +76,8 @@ TEST(SynthTruth, EverySceneWritesItsColumns) {
   EXPECT_EQ(rows[0], (std::vector<std::string>{"plant_id", "x", "y", "height", "crown_width"}));
   EXPECT_EQ(rows.size(), 19u);
   rows = readCsv(dir + "/pasture.csv");
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"week", "mean_height", "p99_height", "x1", "y1", "x2", "y2", "x3",
-                                               "y3", "x4", "y4"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"week", "mean_height", "p99_height", "x1", "y1", "x2", "y2", "x3", "y3",
+                                               "x4", "y4"}));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1][0], "3");
   rows = readCsv(dir + "/cabbage.csv");
@@ -100,5 +100,5 @@ TEST(SynthTruth, UnwritableTargetIsAnError) {
 
 TEST(SynthTruth, SceneNamesAreTheSixScenes) {
   EXPECT_EQ(synthSceneNames(), (std::vector<std::string>{"wheat-plots", "orchard", "lettuce-pots", "pasture",
-                                                          "cabbage-strip", "maize-rows"}));
+                                                         "cabbage-strip", "maize-rows"}));
 }

@@ -19,7 +19,7 @@ namespace cc {
 // the noiseless geometry. Map::classification is 2 for ground-surface points and 1 for everything else.
 struct SynthCommon {
   uint64_t seed = 1;
-  size_t points = 0;  // approximate total point count; 0 = the scene's default
+  size_t points = 0;                                   // approximate total point count; 0 = the scene's default
   Eigen::Vector3d origin{500000.0, 5000000.0, 100.0};  // UTM-like origin of the scene's local frame
   double noiseM = 0.03;  // VLP-16-like range noise (sd, metres); mostly vertical, 0.3 of it horizontally
 };
@@ -33,26 +33,26 @@ inline SynthCommon synthCommonWithNoise(double noiseM) {
 // ---- wheat-plots (seed 000): a Kentland-like trial -------------------------------------------------------
 struct WheatPlotsParams {
   SynthCommon common;
-  int rows = 14;           // plot rows (across the row direction)
-  int cols = 8;            // plots per row
+  int rows = 14;             // plot rows (across the row direction)
+  int cols = 8;              // plots per row
   double plotLengthM = 4.0;  // along the rows
   double plotWidthM = 1.5;
-  double gapLengthM = 0.8;   // gap between consecutive plots of a row (alley)
-  double gapWidthM = 0.4;    // gap between rows
-  double angleDeg = 4.0;     // rotation of the trial (plot length axis) from +x, counter-clockwise
+  double gapLengthM = 0.8;  // gap between consecutive plots of a row (alley)
+  double gapWidthM = 0.4;   // gap between rows
+  double angleDeg = 4.0;    // rotation of the trial (plot length axis) from +x, counter-clockwise
   double minHeightM = 0.5, maxHeightM = 1.1;
   double slopeX = 0.01, slopeY = -0.006;  // gentle ground slope (dz/dx, dz/dy)
-  double groundFraction = 0.15;  // share of points that reach the ground (between plants and in gaps)
-  double marginM = 1.0;          // bare ground around the trial
+  double groundFraction = 0.15;           // share of points that reach the ground (between plants and in gaps)
+  double marginM = 1.0;                   // bare ground around the trial
   // Default size: 400,000 points (well under a second); common.points scales it (5 M for the benchmark).
 };
 struct PlotTruth {
-  std::string id;  // "R01C01": row-major from the trial's origin corner
-  int row = 0, col = 0;  // 1-based
+  std::string id;                          // "R01C01": row-major from the trial's origin corner
+  int row = 0, col = 0;                    // 1-based
   std::array<Eigen::Vector2d, 4> corners;  // original frame, counter-clockwise
   Eigen::Vector2d centre;
-  double heightM = 0;  // the plot's nominal canopy top above ground (where the ears sit; single tillers vary
-                       // around it by ~2 cm, as a hand measurement of the plot would read it)
+  double heightM = 0;     // the plot's nominal canopy top above ground (where the ears sit; single tillers vary
+                          // around it by ~2 cm, as a hand measurement of the plot would read it)
   double p99HeightM = 0;  // 99th percentile (linear interpolation between order statistics) of the plot's
                           // noiseless canopy point heights above ground, as generated; ground points excluded
   // The same percentile of the canopy points as they are in the map (with the sensor noise) above the true
@@ -68,7 +68,7 @@ struct WheatPlotsScene {
   double angleDeg = 0;
   double rowPitchM = 0, colPitchM = 0;
   std::vector<uint8_t> isGround;  // per map point: 1 if generated on the ground surface
-  Eigen::Vector4d groundPlane;     // local frame of map (n.x, n.y, n.z, d) with n up: n.p + d = 0
+  Eigen::Vector4d groundPlane;    // local frame of map (n.x, n.y, n.z, d) with n up: n.p + d = 0
 };
 // Plot (r, c), 1-based, spans [(c-1) colPitch, +plotLength] along the rows and [(r-1) rowPitch, +plotWidth]
 // across them, from the trial corner at (marginM, marginM) of the scene before it is rotated by angleDeg about
@@ -82,18 +82,18 @@ struct OrchardParams {
   int treesPerFurrow = 6;
   double inRowSpacingM = 5.0;
   double furrowSpacingM = 8.0;
-  double meanHeightM = 2.5;      // canopy top above ground
+  double meanHeightM = 2.5;  // canopy top above ground
   double minCrownRadiusM = 1.0, maxCrownRadiusM = 2.0;
   double slopeX = 0.0, slopeY = 0.0;
-  double heightJitterM = 0.3;    // tree heights uniform in meanHeightM +- this
-  double positionJitterM = 0.15; // planting position error along and across the furrow
+  double heightJitterM = 0.3;     // tree heights uniform in meanHeightM +- this
+  double positionJitterM = 0.15;  // planting position error along and across the furrow
   // Default size: 200,000 points; about 40 % ground.
 };
 struct TreeTruth {
-  int furrow = 0, tree = 0;  // 1-based
-  Eigen::Vector2d centre;    // original frame
-  double heightM = 0;        // canopy top above the ground under the tree centre (z_ref)
-  double crownDiameterM = 0; // 2 x the crown's horizontal radius
+  int furrow = 0, tree = 0;   // 1-based
+  Eigen::Vector2d centre;     // original frame
+  double heightM = 0;         // canopy top above the ground under the tree centre (z_ref)
+  double crownDiameterM = 0;  // 2 x the crown's horizontal radius
 };
 struct OrchardScene {
   Map map;
@@ -111,7 +111,7 @@ struct LettucePotsParams {
   SynthCommon common = synthCommonWithNoise(0.004);  // seed 001 scans at ~1 m from a slide rail: sd 4 mm
   int strips = 3;
   int potsPerStrip = 6;
-  double potSpacingM = 0.30;    // centre to centre along a strip (some neighbours touch)
+  double potSpacingM = 0.30;  // centre to centre along a strip (some neighbours touch)
   double stripSpacingM = 0.60;
   double potHeightM = 0.12;
   double potRadiusM = 0.08;
@@ -120,10 +120,10 @@ struct LettucePotsParams {
   // Default size: 150,000 points.
 };
 struct LettuceTruth {
-  int id = 0;  // 1-based, strip-major
-  Eigen::Vector2d centre;     // original frame
-  double heightM = 0;         // above the pot rim: Zmax - Zfloor - potHeight (noiseless generated plant points)
-  double crownWidthM = 0;     // maximum crown width: farthest pair in XY of the noiseless generated plant points
+  int id = 0;              // 1-based, strip-major
+  Eigen::Vector2d centre;  // original frame
+  double heightM = 0;      // above the pot rim: Zmax - Zfloor - potHeight (noiseless generated plant points)
+  double crownWidthM = 0;  // maximum crown width: farthest pair in XY of the noiseless generated plant points
 };
 struct LettucePotsScene {
   Map map;
@@ -139,22 +139,22 @@ LettucePotsScene makeLettucePots(const LettucePotsParams& p = {}, Progress& prog
 // ---- pasture (seed 000): a 30 ft square sward inside a mowed perimeter, growing week by week -------------
 struct PastureParams {
   SynthCommon common;
-  int week = 1;                 // 1.. ; the sward grows each week
-  double sideM = 9.144;         // 30 ft
-  double perimeterWidthM = 1.5; // mowed band around the sward
-  double baseHeightM = 0.05;    // mean sward height in week 1
+  int week = 1;                  // 1.. ; the sward grows each week
+  double sideM = 9.144;          // 30 ft
+  double perimeterWidthM = 1.5;  // mowed band around the sward
+  double baseHeightM = 0.05;     // mean sward height in week 1
   double growthPerWeekM = 0.04;
-  double tiltDeg = 1.5;         // the field is tilted by this much (ground plane not horizontal)
-  double mowedHeightM = 0.02;   // the mowed band's grass stands 0..this above the soil (mean half of it)
+  double tiltDeg = 1.5;        // the field is tilted by this much (ground plane not horizontal)
+  double mowedHeightM = 0.02;  // the mowed band's grass stands 0..this above the soil (mean half of it)
   // Default size: 200,000 points.
 };
 struct PastureScene {
   Map map;
   std::array<Eigen::Vector2d, 4> region;  // the sward polygon, original frame, counter-clockwise
-  double meanHeightM = 0;       // mean of the sward points' noiseless heights above the soil (truth)
-  double p99HeightM = 0;        // 99th percentile of the sward's generated heights above ground (soil)
-  Eigen::Vector4d groundPlane;  // local frame of map
-  std::vector<uint8_t> isGround;  // the mowed perimeter band's points (what seed 000 fits its plane to)
+  double meanHeightM = 0;                 // mean of the sward points' noiseless heights above the soil (truth)
+  double p99HeightM = 0;                  // 99th percentile of the sward's generated heights above ground (soil)
+  Eigen::Vector4d groundPlane;            // local frame of map
+  std::vector<uint8_t> isGround;          // the mowed perimeter band's points (what seed 000 fits its plane to)
   int week = 1;
 };
 // The sward is the square [P, P+side]^2 of the scene (P = perimeterWidthM) inside the band [0, side+2P]^2; point
@@ -167,26 +167,26 @@ struct CabbageStripParams {
   SynthCommon common = synthCommonWithNoise(0.012);  // seed 003's SICK LMS111: 12 mm statistical error
   int rows = 4;
   double rowLengthM = 12.0;
-  double rowSpacingM = 0.75;       // ridge to ridge
-  double ridgeHeightM = 0.06;      // ridge crest above the furrow bottom
-  double plantingDistanceM = 0.40; // nominal along-row spacing
+  double rowSpacingM = 0.75;        // ridge to ridge
+  double ridgeHeightM = 0.06;       // ridge crest above the furrow bottom
+  double plantingDistanceM = 0.40;  // nominal along-row spacing
   double minPlantHeightM = 0.08, maxPlantHeightM = 0.20;
-  double plantRadiusM = 0.10;      // nominal; each plant's radius is 0.9-2.2 x this, so some neighbours touch
-  double positionJitterM = 0.03;   // planting error along the row (sd)
-  double missingFraction = 0.05;   // share of planting positions left empty
+  double plantRadiusM = 0.10;     // nominal; each plant's radius is 0.9-2.2 x this, so some neighbours touch
+  double positionJitterM = 0.03;  // planting error along the row (sd)
+  double missingFraction = 0.05;  // share of planting positions left empty
   // Default size: 250,000 points. Ridges are sinusoidal: crest on each row's centre line.
 };
 struct CabbageStripScene {
   Map map;
-  std::vector<uint8_t> isPlant;          // per point truth label: 1 plant, 0 soil
-  std::vector<Eigen::Vector2d> plants;   // plant positions, original frame
-  std::vector<int> plantRow;             // 1-based row of each plant
-  std::vector<double> plantRadiusM;      // each plant's dome radius (XY)
-  std::vector<double> plantHeightM;      // each dome's top above the soil at the plant's centre
+  std::vector<uint8_t> isPlant;         // per point truth label: 1 plant, 0 soil
+  std::vector<Eigen::Vector2d> plants;  // plant positions, original frame
+  std::vector<int> plantRow;            // 1-based row of each plant
+  std::vector<double> plantRadiusM;     // each plant's dome radius (XY)
+  std::vector<double> plantHeightM;     // each dome's top above the soil at the plant's centre
   // The noiseless soil surface, so labels and ground models can be checked against it:
   // z = sceneOrigin.z + slopeX (x - sceneOrigin.x) + ridgeHeightM (1 + cos(2 pi (y - firstRowY) / rowSpacingM)) / 2
   Eigen::Vector3d sceneOrigin = Eigen::Vector3d::Zero();  // original frame
-  double firstRowY = 0;  // original frame y of row 1's crest line
+  double firstRowY = 0;                                   // original frame y of row 1's crest line
   double ridgeHeightM = 0, rowSpacingM = 0, slopeX = 0;
   double soilZ(double x, double y) const;  // original frame in, original frame out
 };
@@ -198,8 +198,8 @@ struct MaizeRowsParams {
   SynthCommon common = synthCommonWithNoise(0.01);  // seed 004's 2D lidar on a small robot: sd 1 cm
   int rows = 2;
   int plantsPerRow = 41;
-  double plantSpacingM = 0.15;   // nominal in-row spacing
-  double spacingSdM = 0.015;     // Gaussian jitter of positions along the row
+  double plantSpacingM = 0.15;  // nominal in-row spacing
+  double spacingSdM = 0.015;    // Gaussian jitter of positions along the row
   double rowSpacingM = 0.75;
   double minHeightM = 0.12, maxHeightM = 0.23;
   double groundRoughnessM = 0.012;  // amplitude of the uneven ground (smooth bumps)
@@ -208,7 +208,7 @@ struct MaizeRowsParams {
 struct MaizeRowsScene {
   Map map;
   std::vector<Eigen::Vector3d> plants;  // stem base positions (x, y, ground z), original frame
-  std::vector<double> heightsM;          // top of the plant (whorl tip) above the ground at its stem
+  std::vector<double> heightsM;         // top of the plant (whorl tip) above the ground at its stem
   std::vector<int> plantRow;
   std::vector<uint8_t> isGround;
 };

@@ -80,7 +80,9 @@ CabbageStripScene makeCabbageStrip(const CabbageStripParams& p, Progress& progre
   for (size_t i = 0; i < nPlant && !plants.empty(); ++i) {
     synth::tick(progress, i, n, "generating cabbages");
     const double pick = rng.uniform() * acc;
-    const size_t k = std::min(plants.size() - 1, static_cast<size_t>(std::upper_bound(cumArea.begin(), cumArea.end(), pick) - cumArea.begin()));
+    const size_t k =
+        std::min(plants.size() - 1,
+                 static_cast<size_t>(std::upper_bound(cumArea.begin(), cumArea.end(), pick) - cumArea.begin()));
     const Cabbage& c = plants[k];
     const double rho = c.radiusM * std::sqrt(rng.uniform()), phi = rng.uniform(0, 2 * M_PI);
     const double x = c.x + rho * std::cos(phi), y = c.y + rho * std::sin(phi);
@@ -96,7 +98,8 @@ CabbageStripScene makeCabbageStrip(const CabbageStripParams& p, Progress& progre
   for (size_t k = 0; k < plants.size(); ++k) {
     const Cabbage& c = plants[k];
     const long lo = std::max(0L, static_cast<long>(std::floor((c.x - c.radiusM) / cell)));
-    const long hi = std::min(static_cast<long>(buckets.size()) - 1, static_cast<long>(std::floor((c.x + c.radiusM) / cell)));
+    const long hi =
+        std::min(static_cast<long>(buckets.size()) - 1, static_cast<long>(std::floor((c.x + c.radiusM) / cell)));
     for (long j = lo; j <= hi; ++j) buckets[j].push_back(k);
   }
   auto underLeaves = [&](double x, double y) {

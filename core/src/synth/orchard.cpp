@@ -81,7 +81,8 @@ OrchardScene makeOrchard(const OrchardParams& p, Progress& progress) {
     // neighbouring trees in the furrow are mostly hidden.
     if (uz < -0.5 && !rng.chance(0.15)) continue;
     if (std::abs(ux) > 0.8 && !rng.chance(0.4)) continue;
-    const double depth = rng.chance(0.05) ? rng.uniform(0.2, 0.8) : 1.0 - std::min(0.3, rng.exponential(0.05) / t.radiusM);
+    const double depth =
+        rng.chance(0.05) ? rng.uniform(0.2, 0.8) : 1.0 - std::min(0.3, rng.exponential(0.05) / t.radiusM);
     const double x = t.x + depth * t.radiusM * ux, y = t.y + depth * t.radiusM * uy;
     const double z = t.groundZ + t.centreZ + depth * t.semiZ * uz;
     synth::tick(progress, i, n, "generating crowns");

@@ -22,10 +22,11 @@ double Rng::gauss() {
   return r * std::cos(a);
 }
 
-double Rng::exponential(double mean) { return -mean * std::log(1.0 - uniform()); }
+double Rng::exponential(double mean) {
+  return -mean * std::log(1.0 - uniform());
+}
 
-SceneBuilder::SceneBuilder(const SynthCommon& common, size_t expectedPoints)
-    : common_(common), rng_(common.seed) {
+SceneBuilder::SceneBuilder(const SynthCommon& common, size_t expectedPoints) : common_(common), rng_(common.seed) {
   points_.reserve(expectedPoints + expectedPoints / 16);
   ground_.reserve(expectedPoints + expectedPoints / 16);
 }
@@ -77,8 +78,7 @@ void requirePositive(double v, const char* name) {
 }
 
 void requireCount(long v, long lo, long hi, const char* name) {
-  if (v < lo || v > hi)
-    throwUsage(name, "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+  if (v < lo || v > hi) throwUsage(name, "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
 }
 
 Eigen::Vector4d planeInMapFrame(const Eigen::Vector3d& normal, double d, const Eigen::Vector3d& shift) {
@@ -103,8 +103,9 @@ double percentile(std::vector<float>& v, double q) {
 double maxPairDistanceXY(const std::vector<Eigen::Vector2d>& input) {
   if (input.size() < 2) return 0;
   std::vector<Eigen::Vector2d> pts = input;
-  std::sort(pts.begin(), pts.end(),
-            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
   };
