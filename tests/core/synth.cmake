@@ -1,0 +1,2 @@
+list(APPEND CORE_TEST_SOURCES core/test_synth_wheat.cpp core/test_synth_orchard.cpp core/test_synth_cabbage.cpp
+     core/test_synth_lettuce.cpp core/test_synth_pasture.cpp core/test_synth_maize.cpp core/test_synth_truth.cpp)
