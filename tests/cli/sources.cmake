@@ -1,0 +1,4 @@
+# CLI end-to-end tests: one plain list of files (paths relative to tests/). test_util.cpp gives scratchDir().
+list(APPEND CLI_TEST_SOURCES
+  core/test_util.cpp
+  cli/test_cli_io.cpp)
