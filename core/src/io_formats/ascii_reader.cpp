@@ -17,6 +17,11 @@
 // - Every row must hold the same number of numbers; rows whose x, y or z is NaN/Inf are dropped and counted.
 #include "io_formats/ascii_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -31,6 +36,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
 #include "io_formats/attribute_columns.h"
+#include "io_formats/huge_pages.h"
 
 namespace cc {
 namespace formats {
@@ -244,9 +250,10 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
   const size_t ncols = roles.size();
 
   std::vector<double> values;
-  values.reserve(ncols * (size / (line.size() + 1) + 16));
+  reserveHuge(values, ncols * (size / (line.size() + 1) + 16));
   size_t rows = 0;
   do {
+    if (values.size() + ncols > values.capacity()) reserveHuge(values, 2 * values.capacity());
     parseRow(line, sep, ncols, values, name, lines.lineNo);
     if ((++rows & 0xFFFF) == 0)
       progress.check(static_cast<double>(lines.p - data) / static_cast<double>(size), "reading points");
@@ -276,7 +283,7 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
   if (kept == 0)
     throwInput(name, "no valid points: all " + std::to_string(rows) + " rows have NaN or infinite coordinates");
   m.offset = chooseOffset(lo);
-  m.points.reserve(kept);
+  reserveHuge(m.points, kept);
   for (size_t r = 0; r < rows; ++r) {
     if (!keep[r]) continue;
     const double* row = &values[r * ncols];
@@ -289,7 +296,7 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
   for (size_t c = 0; c < ncols; ++c) {
     if (c == xyz[0] || c == xyz[1] || c == xyz[2]) continue;
     Column col{names[c], roles[c], {}, 0};
-    col.values.reserve(kept);
+    reserveHuge(col.values, kept);
     for (size_t r = 0; r < rows; ++r)
       if (keep[r]) col.values.push_back(values[r * ncols + c]);
     cols.push_back(std::move(col));
@@ -301,32 +308,62 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
 
 }  // namespace formats
 
-Map readAscii(const std::string& path, Progress& progress) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throwInput(path, std::string("cannot open: ") + std::strerror(errno));
-  // One read into a buffer sized from the file, then parsing in memory: no per-line stream overhead.
-  std::string buf;
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long len = std::ftell(f);
-    std::fseek(f, 0, SEEK_SET);
-    if (len > 0) buf.resize(static_cast<size_t>(len));
-  }
-  size_t got = buf.empty() ? 0 : std::fread(buf.data(), 1, buf.size(), f);
-  buf.resize(got);
-  char chunk[1 << 16];
-  size_t n;
-  while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0) buf.append(chunk, n);
-  const bool failed = std::ferror(f) != 0;
-  std::fclose(f);
-  if (failed) throwInput(path, "read error");
+namespace {
 
+// The file's bytes: mapped when it is a regular file (no copy, no zero-fill), read otherwise (a pipe).
+class FileBytes {
+ public:
+  explicit FileBytes(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) throwInput(path, std::string("cannot open: ") + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      size_ = static_cast<size_t>(st.st_size);
+      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd_, 0);
+      if (p != MAP_FAILED) {
+        map_ = p;
+        data_ = static_cast<const char*>(p);
+        return;
+      }
+    }
+    char chunk[1 << 16];
+    ssize_t n;
+    while ((n = ::read(fd_, chunk, sizeof chunk)) > 0) copy_.append(chunk, static_cast<size_t>(n));
+    if (n < 0) {
+      ::close(fd_);
+      throwInput(path, std::string("read error: ") + std::strerror(errno));
+    }
+    data_ = copy_.data();
+    size_ = copy_.size();
+  }
+  ~FileBytes() {
+    if (map_) ::munmap(map_, size_);
+    ::close(fd_);
+  }
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  const char* data() const { return data_; }
+  size_t size() const { return size_; }
+
+ private:
+  int fd_ = -1;
+  void* map_ = nullptr;
+  const char* data_ = nullptr;
+  size_t size_ = 0;
+  std::string copy_;
+};
+
+}  // namespace
+
+Map readAscii(const std::string& path, Progress& progress) {
+  const FileBytes bytes(path);
   const auto slash = path.find_last_of('/');
   const auto dot = path.rfind('.');
   std::string ext =
       (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(dot + 1) : "";
   ext = formats::lowerCase(ext);
   const bool known = ext == "xyz" || ext == "txt" || ext == "csv" || ext == "asc" || ext == "pts";
-  return formats::parseAscii(buf.data(), buf.size(), path, known ? ext : "xyz", progress);
+  return formats::parseAscii(bytes.data(), bytes.size(), path, known ? ext : "xyz", progress);
 }
 
 }  // namespace cc
