@@ -214,6 +214,13 @@ TEST(PcdFormatErrors, PointsDisagreesWithWidthTimesHeight) {
   EXPECT_THROW(readPcd(writeBytes("wh.pcd", s)), Error);
 }
 
+// Regression: PCL takes an unknown header line for the start of the data and crashed on this one-letter typo.
+TEST(PcdFormatErrors, MisspelledHeaderKeyword) {
+  std::string s = floatXyzPcd(2, 2);
+  s.replace(s.find("VERSION"), 7, "VE7SION");
+  EXPECT_THROW(readPcd(writeBytes("typo.pcd", s)), Error);
+}
+
 TEST(PcdFormatErrors, NotAPcdFile) {
   EXPECT_THROW(readPcd(writeBytes("junk.pcd", "hello world\n")), Error);
 }
@@ -295,6 +302,15 @@ TEST(PlyFormatErrors, AsciiWithFewerVerticesThanDeclared) {
   const std::string text = plyHeader("ascii", 4, "property float x\nproperty float y\nproperty float z\n") +
                            "0 0 0\n1 0 0\n1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1\n";
   EXPECT_THROW(readPly(writeBytes("short.ply", text)), Error);
+}
+
+// Regression: PCL aborted on an assertion when uchar green/blue came without a red before them.
+TEST(PlyFormatErrors, ColourWithoutRed) {
+  std::string s = plyHeader("binary_little_endian", 1,
+                            "property float x\nproperty float y\nproperty float z\nproperty uchar green\n"
+                            "property uchar blue\nproperty float w\n");
+  append(s, 1.0f), append(s, 2.0f), append(s, 3.0f), append(s, uint8_t(1)), append(s, uint8_t(2)), append(s, 4.0f);
+  EXPECT_THROW(readPly(writeBytes("nored.ply", s)), Error);
 }
 
 TEST(PlyFormatErrors, NotAPlyFile) {

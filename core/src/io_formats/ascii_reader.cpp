@@ -133,9 +133,12 @@ bool isNumber(std::string_view tok) {
   return !tok.empty() && parseNumber(tok.data(), e, v) == e;
 }
 
+// A token quoted in a message; control and non-ASCII bytes become '?' so binary garbage prints one clean line.
 std::string quoted(std::string_view tok) {
-  if (tok.size() > 40) tok = tok.substr(0, 40);
-  return "'" + std::string(tok) + "'";
+  std::string s(tok.substr(0, 40));
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return "'" + s + "'";
 }
 
 std::string unquoted(std::string_view s) {

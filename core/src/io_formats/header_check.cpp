@@ -1,5 +1,6 @@
 #include "io_formats/header_check.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -70,6 +71,14 @@ std::string bytes(u128 n) {
              "the file is truncated or its header is wrong");
 }
 
+// A header line quoted in a message: control and non-ASCII bytes become '?', so a binary file prints one clean line.
+std::string printable(const std::string& line) {
+  std::string s = line.substr(0, 60);
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return s;
+}
+
 }  // namespace
 
 void checkPcdHeader(const std::string& path) {
@@ -84,12 +93,18 @@ void checkPcdHeader(const std::string& path) {
     return w;
   };
   const size_t bodyAt = scanLines(h.text, [&](const std::string& line) {
+    if (line.empty() || line[0] == '#') return false;
+    // PCL takes any line it does not recognise for the first line of ASCII data and then reads past its buffers
+    // (a one-letter typo in VERSION crashes it), so only its exact keywords are let through.
+    if (std::isspace(static_cast<unsigned char>(line[0])))
+      throwInput(path, "malformed PCD header line '" + printable(line) + "'");
     std::istringstream in(line);
     std::string key;
-    if (!(in >> key) || key[0] == '#') return false;
+    in >> key;
     std::vector<std::string> rest = words(in);
     auto one = [&](uint64_t& v) {
-      if (rest.size() != 1 || !parseCount(rest[0], v)) throwInput(path, "bad PCD header line '" + line + "'");
+      if (rest.size() != 1 || !parseCount(rest[0], v))
+        throwInput(path, "bad PCD header line '" + printable(line) + "'");
     };
     if (key == "FIELDS" || key == "COLUMNS")
       fields = rest;
@@ -108,7 +123,8 @@ void checkPcdHeader(const std::string& path) {
     else if (key == "DATA") {
       data = rest.empty() ? "" : rest[0];
       return true;
-    }
+    } else if (key != "VERSION" && key != "VIEWPOINT")
+      throwInput(path, "unknown PCD header line '" + printable(line) + "'");
     return false;
   });
   if (bodyAt == std::string::npos) throwInput(path, "not a PCD file: no DATA line in its header");
@@ -126,11 +142,12 @@ void checkPcdHeader(const std::string& path) {
   for (size_t i = 0; i < fields.size(); ++i) {
     uint64_t size = 0, count = 1;
     if (!parseCount(sizes[i], size) || (size != 1 && size != 2 && size != 4 && size != 8))
-      throwInput(path, "field '" + fields[i] + "' has an invalid SIZE '" + sizes[i] + "'");
-    if (types[i] != "F" && types[i] != "U" && types[i] != "I")
-      throwInput(path, "field '" + fields[i] + "' has an invalid TYPE '" + types[i] + "'");
+      throwInput(path, "field '" + printable(fields[i]) + "' has an invalid SIZE '" + printable(sizes[i]) + "'");
+    if ((types[i] != "F" && types[i] != "U" && types[i] != "I") || (types[i] == "F" && size != 4 && size != 8))
+      throwInput(path, "field '" + printable(fields[i]) + "' has an invalid TYPE '" + printable(types[i]) +
+                           "' for SIZE " + sizes[i]);
     if (!counts.empty() && (!parseCount(counts[i], count) || count == 0 || count > 100000))
-      throwInput(path, "field '" + fields[i] + "' has an invalid COUNT '" + counts[i] + "'");
+      throwInput(path, "field '" + printable(fields[i]) + "' has an invalid COUNT '" + printable(counts[i]) + "'");
     step += size * count;
     values += count;
   }
@@ -154,7 +171,7 @@ void checkPcdHeader(const std::string& path) {
     const u128 need = static_cast<u128>(points) * values * 2;
     if (need > static_cast<u128>(have) + 1) tooShort(path, points, "points as text", need, have);
   } else {
-    throwInput(path, "unknown PCD DATA type '" + data + "'", "expected ascii, binary or binary_compressed");
+    throwInput(path, "unknown PCD DATA type '" + printable(data) + "'", "expected ascii, binary or binary_compressed");
   }
 }
 
@@ -166,6 +183,7 @@ void checkPlyHeader(const std::string& path) {
     uint64_t count = 0;
     uint64_t minBytes = 0;  // per element: fixed properties plus the count field of each list
     uint64_t properties = 0;
+    bool sawRed = false;
   };
   std::vector<Element> elements;
   std::string format;
@@ -174,7 +192,7 @@ void checkPlyHeader(const std::string& path) {
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
     if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
     if (t == "double" || t == "float64") return 8;
-    throwInput(path, "unknown PLY property type '" + t + "'");
+    throwInput(path, "unknown PLY property type '" + printable(t) + "'");
   };
   size_t lineNo = 0;
   const size_t bodyAt = scanLines(h.text, [&](const std::string& line) {
@@ -190,7 +208,8 @@ void checkPlyHeader(const std::string& path) {
       std::string count;
       in >> e.name >> count;
       if (!parseCount(count, e.count))
-        throwInput(path, "PLY header line " + std::to_string(lineNo) + ": bad element count '" + count + "'");
+        throwInput(path,
+                   "PLY header line " + std::to_string(lineNo) + ": bad element count '" + printable(count) + "'");
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throwInput(path, "PLY header line " + std::to_string(lineNo) + ": property before element");
@@ -203,6 +222,19 @@ void checkPlyHeader(const std::string& path) {
         typeSize(itemType);
       } else {
         elements.back().minBytes += typeSize(type);
+        std::string name;
+        in >> name;
+        // PCL packs uchar colour into one "rgb" field that it creates on seeing "red"; a green or blue before any
+        // red makes it write through an unset offset and abort on an assertion.
+        Element& e = elements.back();
+        if (e.name == "vertex") {
+          if (name == "red" || name == "diffuse_red") e.sawRed = true;
+          if ((name == "green" || name == "blue" || name == "diffuse_green" || name == "diffuse_blue") && !e.sawRed)
+            throwInput(path,
+                       "PLY header line " + std::to_string(lineNo) + ": colour property '" + printable(name) +
+                           "' comes before 'red'",
+                       "colour properties must be in the order red, green, blue");
+        }
       }
       ++elements.back().properties;
     }
@@ -210,7 +242,7 @@ void checkPlyHeader(const std::string& path) {
   });
   if (bodyAt == std::string::npos) throwInput(path, "the PLY header has no end_header line");
   if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-    throwInput(path, "unknown PLY format '" + format + "'");
+    throwInput(path, "unknown PLY format '" + printable(format) + "'");
   bool vertex = false;
   u128 need = 0;
   uint64_t vertices = 0;
