@@ -84,6 +84,14 @@ TEST(AsciiReader, EverySeparatorWithoutHeader) {
   }
 }
 
+TEST(AsciiReader, SemicolonSeparatedWithDecimalCommas) {
+  const Map m = readText("excel.csv", "X;Y;Z;Intensity\n500123,456;5000321,987;212,5;7\n500124,5;5000322;213;8\n");
+  ASSERT_EQ(m.size(), 2u);
+  expectOriginal(m, 0, 500123.456, 5000321.987, 212.5);
+  expectOriginal(m, 1, 500124.5, 5000322, 213);
+  EXPECT_EQ(m.intensity, (std::vector<uint16_t>{7, 8}));
+}
+
 TEST(AsciiReader, HeaderNamesAreRecognisedCaseInsensitively) {
   const Map m = readText("named.csv",
                          "X,Y,Z,Intensity,Classification,Red,Green,Blue,GPS_Time,Return_Number,treeID\n"

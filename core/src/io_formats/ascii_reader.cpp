@@ -2,7 +2,8 @@
 //
 // Layout rules:
 // - Separator, sniffed from the first non-comment line: ';' if present, else ',', else tab, else runs of spaces.
-//   Spaces around fields are ignored, and so are trailing separators.
+//   Spaces around fields are ignored, and so are trailing separators. With ';' separators a ',' in the numbers is
+//   a decimal comma (as spreadsheets in many locales write them).
 // - Lines that are blank or start with '#' are skipped anywhere. A UTF-8 byte-order mark is skipped. CRLF is fine.
 // - A first line holding a single integer (the PTS point count) is skipped; the count is not trusted.
 // - If the first line has a non-numeric field it is a header row naming the columns (case-insensitive; "//" and
@@ -22,6 +23,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -255,8 +257,16 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
   std::vector<double> values;
   reserveHuge(values, ncols * (size / (line.size() + 1) + 16));
   size_t rows = 0;
+  // Spreadsheets in many European locales write "1,5;2,5;3,5": with ';' separators a comma can only be a decimal.
+  const bool decimalComma = sep == ';' && line.find(',') != std::string_view::npos;
+  std::string withPoints;
   do {
     if (values.size() + ncols > values.capacity()) reserveHuge(values, 2 * values.capacity());
+    if (decimalComma) {
+      withPoints.assign(line);
+      std::replace(withPoints.begin(), withPoints.end(), ',', '.');
+      line = withPoints;
+    }
     parseRow(line, sep, ncols, values, name, lines.lineNo);
     if ((++rows & 0xFFFF) == 0)
       progress.check(static_cast<double>(lines.p - data) / static_cast<double>(size), "reading points");
