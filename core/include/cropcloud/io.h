@@ -26,10 +26,15 @@ std::string fileExtension(const std::string& path);
 Map readLas(const std::string& path, Progress& progress = noProgress());
 void writeLas(const Map& map, const std::string& path, const WriteOptions& opt = {},
               Progress& progress = noProgress());
+// PCD (ascii, binary, binary_compressed) and PLY (ascii, binary either endian) are parsed by PCL; float or double
+// x/y/z, packed rgb or red/green/blue, intensity, label/classification; other scalar fields go to Map::extra.
+// PCD/PLY writers are binary and use double x/y/z when floats could not hold 1 mm (|coordinate| >= 16384).
 Map readPcd(const std::string& path, Progress& progress = noProgress());
 void writePcd(const Map& map, const std::string& path, Progress& progress = noProgress());
 Map readPly(const std::string& path, Progress& progress = noProgress());
 void writePly(const Map& map, const std::string& path, Progress& progress = noProgress());
+// XYZ/TXT/CSV/ASC/PTS, separator sniffed, columns by header name; without a header 3 columns = x y z,
+// 4 = + intensity, 6 = + r g b, 7 = + intensity r g b (full rules in core/src/io_formats/ascii_reader.cpp).
 Map readAscii(const std::string& path, Progress& progress = noProgress());
 void writeCsv(const Map& map, const std::string& path, Progress& progress = noProgress());
 

@@ -1,6 +1,7 @@
 // PCD and PLY through PCL: PCL parses the file into a PCLPointCloud2 (raw records plus a field table) and we pull
 // the fields out ourselves, so double-precision x/y/z (CloudCompare, Polycam and our own writer emit them) keep
 // millimetres, and every scalar field survives. Header sizes are checked before PCL allocates (header_check.h).
+// The PCD VIEWPOINT is not applied to the points, as PCL's own loaders do not apply it either.
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
