@@ -1,0 +1,89 @@
+// The chunk table: an i64 at the point-data offset gives its position (-1: look in the last 8 bytes of the
+// file); there a u32 version (0) and u32 chunk count precede the arithmetic-coded per-chunk byte counts
+// (and point counts when chunks are variable), each predicted from the previous chunk's value.
+#include <algorithm>
+
+#include "cropcloud/error.h"
+#include "io_laz/arith_decoder.h"
+#include "io_laz/byte_order.h"
+#include "io_laz/int_codec.h"
+#include "io_laz/laz_decoder.h"
+
+namespace cc {
+
+std::vector<LazChunk> readLazChunkTable(const LazSource& src, const LazInfo& info, const LazPointLayout& layout) {
+  const std::string& file = src.name();
+  const uint64_t size = src.size();
+  if (info.compressor == 1)
+    throwInput(file, "LAZ compressor 1 (legacy pointwise, LASzip 1.x) is not supported",
+               "recompress it with a current LASzip (laszip -i in.laz -o out.laz)");
+  const uint64_t chunksStart = layout.pointDataOffset + 8;
+  if (layout.pointDataOffset > size || size - layout.pointDataOffset < 8)
+    throwInput(file, "LAZ point data offset " + std::to_string(layout.pointDataOffset) + " is past the end of the file");
+  uint8_t b[8];
+  src.read(layout.pointDataOffset, b, 8);
+  int64_t tablePos = int64_t(laz::loadU64(b));
+  if (tablePos == -1) {
+    // Written by a compressor that could not seek back: the position is at the end of the file.
+    src.read(size - 8, b, 8);
+    tablePos = int64_t(laz::loadU64(b));
+  }
+  if (uint64_t(tablePos) == layout.pointDataOffset)
+    throwInput(file, "the LAZ file has no chunk table (the compressor was interrupted)",
+               "the file is incomplete; recompress it from the original");
+  if (tablePos < int64_t(chunksStart) || uint64_t(tablePos) > size || size - uint64_t(tablePos) < 8)
+    throwInput(file, "LAZ chunk table position " + std::to_string(tablePos) + " is outside the file (size " +
+                         std::to_string(size) + ")", "the file is truncated or damaged");
+  src.read(uint64_t(tablePos), b, 8);
+  const uint32_t version = laz::loadU32(b), count = laz::loadU32(b + 4);
+  if (version != 0) throwInput(file, "unknown LAZ chunk table version " + std::to_string(version));
+  // Every chunk holds at least its raw first point, which bounds the count by the compressed bytes.
+  const uint64_t compressedBytes = uint64_t(tablePos) - chunksStart;
+  if (count > compressedBytes)
+    throwInput(file, "LAZ chunk table lists " + std::to_string(count) + " chunks in " +
+                         std::to_string(compressedBytes) + " bytes of point data", "the file is damaged");
+
+  const bool variable = info.variableChunks();
+  const uint64_t entryBytes = 12 * uint64_t(count) * (variable ? 2 : 1) + 16;  // generous bound per coded value
+  const uint64_t avail = size - uint64_t(tablePos) - 8;
+  std::vector<uint8_t> coded(size_t(std::min(avail, entryBytes)));
+  src.read(uint64_t(tablePos) + 8, coded.data(), coded.size());
+
+  std::vector<LazChunk> chunks(count);
+  try {
+    laz::ArithDecoder dec;
+    if (count) dec.start(coded.data(), coded.data() + coded.size());
+    laz::IntDecoder ic(32, 2);
+    uint32_t prevPoints = 0, prevBytes = 0;
+    uint64_t offset = chunksStart;
+    for (uint32_t i = 0; i < count; ++i) {
+      if (variable) prevPoints = uint32_t(ic.decode(dec, int32_t(prevPoints), 0));
+      prevBytes = uint32_t(ic.decode(dec, int32_t(prevBytes), 1));
+      chunks[i].offset = offset;
+      chunks[i].bytes = prevBytes;
+      chunks[i].points = variable ? prevPoints : info.chunkSize;
+      offset += prevBytes;
+      if (offset > uint64_t(tablePos))
+        throwInput(file, "LAZ chunk " + std::to_string(i) + " reaches past the chunk table (offset " +
+                             std::to_string(offset) + ")", "the file is damaged");
+    }
+  } catch (const laz::CorruptStream& e) {
+    throwInput(file, std::string("LAZ chunk table: ") + e.what());
+  }
+
+  // Keep exactly the header's point count: a fixed-size last chunk is partial, extra chunks are ignored.
+  uint64_t remaining = layout.pointCount;
+  size_t used = 0;
+  for (; used < chunks.size() && remaining > 0; ++used) {
+    chunks[used].points = std::min<uint64_t>(chunks[used].points, remaining);
+    remaining -= chunks[used].points;
+  }
+  if (remaining > 0)
+    throwInput(file, "the LAS header claims " + std::to_string(layout.pointCount) +
+                         " points but the LAZ chunks hold only " + std::to_string(layout.pointCount - remaining),
+               "the header's point count is wrong or the file is truncated");
+  chunks.resize(used);
+  return chunks;
+}
+
+}  // namespace cc

@@ -1,0 +1,55 @@
+// The LASzip integer compressor: a value is coded as its difference from a prediction, split into k (the
+// number of significant bits, coded with a per-context symbol model) and the k-bit corrector (coded with a
+// model per k for the high bits, raw bits below). Decoder and encoder halves share the parameter logic.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "io_laz/arith_decoder.h"
+#include "io_laz/arith_models.h"
+
+namespace cc::laz {
+
+class ArithEncoder;
+
+struct IntCodecShape {
+  uint32_t corrBits = 0;   // bits of the difference domain (32 for full-range integers)
+  uint32_t corrRange = 0;  // 2^corrBits, 0 meaning the full 32-bit domain
+  int32_t corrMin = 0, corrMax = 0;
+  uint32_t bitsHigh = 8;   // k above this codes the low k - bitsHigh bits raw
+  IntCodecShape(uint32_t bits, uint32_t bitsHigh);
+};
+
+class IntDecoder {
+ public:
+  IntDecoder(uint32_t bits = 16, uint32_t contexts = 1, uint32_t bitsHigh = 8);
+  void reset();  // back to the initial models, as at every chunk start
+  int32_t decode(ArithDecoder& dec, int32_t pred, uint32_t context = 0);
+  uint32_t lastK() const { return k_; }
+
+ private:
+  int32_t readCorrector(ArithDecoder& dec, SymbolModel& kModel);
+  IntCodecShape shape_;
+  uint32_t k_ = 0;
+  std::vector<SymbolModel> kModels_;     // per context
+  BitModel zeroCorrector_;               // k == 0: the difference is 0 or 1
+  std::vector<SymbolModel> correctors_;  // index k (1..corrBits)
+};
+
+class IntEncoder {
+ public:
+  IntEncoder(uint32_t bits = 16, uint32_t contexts = 1, uint32_t bitsHigh = 8);
+  void reset();
+  void encode(ArithEncoder& enc, int32_t pred, int32_t real, uint32_t context = 0);
+  uint32_t lastK() const { return k_; }
+
+ private:
+  void writeCorrector(ArithEncoder& enc, int32_t c, SymbolModel& kModel);
+  IntCodecShape shape_;
+  uint32_t k_ = 0;
+  std::vector<SymbolModel> kModels_;
+  BitModel zeroCorrector_;
+  std::vector<SymbolModel> correctors_;
+};
+
+}  // namespace cc::laz
