@@ -109,6 +109,9 @@ class ArithDecoder {
     const uint32_t low = readShort();
     return (readShort() << 16) | low;
   }
+  // Bytes read past the span so far (zeros were used for them).
+  uint32_t overrun() const { return overrun_; }
+
   uint64_t readInt64() {
     const uint64_t low = readInt();
     return (uint64_t(readInt()) << 32) | low;
