@@ -1,0 +1,29 @@
+// LAZ writing: the LASzip VLR for a LAS point format and the compressed point-data section (chunk table
+// pointer, chunks, chunk table) for records laid out as in an uncompressed LAS file. Point formats 0-3 use
+// compressor 2 (point10 items, version 2), 6-8 compressor 3 (layered point14 items, version 3).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "io_laz/laz_decoder.h"
+
+namespace cc {
+
+struct LazWriteOptions {
+  uint32_t chunkSize = 50000;  // points per chunk (LASzip's default)
+  unsigned threads = 2;        // chunks compressed at once; the bytes never depend on it
+};
+
+// Items for a LAS point format with recordLength bytes per point (extra bytes beyond the format become a
+// BYTE / BYTE14 item). Throws cc::Error (Usage) for formats with wave packets or a too-short record.
+LazInfo lazInfoForPointFormat(uint8_t pointFormat, uint16_t recordLength, const LazWriteOptions& opt = {});
+
+// The VLR payload (34 + 6 * items bytes) for user "laszip encoded", record 22204.
+std::vector<uint8_t> lazVlrPayload(const LazInfo& info);
+
+// Compresses count records; the result is the whole point-data section, to be written at pointDataOffset
+// (the chunk table's position inside it is stored as an absolute file offset).
+std::vector<uint8_t> encodeLazPoints(const uint8_t* records, uint64_t count, const LazInfo& info,
+                                     uint64_t pointDataOffset, const LazWriteOptions& opt = {});
+
+}  // namespace cc
