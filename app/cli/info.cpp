@@ -29,6 +29,13 @@ nlohmann::json describe(const Map& m) {
     j["version"] = nullptr;
     j["point_format"] = nullptr;
   }
+  if (m.lazCompressor) {
+    j["laz"] = {{"compressor", m.lazCompressor},
+                {"chunk_size", m.lazChunkSize == 0xFFFFFFFFu ? nlohmann::json("variable") : nlohmann::json(m.lazChunkSize)},
+                {"description", m.lasCompression}};
+  } else {
+    j["laz"] = nullptr;
+  }
   j["attributes"] = m.attributeNames();
   nlohmann::json cls = nlohmann::json::object();
   if (m.hasClassification()) {
@@ -46,6 +53,7 @@ void printText(const nlohmann::json& j) {
   std::cout << "format:          " << j["format"].get<std::string>();
   if (!j["version"].is_null())
     std::cout << " " << j["version"].get<std::string>() << ", point format " << j["point_format"].get<int>();
+  if (!j["laz"].is_null()) std::cout << " (" << j["laz"]["description"].get<std::string>() << ")";
   std::cout << "\npoints:          " << j["points"].get<uint64_t>() << "\n";
   if (j["dropped_invalid"].get<uint64_t>() > 0)
     std::cout << "dropped (NaN/Inf): " << j["dropped_invalid"].get<uint64_t>() << "\n";

@@ -84,24 +84,7 @@ TEST(LasReal, EveryLazTwinLasMatchesItsHeader) {
   for (const auto& f : files) expectMatchesHeader(f);
 }
 
-TEST(LasReal, LazFilesAreRefusedWithHowToDecompress) {
-  CC_REQUIRE_SHARED(real, "real");
-  CC_REQUIRE_SHARED(laz, "laz");
-  auto files = filesWithExtension(laz, ".laz");
-  for (const auto& f : filesWithExtension(real, ".laz")) files.push_back(f);
-  EXPECT_GE(files.size(), 19u);
-  for (const auto& f : files) {
-    try {
-      readLas(f);
-      ADD_FAILURE() << f << " was read";
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::Input) << f;
-      EXPECT_NE(std::string(e.what()).find("LAZ-compressed"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("laszip -i"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
-    }
-  }
-}
+// LAZ files are read now: their maps are compared with their twins' in test_laz_read.cpp.
 
 TEST(LasReal, MixedConiferTreeIdExtraBytes) {
   CC_REQUIRE_SHARED(dir, "real/lidr-mixedconifer");

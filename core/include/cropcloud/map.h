@@ -35,6 +35,9 @@ struct Map {
   std::string format;  // "las", "pcd", "ply", "xyz", "synth"
   int lasVersionMajor = 0, lasVersionMinor = 0, lasPointFormat = -1;
   std::string crs;  // WKT or GeoTIFF key description, verbatim; empty when unknown
+  std::string lasCompression;  // LAZ: "LASzip layered chunked (3), chunk 50000: ..."; empty for plain LAS
+  int lazCompressor = 0;       // LAZ: LASzip compressor 1-3; 0 when not compressed
+  uint32_t lazChunkSize = 0;   // LAZ: points per chunk, 0xFFFFFFFF for variable chunks
   uint64_t droppedInvalid = 0;  // points with NaN/Inf coordinates dropped on load
 
   size_t size() const { return points.size(); }

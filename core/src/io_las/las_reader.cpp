@@ -1,5 +1,5 @@
 // cc::readLas: header + VLRs validated first (las_header.cpp), then the point records in blocks of about 1 MB,
-// decoded by appendRecords (las_records.cpp). LAZ files are recognised and refused with a hint.
+// decoded by appendRecords (las_records.cpp). LAZ files are decoded by io_laz (laz_reader.cpp).
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -8,6 +8,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
 #include "io_las/las_format.h"
+#include "io_laz/laz_reader.h"
 
 namespace cc::las {
 namespace {
@@ -66,8 +67,11 @@ class MemorySource : public Source {
 Map readFrom(Source& src, const std::string& path, Progress& progress) {
   progress.check(0.0, "reading LAS header");
   const Header h = parseHeader(src, path);
-  if (h.compressed)
-    throwInput(path, "the file is LAZ-compressed (LASzip); cropcloud reads uncompressed LAS", lazHint());
+  if (h.compressed) {
+    Map laz = readLazPoints(src, h, path, progress);
+    laz.sourcePath = path;
+    return laz;
+  }
   Map m;
   const size_t total = static_cast<size_t>(h.pointCount);
   beginMap(h, m, total);

@@ -8,7 +8,8 @@ list(APPEND CORE_SOURCES
   src/io_laz/chunk_table.cpp
   src/io_laz/laz_source.cpp
   src/io_laz/laz_vlr.cpp
-  src/io_laz/laz_decoder.cpp)
+  src/io_laz/laz_decoder.cpp
+  src/io_laz/laz_reader.cpp)
 list(APPEND CORE_SOURCES
   src/io_laz/item_common_enc.cpp
   src/io_laz/items_point10_enc.cpp
