@@ -51,10 +51,8 @@ Map readMap(const std::string& path, Progress& progress) {
 void writeMap(const Map& map, const std::string& path, const WriteOptions& opt, Progress& progress) {
   map.validate();
   const std::string ext = fileExtension(path);
-  if (ext == "las")
+  if (ext == "las" || ext == "laz")  // writeLas compresses when the extension is .laz
     writeLas(map, path, opt, progress);
-  else if (ext == "laz")
-    throwUsage(path, "writing LAZ is not supported yet", "write .las and compress it with laszip");
   else if (ext == "pcd")
     writePcd(map, path, progress);
   else if (ext == "ply")

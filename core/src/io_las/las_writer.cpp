@@ -12,6 +12,7 @@
 #include "cropcloud/io.h"
 #include "io_las/las_bytes.h"
 #include "io_las/las_format.h"
+#include "io_laz/laz_writer.h"
 
 namespace cc {
 namespace {
@@ -234,8 +235,22 @@ void writeLas(const Map& map, const std::string& path, const WriteOptions& opt, 
     appendVlr(vlrs, "LASF_Spec", 4, "extra bytes", extraBytesDescriptors(map));
     ++vlrCount;
   }
-  const std::vector<uint8_t> header =
+  // .laz: the same records, compressed by io_laz, behind a LASzip VLR; bit 7 of the format byte marks it.
+  const bool laz = fileExtension(path) == "laz";
+  LazInfo lazInfo;
+  if (laz) {
+    lazInfo = lazInfoForPointFormat(static_cast<uint8_t>(L.pointFormat), static_cast<uint16_t>(L.recordLength));
+    appendVlr(vlrs, "laszip encoded", 22204, "by cropcloud", lazVlrPayload(lazInfo));
+    ++vlrCount;
+  }
+  std::vector<uint8_t> header =
       buildHeader(map, L, q, scale, static_cast<uint32_t>(vlrs.size()), vlrCount, globalEncoding);
+  if (laz) {
+    header[104] |= 0x80;
+    writeLazFile(map, path, header, vlrs, lazInfo, [&](size_t i, uint8_t* r) { encodeRecord(map, i, L, scale, path, r); },
+                 progress);
+    return;
+  }
 
   writeAtomically(path, [&](const std::string& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");

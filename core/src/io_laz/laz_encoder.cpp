@@ -105,49 +105,58 @@ std::vector<uint8_t> encodeChunk(const LazInfo& info, const uint8_t* recs, uint6
 
 }  // namespace
 
-std::vector<uint8_t> encodeLazPoints(const uint8_t* records, uint64_t count, const LazInfo& info,
-                                     uint64_t pointDataOffset, const LazWriteOptions& opt) {
+std::vector<std::vector<uint8_t>> encodeLazChunks(const uint8_t* records, uint64_t count, const LazInfo& info,
+                                                  const LazWriteOptions& opt) {
   const size_t rl = info.recordLength();
   const uint64_t chunkSize = info.chunkSize;
   const uint64_t chunks = (count + chunkSize - 1) / chunkSize;
-  if (chunks > 0xFFFFFFFFull) throwUsage("chunk size", "too many LAZ chunks for the chunk table");
-  std::vector<uint8_t> out(8);
-  std::vector<uint32_t> sizes;
+  std::vector<std::vector<uint8_t>> done(static_cast<size_t>(chunks));
   const unsigned threads = std::max(1u, opt.threads);
   for (uint64_t first = 0; first < chunks; first += threads) {
     const uint64_t batch = std::min<uint64_t>(threads, chunks - first);
-    std::vector<std::vector<uint8_t>> done(batch);
     const auto work = [&](uint64_t j) {
       const uint64_t c = first + j, begin = c * chunkSize, n = std::min(chunkSize, count - begin);
-      done[j] = encodeChunk(info, records + begin * rl, n, rl);
+      done[size_t(c)] = encodeChunk(info, records + begin * rl, n, rl);
     };
     std::vector<std::thread> helpers;
     for (uint64_t j = 1; j < batch; ++j) helpers.emplace_back(work, j);
     work(0);
     for (auto& t : helpers) t.join();
-    for (auto& d : done) {
-      if (d.size() > 0xFFFFFFFFull) throwUsage("chunk size", "a LAZ chunk exceeds 4 GB; use smaller chunks");
-      sizes.push_back(uint32_t(d.size()));
-      out.insert(out.end(), d.begin(), d.end());
-    }
+  }
+  return done;
+}
+
+std::vector<uint8_t> lazChunkTable(const std::vector<uint64_t>& chunkBytes) {
+  if (chunkBytes.size() > 0xFFFFFFFFull) throwUsage("chunk size", "too many LAZ chunks for the chunk table");
+  std::vector<uint8_t> out(8);
+  laz::storeU32(out.data(), 0);
+  laz::storeU32(out.data() + 4, uint32_t(chunkBytes.size()));
+  if (chunkBytes.empty()) return out;
+  std::vector<uint8_t> coded;
+  laz::ArithEncoder enc(coded);
+  laz::IntEncoder ic(32, 2);
+  uint32_t prev = 0;
+  for (uint64_t s : chunkBytes) {
+    if (s > 0xFFFFFFFFull) throwUsage("chunk size", "a LAZ chunk exceeds 4 GB; use smaller chunks");
+    ic.encode(enc, int32_t(prev), int32_t(uint32_t(s)), 1);
+    prev = uint32_t(s);
+  }
+  enc.finish();
+  out.insert(out.end(), coded.begin(), coded.end());
+  return out;
+}
+
+std::vector<uint8_t> encodeLazPoints(const uint8_t* records, uint64_t count, const LazInfo& info,
+                                     uint64_t pointDataOffset, const LazWriteOptions& opt) {
+  std::vector<uint8_t> out(8);
+  std::vector<uint64_t> sizes;
+  for (const auto& c : encodeLazChunks(records, count, info, opt)) {
+    sizes.push_back(c.size());
+    out.insert(out.end(), c.begin(), c.end());
   }
   laz::storeU64(out.data(), pointDataOffset + out.size());
-  uint8_t head[8];
-  laz::storeU32(head, 0);
-  laz::storeU32(head + 4, uint32_t(sizes.size()));
-  out.insert(out.end(), head, head + 8);
-  if (!sizes.empty()) {
-    std::vector<uint8_t> table;
-    laz::ArithEncoder enc(table);
-    laz::IntEncoder ic(32, 2);
-    uint32_t prev = 0;
-    for (uint32_t s : sizes) {
-      ic.encode(enc, int32_t(prev), int32_t(s), 1);
-      prev = s;
-    }
-    enc.finish();
-    out.insert(out.end(), table.begin(), table.end());
-  }
+  const std::vector<uint8_t> table = lazChunkTable(sizes);
+  out.insert(out.end(), table.begin(), table.end());
   return out;
 }
 

@@ -21,6 +21,12 @@ LazInfo lazInfoForPointFormat(uint8_t pointFormat, uint16_t recordLength, const 
 // The VLR payload (34 + 6 * items bytes) for user "laszip encoded", record 22204.
 std::vector<uint8_t> lazVlrPayload(const LazInfo& info);
 
+// Compresses count records (any count) into chunks of info.chunkSize points, threads at a time, in order.
+std::vector<std::vector<uint8_t>> encodeLazChunks(const uint8_t* records, uint64_t count, const LazInfo& info,
+                                                  const LazWriteOptions& opt = {});
+// The chunk table for chunks of these byte sizes (fixed chunk size): header plus coded entries.
+std::vector<uint8_t> lazChunkTable(const std::vector<uint64_t>& chunkBytes);
+
 // Compresses count records; the result is the whole point-data section, to be written at pointDataOffset
 // (the chunk table's position inside it is stored as an absolute file offset).
 std::vector<uint8_t> encodeLazPoints(const uint8_t* records, uint64_t count, const LazInfo& info,
