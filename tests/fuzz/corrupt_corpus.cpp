@@ -102,8 +102,8 @@ std::vector<CorruptCase> corruptLasCases() {
       {"las_evlr_length_past_eof.las",
        patched<uint64_t>(las14WithEvlr(), las14WithEvlr().size() - 100 - 60 + 20, 1ull << 50), "EVLR 0"},
       {"las_evlr_count_huge.las", patched<uint32_t>(las14WithEvlr(), 243, 4000000000u), "EVLRs but only"},
-      {"las_laz_bit_set.las", patched<uint8_t>(valid(), 104, 0x81), "LAZ-compressed"},
-      {"las_laszip_vlr.las", buildLas(lazVlr), "LAZ-compressed"},
+      {"las_laz_bit_set.las", patched<uint8_t>(valid(), 104, 0x81), "no LASzip VLR"},
+      {"las_laszip_vlr.las", buildLas(lazVlr), "unknown LASzip compressor 0"},
       {"las_extra_bytes_too_long.las", buildLas(extraTooLong), "extra-bytes descriptor 0"},
       {"las_extra_bytes_nan_scale.las", buildLas(extraNanScale), "extra-bytes field 'bad'"},
   };
