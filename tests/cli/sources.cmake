@@ -1,1 +1,1 @@
-list(APPEND CLI_TEST_SOURCES cli/test_cli_corrupt.cpp fuzz/corrupt_corpus.cpp)
+list(APPEND CLI_TEST_SOURCES cli/test_cli_corrupt.cpp fuzz/corrupt_corpus.cpp cli/test_cli_laz.cpp)
