@@ -1,5 +1,6 @@
 // Prints LAZ decode speed (points per second) on one and on two threads for the largest LAZ oracles in
-// ../shared/data/laz, each decoded repeatedly until a few seconds have passed. Usage: bench_laz [laz-dir].
+// ../shared/data/laz, each decoded repeatedly until a few seconds have passed. Also writes and reads back a 5-million-point
+// map as LAZ in both codec families. Usage: bench_laz [laz-dir] [round-trip points] [scratch dir].
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cropcloud/error.h"
+#include "cropcloud/io.h"
 #include "io_laz/laz_decoder.h"
 
 namespace {
@@ -73,6 +75,57 @@ Speed pointsPerSecond(const Input& x, unsigned threads, double minSeconds, int& 
   return {double(points) / elapsed, double(points) / cpu};
 }
 
+// A field-like map with every attribute the LAS writer keeps, UTM-sized offset.
+cc::Map syntheticMap(size_t n) {
+  cc::Map m;
+  m.offset = {500000.0, 5000000.0, 200.0};
+  m.points.reserve(n);
+  uint32_t s = 12345;
+  const auto next = [&s] { return s = s * 1664525u + 1013904223u; };
+  for (size_t i = 0; i < n; ++i) {
+    m.points.emplace_back(float(i % 2000) * 0.01f, float(i / 2000) * 0.01f, float(next() % 2000) * 0.001f);
+    m.intensity.push_back(uint16_t(next() % 1000));
+    m.classification.push_back(next() % 4 ? 1 : 2);
+    m.numberOfReturns.push_back(2);
+    m.returnNumber.push_back(uint8_t(1 + i % 2));
+    m.rgb.push_back({uint16_t(next() % 65536), uint16_t(next() % 65536), uint16_t(next() % 65536)});
+    m.gpsTime.push_back(1.0e5 + double(i) * 1e-5);
+  }
+  m.format = "synth";
+  return m;
+}
+
+// Writes a map as LAZ in LAS 1.2 (point10 codecs) and 1.4 (point14 codecs), reads it back, checks it is
+// lossless against the same map through plain LAS, and prints the speeds.
+void roundTrip(size_t n, const std::string& dir) {
+  const cc::Map m = syntheticMap(n);
+  for (int minor : {2, 4}) {
+    cc::WriteOptions wo;
+    wo.lasMinorVersion = minor;
+    const std::string laz = dir + "/bench_laz_roundtrip.laz", las = dir + "/bench_laz_roundtrip.las";
+    auto t0 = std::chrono::steady_clock::now();
+    cc::writeMap(m, laz, wo);
+    const double write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t0 = std::chrono::steady_clock::now();
+    const cc::Map back = cc::readMap(laz);
+    const double read = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cc::writeMap(m, las, wo);
+    const cc::Map plain = cc::readMap(las);
+    const bool same = back.points == plain.points && back.offset == plain.offset && back.rgb == plain.rgb &&
+                      back.intensity == plain.intensity && back.gpsTime == plain.gpsTime &&
+                      back.classification == plain.classification && back.returnNumber == plain.returnNumber;
+    std::FILE* f = std::fopen(laz.c_str(), "rb");
+    std::fseek(f, 0, SEEK_END);
+    const long lazBytes = std::ftell(f);
+    std::fclose(f);
+    std::printf("LAS 1.%d LAZ round trip of %zu points: write %.0f pts/s, read %.0f pts/s, %.2f bytes/point, %s\n",
+                minor, n, double(n) / write, double(n) / read, double(lazBytes) / double(n),
+                same ? "lossless" : "DIFFERS");
+    std::remove(laz.c_str());
+    std::remove(las.c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,6 +147,13 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       std::printf("%-36s skipped: %s\n", name, e.what());
     }
+  }
+  const size_t n = argc > 2 ? size_t(std::stoull(argv[2])) : 5000000;
+  try {
+    roundTrip(n, argc > 3 ? argv[3] : ".");
+  } catch (const std::exception& e) {
+    std::printf("round trip failed: %s\n", e.what());
+    return 1;
   }
   return 0;
 }
