@@ -11,17 +11,26 @@ set(CORE ${ROOT}/core/src)
 set(SAN -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g -O1)
 
 add_library(fuzz_common STATIC ${CORE}/common/error.cpp ${CORE}/common/progress.cpp ${CORE}/common/map.cpp)
+# The LAZ codec (io_laz): the LAS reader decodes LAZ through it, and fuzz_laz drives it directly.
+set(LAZ_CODEC arith_models arith_encoder int_codec item_common items_point10 items_point14 item_common_enc
+              items_point10_enc items_point14_enc chunk_table laz_source laz_vlr laz_decoder laz_encoder)
+list(TRANSFORM LAZ_CODEC PREPEND ${CORE}/io_laz/)
+list(TRANSFORM LAZ_CODEC APPEND .cpp)
+add_library(fuzz_laz_codec STATIC ${LAZ_CODEC})
 add_library(fuzz_las_reader STATIC ${CORE}/io_las/las_header.cpp ${CORE}/io_las/las_records.cpp
-                                   ${CORE}/io_las/las_reader.cpp)
-foreach(lib fuzz_common fuzz_las_reader)
+                                   ${CORE}/io_las/las_reader.cpp ${CORE}/io_laz/laz_reader.cpp)
+foreach(lib fuzz_common fuzz_laz_codec fuzz_las_reader)
   target_include_directories(${lib} PUBLIC ${ROOT}/core/include ${CORE})
   target_link_libraries(${lib} PUBLIC Eigen3::Eigen)
   target_compile_options(${lib} PRIVATE ${SAN})
 endforeach()
-target_link_libraries(fuzz_las_reader PUBLIC fuzz_common)
+target_link_libraries(fuzz_laz_codec PUBLIC fuzz_common)
+target_link_libraries(fuzz_las_reader PUBLIC fuzz_laz_codec fuzz_common)
 
 add_executable(fuzz_las fuzz_las.cpp)
 target_link_libraries(fuzz_las PRIVATE fuzz_las_reader)
+add_executable(fuzz_laz fuzz_laz.cpp)
+target_link_libraries(fuzz_laz PRIVATE fuzz_laz_codec)
 
 # The ASCII reader is PCL-free by design (see core/src/io_formats/sources.cmake); built when it is present.
 set(ASCII_SOURCES ${CORE}/io_formats/ascii_reader.cpp)
@@ -39,7 +48,7 @@ if(EXISTS ${CORE}/io_formats/ascii_reader.cpp)
   target_link_libraries(fuzz_ascii PRIVATE fuzz_ascii_reader)
 endif()
 
-foreach(t fuzz_las fuzz_ascii)
+foreach(t fuzz_las fuzz_laz fuzz_ascii)
   if(TARGET ${t})
     target_compile_options(${t} PRIVATE ${SAN})
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address)

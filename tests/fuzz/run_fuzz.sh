@@ -1,7 +1,7 @@
 #!/bin/sh
-# run_fuzz.sh SOURCE_DIR BUILD_DIR build|las|ascii
+# run_fuzz.sh SOURCE_DIR BUILD_DIR build|las|laz|ascii
 #   build: configure and compile the clang fuzz build, write the corpus.
-#   las/ascii: run that fuzzer for a bounded number of runs over the corpus.
+#   las/laz/ascii: run that fuzzer for a bounded number of runs over the corpus.
 # Exits 77 (CTest: skipped) when clang++ or libFuzzer is not available.
 set -eu
 src=$1 out=$2 what=$3
@@ -20,11 +20,11 @@ case $what in
     rm -rf "$out/corpus"
     "$out/make_corpus" "$out/corpus"
     ;;
-  las|ascii)
+  las|laz|ascii)
     bin="$out/fuzz_$what"
     [ -x "$bin" ] || { echo "$bin was not built (its reader is not in this tree): skipped"; exit 77; }
     work="$out/work_$what"
-    rm -rf "$work"; mkdir -p "$work"
+    rm -rf "$work"; mkdir -p "$work" "$out/corpus/$what"
     # -rss_limit_mb keeps a lying header from hiding behind a big allocation; -timeout catches hangs.
     "$bin" -runs=20000 -max_total_time=20 -timeout=10 -rss_limit_mb=1024 -max_len=4096 \
       -artifact_prefix="$out/crash_$what-" "$work" "$out/corpus/$what"

@@ -83,6 +83,15 @@ std::vector<LazChunk> readLazChunkTable(const LazSource& src, const LazInfo& inf
                          " points but the LAZ chunks hold only " + std::to_string(layout.pointCount - remaining),
                "the header's point count is wrong or the file is truncated");
   chunks.resize(used);
+  // Arithmetic coding cannot go below a small fraction of a bit per point even for identical points (about
+  // 150 points per byte at LASzip's chunk size), so a chunk claiming far more points than its bytes could hold
+  // is a lie; this bounds the decoded size by the file size.
+  constexpr uint64_t kMaxPointsPerByte = 2048;
+  for (size_t i = 0; i < chunks.size(); ++i)
+    if (chunks[i].points > 1 && chunks[i].points > chunks[i].bytes * kMaxPointsPerByte)
+      throwInput(file, "LAZ chunk " + std::to_string(i) + " of " + std::to_string(chunks[i].bytes) +
+                           " bytes cannot hold " + std::to_string(chunks[i].points) + " points",
+                 "the header's point count or the chunk table is wrong");
   return chunks;
 }
 
