@@ -4,4 +4,5 @@ list(APPEND CLI_TEST_SOURCES
   fuzz/corrupt_corpus.cpp
   core/test_util.cpp
   cli/test_cli_io.cpp
-  cli/test_cli_synth.cpp)
+  cli/test_cli_synth.cpp
+  cli/test_cli_laz.cpp)
