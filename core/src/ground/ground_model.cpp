@@ -47,3 +47,16 @@ std::vector<float> heightsAboveGround(const Map& map, const Indices& idx, const 
 }
 
 }  // namespace cc
+
+namespace cc {
+
+std::vector<std::string> groundMethodNames() { return {"ransac-plane"}; }
+
+GroundModel fitGroundByName(const Map& map, const Indices& idx, const std::string& method, Progress& progress) {
+  if (method == "ransac-plane") return fitRansacPlane(map, idx, {}, progress);
+  std::string names;
+  for (const auto& n : groundMethodNames()) names += (names.empty() ? "" : ", ") + n;
+  throwUsage("--method", "unknown ground method '" + method + "'", "use one of: " + names);
+}
+
+}  // namespace cc

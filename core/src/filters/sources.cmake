@@ -1,0 +1,2 @@
+list(APPEND CORE_SOURCES src/filters/point_grid.cpp src/filters/voxel_grid.cpp src/filters/outliers.cpp
+     src/filters/transforms.cpp)
