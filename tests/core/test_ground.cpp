@@ -76,7 +76,10 @@ TEST(GroundByName, KnownAndUnknownNames) {
   const PlaneScene s = planeScene();
   for (const auto& name : groundMethodNames()) {
     const GroundModel g = fitGroundByName(s.map, allIndices(s.map), name);
-    EXPECT_EQ(g.method, name);
+    if (name == "auto")
+      EXPECT_TRUE(g.method == "local" || g.method == "ransac-plane") << g.method;
+    else
+      EXPECT_EQ(g.method, name);
     EXPECT_EQ(g.isGround.size(), s.map.size());
   }
   try {

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "cropcloud/error.h"
@@ -50,10 +51,35 @@ std::vector<float> heightsAboveGround(const Map& map, const Indices& idx, const 
 
 namespace cc {
 
-std::vector<std::string> groundMethodNames() { return {"ransac-plane"}; }
+GroundModel fitAutoGround(const Map& map, const Indices& idx, Progress& progress) {
+  GroundModel local = fitLocalGround(map, idx, {}, progress);
+  // How far the terrain model departs from its own best plane, against the ground's measured noise.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  const size_t nodes = size_t(local.nx) * local.ny;
+  for (int j = 0; j < local.ny; ++j)
+    for (int i = 0; i < local.nx; ++i) {
+      const Eigen::Vector3d q(i * local.cellM, j * local.cellM, local.gridZ[size_t(j) * local.nx + i]);
+      sum += q;
+      outer += q * q.transpose();
+    }
+  if (nodes < 3) return local;
+  const Eigen::Vector3d c = sum / double(nodes);
+  const Eigen::Matrix3d cov = outer / double(nodes) - c * c.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const double departure = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
+  if (departure > 2 * std::max(local.residualRms, 1e-9)) return local;
+  GroundModel plane = fitRansacPlane(map, idx, {}, progress);
+  return plane;
+}
+
+std::vector<std::string> groundMethodNames() { return {"ransac-plane", "weighted-sum", "local", "auto"}; }
 
 GroundModel fitGroundByName(const Map& map, const Indices& idx, const std::string& method, Progress& progress) {
   if (method == "ransac-plane") return fitRansacPlane(map, idx, {}, progress);
+  if (method == "weighted-sum") return fitWeightedSum(map, idx, {}, progress);
+  if (method == "local") return fitLocalGround(map, idx, {}, progress);
+  if (method == "auto") return fitAutoGround(map, idx, progress);
   std::string names;
   for (const auto& n : groundMethodNames()) names += (names.empty() ? "" : ", ") + n;
   throwUsage("--method", "unknown ground method '" + method + "'", "use one of: " + names);

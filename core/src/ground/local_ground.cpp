@@ -1,0 +1,190 @@
+// The `local` ground model: a slope-tolerant grid terrain model (see ground.h). The steps follow the simple
+// morphological filter idea (Pingel et al. 2013: lowest surface, progressive opening with a slope-scaled
+// threshold, gaps interpolated) and then refine each node with a least-squares plane through the ground
+// candidates around it, which removes the low bias of cell minima on slopes. Every length is derived from the
+// map's own point spacing and vertical noise, so a map in feet gets the same result as the same map in metres.
+#include <algorithm>
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+
+#include "cropcloud/error.h"
+#include "cropcloud/ground.h"
+#include "ground/dtm_grid.h"
+#include "ground/plane_fit.h"
+
+namespace cc {
+namespace {
+
+using detail::Raster;
+
+struct Frame {
+  double x0 = 0, y0 = 0, cell = 1;  // cell (i, j) covers [x0 + i c, x0 + (i+1) c); its node is at its centre
+  int nx = 1, ny = 1;
+  int cellX(float x) const { return std::clamp(int((x - x0) / cell), 0, nx - 1); }
+  int cellY(float y) const { return std::clamp(int((y - y0) / cell), 0, ny - 1); }
+};
+
+// Mean XY point spacing over the occupied area (cells of about 8 points on the bounding box are counted).
+double pointSpacing(const Map& map, const Indices& idx, double w, double h, double lox, double loy) {
+  const double c0 = std::max(std::sqrt(w * h * 8.0 / idx.size()), 1e-9);
+  const int nx = int(w / c0) + 1, ny = int(h / c0) + 1;
+  std::vector<uint8_t> occ(size_t(nx) * ny, 0);
+  for (uint32_t i : idx) {
+    const auto& p = map.points[i];
+    occ[size_t(std::min(int((p.y() - loy) / c0), ny - 1)) * nx + std::min(int((p.x() - lox) / c0), nx - 1)] = 1;
+  }
+  size_t n = 0;
+  for (uint8_t o : occ) n += o;
+  return std::sqrt(double(n) * c0 * c0 / idx.size());
+}
+
+double bilinear(const Raster& r, const Frame& f, double x, double y) {
+  const double fx = std::clamp((x - f.x0) / f.cell - 0.5, 0.0, double(f.nx - 1));
+  const double fy = std::clamp((y - f.y0) / f.cell - 0.5, 0.0, double(f.ny - 1));
+  const int i = std::min(int(fx), std::max(f.nx - 2, 0)), j = std::min(int(fy), std::max(f.ny - 2, 0));
+  const int i1 = std::min(i + 1, f.nx - 1), j1 = std::min(j + 1, f.ny - 1);
+  const double tx = fx - i, ty = fy - j;
+  return (1 - ty) * ((1 - tx) * r.at(i, j) + tx * r.at(i1, j)) + ty * ((1 - tx) * r.at(i, j1) + tx * r.at(i1, j1));
+}
+
+constexpr int kRefinePasses = 3;
+constexpr double kBandSigmas = 3;  // candidates for the node planes: within 3 sigma of the surface
+
+// Node values from least-squares planes through the candidates (residual within [-lo, hi] of the current
+// surface) of the 3 x 3 cells around each node; nodes with too few candidates keep the current value.
+Raster refineNodes(const Map& map, const Indices& idx, const Frame& f, const Raster& dtm, double lo, double hi) {
+  const size_t cells = size_t(f.nx) * f.ny;
+  std::vector<std::array<double, 9>> mom(cells, std::array<double, 9>{});  // n, sx, sy, sz, sxx, sxy, syy, sxz, syz
+  for (uint32_t k : idx) {
+    const auto& p = map.points[k];
+    const double res = p.z() - bilinear(dtm, f, p.x(), p.y());
+    if (res < -lo || res > hi) continue;
+    const int ci = f.cellX(p.x()), cj = f.cellY(p.y());
+    auto& m = mom[size_t(cj) * f.nx + ci];
+    // Relative to the cell's own node so that sums stay small.
+    const double x = p.x() - (f.x0 + (ci + 0.5) * f.cell), y = p.y() - (f.y0 + (cj + 0.5) * f.cell), z = p.z();
+    m[0] += 1, m[1] += x, m[2] += y, m[3] += z, m[4] += x * x, m[5] += x * y, m[6] += y * y, m[7] += x * z,
+        m[8] += y * z;
+  }
+  Raster out = dtm;
+  for (int j = 0; j < f.ny; ++j)
+    for (int i = 0; i < f.nx; ++i) {
+      double n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+      for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
+        for (int a = std::max(0, i - 1); a <= std::min(f.nx - 1, i + 1); ++a) {
+          const auto& m = mom[size_t(b) * f.nx + a];
+          if (m[0] == 0) continue;
+          // Shift the neighbour's moments to this node: x' = x + dx.
+          const double dx = (a - i) * f.cell, dy = (b - j) * f.cell;
+          n += m[0], sz += m[3];
+          sx += m[1] + dx * m[0], sy += m[2] + dy * m[0];
+          sxx += m[4] + 2 * dx * m[1] + dx * dx * m[0];
+          syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
+          sxy += m[5] + dx * m[2] + dy * m[1] + dx * dy * m[0];
+          sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
+        }
+      if (n < 4) continue;
+      Eigen::Matrix3d A;
+      A << n, sx, sy, sx, sxx, sxy, sy, sxy, syy;
+      const Eigen::Vector3d rhs(sz, sxz, syz);
+      Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
+      if (lu.rank() < 3) {
+        out.at(i, j) = float(sz / n);
+        continue;
+      }
+      out.at(i, j) = float(lu.solve(rhs)(0));
+    }
+  return out;
+}
+
+}  // namespace
+
+GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGroundParams& params, Progress& progress) {
+  const std::string stage = "local";
+  detail::requireSelection(map, idx, stage);
+  if (params.cellM < 0 || !std::isfinite(params.cellM)) throwUsage("--cell", "the DTM cell must be >= 0 (0 = auto)");
+  if (params.maxWindowM < 0 || !std::isfinite(params.maxWindowM))
+    throwUsage("--window", "the largest object size must be >= 0 (0 = auto)");
+  if (params.groundToleranceM < 0 || !std::isfinite(params.groundToleranceM))
+    throwUsage("--tolerance", "the ground tolerance must be >= 0 (0 = auto)");
+  if (!(params.maxSlope > 0) || !std::isfinite(params.maxSlope)) throwUsage("--slope", "the slope must be positive");
+  if (idx.size() < 3) throwProcessing(stage, "a terrain model needs at least 3 points");
+
+  float lox = INFINITY, loy = INFINITY, hix = -INFINITY, hiy = -INFINITY;
+  for (uint32_t i : idx) {
+    const auto& p = map.points[i];
+    lox = std::min(lox, p.x()), hix = std::max(hix, p.x()), loy = std::min(loy, p.y()), hiy = std::max(hiy, p.y());
+  }
+  const double w = std::max(double(hix - lox), 1e-6), h = std::max(double(hiy - loy), 1e-6);
+  const double spacing = pointSpacing(map, idx, w, h, lox, loy);
+  Frame f;
+  f.cell = params.cellM > 0 ? params.cellM : std::max(params.cellSpacings * spacing, 1e-6);
+  f.nx = int(w / f.cell) + 1, f.ny = int(h / f.cell) + 1;
+  if (double(f.nx) * f.ny > 5e7) throwUsage("--cell", "the DTM cell is too small for the map's extent");
+  f.x0 = lox, f.y0 = loy;
+  progress.check(0.05, "local ground: lowest surface");
+
+  Raster zmin(f.nx, f.ny, NAN);
+  for (uint32_t k : idx) {
+    const auto& p = map.points[k];
+    float& z = zmin.at(f.cellX(p.x()), f.cellY(p.y()));
+    if (std::isnan(z) || p.z() < z) z = p.z();
+  }
+  Raster surface = zmin;
+  detail::fillGaps(surface);
+
+  // Progressive opening: a cell is an object when opening with a window of radius r lowers it by more than the
+  // terrain could drop over r cells at maxSlope.
+  const double maxWindow = params.maxWindowM > 0 ? params.maxWindowM : params.windowCells * f.cell;
+  const int rMax = std::max(1, int(std::lround(maxWindow / f.cell / 2)));
+  std::vector<uint8_t> object(zmin.v.size(), 0);
+  for (int r = 1; r <= rMax; ++r) {
+    progress.check(0.1 + 0.4 * r / rMax, "local ground: opening");
+    const Raster opened = detail::squareFilter(detail::squareFilter(surface, r, true), r, false);
+    const float limit = float(params.maxSlope * r * f.cell);
+    for (size_t c = 0; c < object.size(); ++c)
+      if (surface.v[c] - opened.v[c] > limit) object[c] = 1;
+    surface = opened;
+  }
+  Raster dtm = zmin;
+  for (size_t c = 0; c < object.size(); ++c)
+    if (object[c]) dtm.v[c] = NAN;
+  detail::fillGaps(dtm);
+  progress.check(0.6, "local ground: refining");
+
+  // Vertical noise of the ground, measured below the surface only: vegetation and objects add points above
+  // it, never below, so the negative residuals see the ground's own spread. Each pass refits the nodes through
+  // the points within the noise band, which lifts the surface from the cell minima onto the ground's centre.
+  double lo = params.maxSlope * f.cell, hi = lo, sigma = 0;
+  for (int pass = 0; pass < kRefinePasses; ++pass) {
+    dtm = refineNodes(map, idx, f, dtm, lo, hi);
+    double sum2 = 0;
+    size_t n = 0;
+    for (uint32_t k : idx) {
+      const auto& p = map.points[k];
+      const double r = p.z() - bilinear(dtm, f, p.x(), p.y());
+      if (r < 0 && r >= -lo) sum2 += r * r, ++n;
+    }
+    sigma = n ? std::sqrt(sum2 / n) : 0.0;
+    lo = hi = std::max(kBandSigmas * sigma, 1e-6 * f.cell);
+  }
+  const double tol = params.groundToleranceM > 0 ? params.groundToleranceM : params.toleranceSigmas * sigma;
+  progress.check(0.9, "local ground: classifying");
+
+  GroundModel g;
+  g.kind = GroundModel::Kind::Grid;
+  g.method = stage;
+  g.cellM = f.cell;
+  g.x0 = f.x0 + 0.5 * f.cell;
+  g.y0 = f.y0 + 0.5 * f.cell;
+  g.nx = f.nx, g.ny = f.ny;
+  g.gridZ = dtm.v;
+  Indices ground;
+  for (uint32_t k : idx)
+    if (std::abs(g.heightOf(map.points[k])) <= tol) ground.push_back(k);
+  detail::finishModel(g, map, ground);
+  return g;
+}
+
+}  // namespace cc
