@@ -1,7 +1,10 @@
-// cropcloud-cli convert IN OUT [--recentre]: change format (by extension), keeping original coordinates.
+// cropcloud-cli convert IN OUT [--recentre] [--crop XMIN YMIN XMAX YMAX] [--voxel S]: change format (by extension),
+// optionally crop (original-frame XY box, all heights) and voxel down-sample, keeping original coordinates.
 #include <iostream>
 
 #include "cli/common.h"
+#include "cropcloud/error.h"
+#include "cropcloud/filters.h"
 #include "cropcloud/io.h"
 
 namespace cc::cli {
@@ -11,16 +14,34 @@ void addConvert(CLI::App& app, Runner& run) {
   struct Opts {
     std::string in, out;
     bool recentre = false;
+    double voxel = 0;
+    std::vector<double> crop;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("IN", o->in, "Input map")->required();
   cmd->add_option("OUT", o->out, "Output map (.las .pcd .ply .csv .xyz)")->required();
   cmd->add_flag("--recentre", o->recentre,
                 "Write coordinates relative to the cloud's centre; the shift is printed so results map back");
+  cmd->add_option("--crop", o->crop, "Keep points inside this XY box (original coordinates, all heights)")
+      ->expected(4);
+  cmd->add_option("--voxel", o->voxel, "Voxel grid down-sampling: one centroid per S x S x S voxel (map units)");
   cmd->callback([&run, o] {
     run = [o] {
       StderrProgress progress;
       Map m = readMap(o->in, progress);
+      if (!o->crop.empty()) {
+        if (o->crop[2] < o->crop[0] || o->crop[3] < o->crop[1])
+          throwUsage("--crop", "the box's maximum is below its minimum", "give XMIN YMIN XMAX YMAX");
+        const Eigen::Vector3d lo(o->crop[0] - m.offset.x(), o->crop[1] - m.offset.y(), 0);
+        const Eigen::Vector3d hi(o->crop[2] - m.offset.x(), o->crop[3] - m.offset.y(), 0);
+        m = m.subset(cropBox(m, allIndices(m), axisAlignedBox(lo, hi, true)));
+        std::cerr << "cropped to " << m.size() << " points\n";
+      }
+      if (o->voxel != 0) {
+        if (m.empty()) throwInput(o->in, "no points left to down-sample");
+        m = voxelGrid(m, allIndices(m), {o->voxel}, progress);
+        std::cerr << "voxel grid: " << m.size() << " voxels\n";
+      }
       if (o->recentre && !m.empty()) {
         const Bounds b = originalBounds(m);
         const Eigen::Vector3d centre = 0.5 * (b.min + b.max);
