@@ -48,6 +48,18 @@ TEST(VoxelGrid, CentroidsAndFirstPointAttributesByHand) {
   EXPECT_EQ(v.intensity[2], 40);
 }
 
+TEST(VoxelGrid, SparseCloudTakesTheRadixPathWithTheSameRules) {
+  // Three points over 100 m: too many (x, y) columns to count, so the keys are radix-sorted instead.
+  Map m = mapOf({{100, 100, 0}, {0.01f, 0.01f, 0.02f}, {0.03f, 0.02f, 0.04f}});
+  m.intensity = {1, 2, 3};
+  const Map v = voxelGrid(m, allIndices(m), {0.05});
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_NEAR(v.points[0].x(), 0.02, 1e-6);
+  EXPECT_NEAR(v.points[0].z(), 0.03, 1e-6);
+  EXPECT_EQ(v.intensity[0], 2);  // first point of the voxel in selection order
+  EXPECT_EQ(v.intensity[1], 1);
+}
+
 TEST(VoxelGrid, NegativeCoordinatesFloorIntoTheirOwnVoxel) {
   const Map m = mapOf({{-0.01f, 0, 0}, {0.01f, 0, 0}});
   EXPECT_EQ(voxelGrid(m, allIndices(m), {0.05}).size(), 2u);

@@ -54,19 +54,47 @@ Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params,
     hi = hi.cwiseMax(cells[k]);
   }
   progress.check(0.2, "voxel grid");
+  // Stable sort of the points by voxel key (x fastest, then y, then z), as positions into idx.
   const Eigen::Array3d span = (hi - lo).cast<double>().array() + 1;
-  const int bits = int(std::ceil(std::log2(span.prod() + 1)));
-  if (bits > 63) throwUsage("--voxel", "the voxel size is too small for the map's extent", "use a larger voxel");
-  const uint64_t sx = uint64_t(span.x()), sxy = uint64_t(span.x()) * uint64_t(span.y());
   std::vector<uint64_t> keys(idx.size());
   std::vector<uint32_t> order(idx.size());
-  for (size_t k = 0; k < idx.size(); ++k) {
-    const Eigen::Vector3i c = cells[k] - lo;
-    keys[k] = uint64_t(c.x()) + sx * uint64_t(c.y()) + sxy * uint64_t(c.z());
-    order[k] = uint32_t(k);
+  const double roomy = 4.0 * double(idx.size()) + 1024;
+  if (span.x() * span.y() <= roomy && span.z() <= roomy) {
+    // Columns (x, y) are few enough to count: two counting-sort scatters instead of a 3-4 pass radix sort.
+    const int nz = int(span.z());
+    const uint32_t sx = uint32_t(span.x());
+    const size_t columns = size_t(span.x()) * size_t(span.y());
+    std::vector<uint32_t> col(idx.size());
+    std::vector<uint32_t> start(columns + 1, 0);
+    for (size_t k = 0; k < idx.size(); ++k) {
+      const Eigen::Vector3i c = cells[k] - lo;
+      col[k] = uint32_t(c.x()) + sx * uint32_t(c.y());
+      ++start[col[k] + 1];
+    }
+    for (size_t c = 0; c < columns; ++c) start[c + 1] += start[c];
+    // Stable by column, then stable by z: (z, column) order, i.e. x fastest, then y, then z; ties keep idx order.
+    std::vector<uint32_t> byCol(idx.size());
+    for (size_t k = 0; k < idx.size(); ++k) byCol[start[col[k]]++] = uint32_t(k);
+    std::vector<uint32_t> zStart(size_t(nz) + 1, 0);
+    for (const auto& c : cells) ++zStart[size_t(c.z() - lo.z()) + 1];
+    for (int z = 0; z < nz; ++z) zStart[z + 1] += zStart[z];
+    for (uint32_t k : byCol) order[zStart[size_t(cells[k].z() - lo.z())]++] = k;
+    for (size_t q = 0; q < order.size(); ++q) {
+      const Eigen::Vector3i c = cells[order[q]] - lo;
+      keys[q] = uint64_t(col[order[q]]) + uint64_t(columns) * uint64_t(c.z());
+    }
+  } else {
+    const int bits = int(std::ceil(std::log2(span.prod() + 1)));
+    if (bits > 63) throwUsage("--voxel", "the voxel size is too small for the map's extent", "use a larger voxel");
+    const uint64_t sx = uint64_t(span.x()), sxy = uint64_t(span.x()) * uint64_t(span.y());
+    for (size_t k = 0; k < idx.size(); ++k) {
+      const Eigen::Vector3i c = cells[k] - lo;
+      keys[k] = uint64_t(c.x()) + sx * uint64_t(c.y()) + sxy * uint64_t(c.z());
+      order[k] = uint32_t(k);
+    }
+    radixSort(keys, order, std::max(bits, 1));
   }
   cells = {};
-  radixSort(keys, order, std::max(bits, 1));
   progress.check(0.7, "voxel grid");
 
   Map out;
