@@ -44,6 +44,9 @@ struct RansacPlaneParams {
 };
 // RANSAC plane, then the least-squares refit of seed 000 (centroid + smallest eigenvector of the inliers'
 // covariance), inliers re-selected against the refitted plane. Normal faces +z. isGround = final inliers.
+// The ground is the LOWEST extensive plane: when at least a quarter as many points as the best plane holds lie
+// more than 3 thresholds below it (a flat canopy over 15 % visible soil, as on wheat plots), the search is
+// repeated among those points (up to 4 times).
 GroundModel fitRansacPlane(const Map& map, const Indices& idx, const RansacPlaneParams& params = {},
                            Progress& progress = noProgress());
 

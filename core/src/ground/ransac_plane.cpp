@@ -22,17 +22,9 @@ size_t countInliers(const Soa& s, const Eigen::Vector3f& n, float d, float t) {
   return c;
 }
 
-}  // namespace
-
-GroundModel fitRansacPlane(const Map& map, const Indices& idx, const RansacPlaneParams& params, Progress& progress) {
+GroundModel bestHypothesis(const Map& map, const Indices& idx, const RansacPlaneParams& params, Progress& progress,
+                           std::mt19937_64& rng) {
   const std::string stage = "ransac-plane";
-  detail::requireSelection(map, idx, stage);
-  if (!(params.distanceThresholdM > 0) || !std::isfinite(params.distanceThresholdM))
-    throwUsage("--distance", "the RANSAC distance threshold must be a positive number of metres", "e.g. 0.05");
-  if (params.iterations < 1) throwUsage("--iterations", "RANSAC needs at least one iteration");
-  if (idx.size() < 3) throwProcessing(stage, "a plane needs at least 3 points");
-
-  std::mt19937_64 rng(params.seed);
   // Hypotheses are scored on a subset: the inlier share of a subset estimates the full one to ~0.1 %.
   Soa sample;
   const size_t m = std::min(idx.size(), std::max<size_t>(params.scoringSample, 1000));
@@ -71,9 +63,38 @@ GroundModel fitRansacPlane(const Map& map, const Indices& idx, const RansacPlane
     }
   }
   if (best < 3) throwProcessing(stage, "no plane found: the points are collinear or too few");
+  return planeModel(bestN.cast<double>(), bestD, stage);
+}
+
+}  // namespace
+
+GroundModel fitRansacPlane(const Map& map, const Indices& idx, const RansacPlaneParams& params, Progress& progress) {
+  const std::string stage = "ransac-plane";
+  detail::requireSelection(map, idx, stage);
+  if (!(params.distanceThresholdM > 0) || !std::isfinite(params.distanceThresholdM))
+    throwUsage("--distance", "the RANSAC distance threshold must be a positive number of metres", "e.g. 0.05");
+  if (params.iterations < 1) throwUsage("--iterations", "RANSAC needs at least one iteration");
+  if (idx.size() < 3) throwProcessing(stage, "a plane needs at least 3 points");
+
+  std::mt19937_64 rng(params.seed);
+  GroundModel g = bestHypothesis(map, idx, params, progress, rng);
+  // The largest plane can be a flat canopy (dense wheat plots show more top than soil). The ground is the lowest
+  // extensive plane: while a quarter as many points as the plane holds lie clearly below it, search below.
+  Indices candidates = idx;
+  for (int descent = 0; descent < 4; ++descent) {
+    size_t on = 0;
+    Indices below;
+    for (uint32_t i : candidates) {
+      const double h = g.heightOf(map.points[i]);
+      if (h < -3 * params.distanceThresholdM) below.push_back(i);
+      else if (std::abs(h) <= params.distanceThresholdM) ++on;
+    }
+    if (below.size() < 3 || below.size() * 4 < on) break;
+    candidates = std::move(below);
+    g = bestHypothesis(map, candidates, params, progress, rng);
+  }
 
   // Least-squares refit of the inliers (seed 000), twice: inliers re-selected against each refitted plane.
-  GroundModel g = planeModel(bestN.cast<double>(), bestD, stage);
   Indices inliers;
   for (int round = 0; round < 3; ++round) {
     inliers.clear();
