@@ -31,5 +31,6 @@ using Runner = std::function<int()>;
 void addInfo(CLI::App& app, Runner& run);
 void addConvert(CLI::App& app, Runner& run);
 void addSynth(CLI::App& app, Runner& run);
+void addGround(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

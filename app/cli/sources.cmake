@@ -1,1 +1,8 @@
-list(APPEND CLI_SOURCES cli/common.cpp cli/info.cpp cli/convert.cpp cli/synth.cpp)
+# One subcommand per file; keep one file per line so parallel additions merge cleanly.
+list(APPEND CLI_SOURCES
+  cli/common.cpp
+  cli/info.cpp
+  cli/convert.cpp
+  cli/synth.cpp
+  cli/ground.cpp
+)
