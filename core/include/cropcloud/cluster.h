@@ -1,0 +1,81 @@
+// Clustering points into plants and plots: Euclidean clusters (seed 001 single plants, seed 003 at 75 mm, seed 004
+// maize with min size 5), k-means with k given (seed 000: k = plot count; seed 001: K touching plants), splitting
+// clusters that span several nominal planting positions along a row (seed 003), centroids as plant positions
+// (seed 004). All results are deterministic and independent of the thread count.
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "cropcloud/map.h"
+#include "cropcloud/progress.h"
+
+namespace cc {
+
+struct EuclideanClusterParams {
+  double toleranceM = 0.075;  // seed 003: a gap of 75 mm or more starts a new cluster (seed 004: 0.02-0.05)
+  size_t minPoints = 5;       // seed 004: min cluster size 5; smaller clusters are dropped as noise
+  size_t maxPoints = 0;       // seed 004 used 1000 at its density; 0 = no upper bound. Larger clusters dropped
+};
+
+struct ClusterSet {
+  std::vector<Indices> clusters;  // map indices; clusters ordered by their first point in the selection's order
+  size_t droppedSmall = 0, droppedLarge = 0;  // clusters rejected by minPoints / maxPoints
+  size_t droppedPoints = 0;                   // points in rejected clusters
+};
+
+// Single-linkage clusters of idx: two points are linked when their 3D distance is <= toleranceM. Uniform XY grid
+// of cell toleranceM, points of a column sorted by z, union-find; O(n log n) for the sort, then near O(n).
+// Throws Usage on toleranceM <= 0 (or not finite), empty idx, maxPoints != 0 && maxPoints < minPoints.
+ClusterSet euclideanClusters(const Map& map, const Indices& idx, const EuclideanClusterParams& params = {},
+                             Progress& progress = noProgress());
+
+struct KMeansParams {
+  int k = 0;                   // number of clusters (seed 000: the plot count; seed 001: K = 4 touching plants)
+  bool useZ = false;           // false: cluster on (x, y) (plots, plants seen from above); true: (x, y, z)
+  int maxIterations = 100;     // Lloyd iterations at most
+  double toleranceM = 1e-4;    // stop when no centre moves more than this (metres)
+  uint64_t seed = 1;           // k-means++ seeding is random but reproducible for a seed
+  size_t seedingSample = 50000;  // k-means++ runs on at most this many points (a deterministic sample)
+};
+
+struct KMeansResult {
+  std::vector<Eigen::Vector3d> centres;  // local frame; z is the mean z of the members even when useZ is false
+  std::vector<int> labels;               // per point of idx (same order): cluster 0..k-1
+  std::vector<size_t> sizes;             // members per cluster
+  int iterations = 0;
+  bool converged = false;
+  double inertia = 0;  // sum of squared distances to the assigned centre (in the clustered dimensions)
+};
+
+// k-means++ seeding, then exact Lloyd iterations accelerated with Hamerly's bounds (the same result as plain
+// Lloyd, far fewer distance computations). An emptied cluster is re-seeded at the point farthest from its centre.
+// Throws Usage on k <= 0, k > idx.size(), empty idx, maxIterations < 1, toleranceM < 0.
+KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& params,
+                    Progress& progress = noProgress());
+
+// Splits one cluster of touching plants into k parts with k-means in XY (seed 001: K given by the user).
+std::vector<Indices> splitWithKMeans(const Map& map, const Indices& cluster, int k, uint64_t seed = 1);
+
+struct PlantingSplitParams {
+  Eigen::Vector2d rowDirection = Eigen::Vector2d::UnitX();  // along the row (normalised inside), local frame
+  double plantingDistanceM = 0.40;  // seed 003: nominal in-row planting distance (cabbage ~0.4 m)
+  // Nominal positions are phaseM + k * plantingDistanceM along rowDirection (from the local origin). NaN: the
+  // phase is estimated as the circular mean of the points' along-row coordinates modulo the distance.
+  double phaseM = std::numeric_limits<double>::quiet_NaN();
+  size_t minPiecePoints = 5;  // a piece smaller than this joins its neighbour piece instead of becoming a plant
+};
+
+// Seed 003: clusters spanning two or more nominal planting positions are cut at the boundaries half-way between
+// positions; other clusters pass unchanged. Throws Usage on plantingDistanceM <= 0 or a zero direction.
+std::vector<Indices> splitByPlantingDistance(const Map& map, const std::vector<Indices>& clusters,
+                                             const PlantingSplitParams& params);
+
+// Principal direction of the XY spread of idx (unit, x >= 0): the row direction of a row of plants.
+Eigen::Vector2d principalDirectionXY(const Map& map, const Indices& idx);
+
+// 3D centroid of each cluster in the original frame (seed 004: cluster centroid = plant position).
+std::vector<Eigen::Vector3d> clusterCentroids(const Map& map, const std::vector<Indices>& clusters);
+
+}  // namespace cc

@@ -1,0 +1,229 @@
+// k-means: k-means++ seeding on a deterministic sample, then Lloyd iterations with Hamerly's bounds. Each point
+// keeps an upper bound on the distance to its centre and a lower bound on the distance to any other centre; when
+// the upper bound is below max(lower bound, half the distance from its centre to the nearest other centre) the
+// assignment cannot change and the point costs nothing. The result is that of plain Lloyd from the same seeds.
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "cropcloud/cluster.h"
+#include "cropcloud/error.h"
+
+namespace cc {
+
+namespace {
+
+double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * (1.0 / 9007199254740992.0); }
+
+template <int D>
+struct Lloyd {
+  const std::vector<double>& x;  // n * D
+  size_t n;
+  int k;
+  std::vector<double> c;  // k * D
+
+  double dist2(size_t i, int j) const {
+    double s = 0;
+    for (int d = 0; d < D; ++d) {
+      const double t = x[i * D + d] - c[size_t(j) * D + d];
+      s += t * t;
+    }
+    return s;
+  }
+  double centreDist(int a, int b) const {
+    double s = 0;
+    for (int d = 0; d < D; ++d) {
+      const double t = c[size_t(a) * D + d] - c[size_t(b) * D + d];
+      s += t * t;
+    }
+    return std::sqrt(s);
+  }
+  // Nearest and second-nearest centre of point i.
+  void fullSearch(size_t i, int& best, double& u, double& l) const {
+    double b1 = HUGE_VAL, b2 = HUGE_VAL;
+    int a = 0;
+    for (int j = 0; j < k; ++j) {
+      const double d = dist2(i, j);
+      if (d < b1) {
+        b2 = b1;
+        b1 = d;
+        a = j;
+      } else if (d < b2) {
+        b2 = d;
+      }
+    }
+    best = a;
+    u = std::sqrt(b1);
+    l = std::sqrt(b2);
+  }
+};
+
+template <int D>
+KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, Progress& progress) {
+  const int k = p.k;
+  Lloyd<D> L{x, n, k, std::vector<double>(size_t(k) * D)};
+
+  // ---- k-means++ on a sample
+  const size_t m = std::min(n, std::max(p.seedingSample, size_t(4) * size_t(k)));
+  std::vector<size_t> sample(m);
+  for (size_t s = 0; s < m; ++s) sample[s] = size_t((unsigned __int128)s * n / m);
+  std::mt19937_64 rng(p.seed);
+  std::vector<double> d2(m, HUGE_VAL);
+  size_t pick = std::min(m - 1, size_t(uniform01(rng) * double(m)));
+  for (int j = 0; j < k; ++j) {
+    for (int d = 0; d < D; ++d) L.c[size_t(j) * D + d] = x[sample[pick] * D + d];
+    double total = 0;
+    for (size_t s = 0; s < m; ++s) {
+      double t = 0;
+      for (int d = 0; d < D; ++d) {
+        const double e = x[sample[s] * D + d] - L.c[size_t(j) * D + d];
+        t += e * e;
+      }
+      d2[s] = std::min(d2[s], t);
+      total += d2[s];
+    }
+    if (j + 1 == k) break;
+    if (!(total > 0))
+      throwUsage("k", "the selection has fewer than k = " + std::to_string(k) + " distinct points",
+                 "lower k");
+    double r = uniform01(rng) * total;
+    pick = m - 1;
+    for (size_t s = 0; s < m; ++s) {
+      r -= d2[s];
+      if (r < 0 && d2[s] > 0) {
+        pick = s;
+        break;
+      }
+    }
+    while (d2[pick] == 0 && pick > 0) --pick;
+    progress.check(0.1 * double(j) / double(k), "k-means: seeding");
+  }
+
+  // ---- Hamerly-accelerated Lloyd
+  std::vector<int> a(n);
+  std::vector<double> u(n), l(n);
+  for (size_t i = 0; i < n; ++i) L.fullSearch(i, a[i], u[i], l[i]);
+  std::vector<double> s(k), move(k), sum(size_t(k) * D);
+  std::vector<size_t> cnt(k);
+  KMeansResult res;
+  for (int it = 1; it <= p.maxIterations; ++it) {
+    res.iterations = it;
+    // New centres from the current assignment.
+    std::fill(sum.begin(), sum.end(), 0.0);
+    std::fill(cnt.begin(), cnt.end(), 0);
+    for (size_t i = 0; i < n; ++i) {
+      ++cnt[a[i]];
+      for (int d = 0; d < D; ++d) sum[size_t(a[i]) * D + d] += x[i * D + d];
+    }
+    bool reseeded = false;
+    for (int j = 0; j < k; ++j) {
+      if (cnt[j] > 0) continue;
+      // An empty cluster takes the point farthest from its own centre.
+      size_t far = 0;
+      double fd = -1;
+      for (size_t i = 0; i < n; ++i) {
+        if (cnt[a[i]] <= 1) continue;
+        const double d = L.dist2(i, a[i]);
+        if (d > fd) {
+          fd = d;
+          far = i;
+        }
+      }
+      if (fd <= 0) throwProcessing("k-means", "a cluster became empty and no point can re-seed it", "lower k");
+      --cnt[a[far]];
+      for (int d = 0; d < D; ++d) sum[size_t(a[far]) * D + d] -= x[far * D + d];
+      a[far] = j;
+      cnt[j] = 1;
+      for (int d = 0; d < D; ++d) sum[size_t(j) * D + d] = x[far * D + d];
+      reseeded = true;
+    }
+    double maxMove = 0;
+    for (int j = 0; j < k; ++j) {
+      double mv = 0;
+      for (int d = 0; d < D; ++d) {
+        const double nc = sum[size_t(j) * D + d] / double(cnt[j]);
+        const double e = nc - L.c[size_t(j) * D + d];
+        mv += e * e;
+        L.c[size_t(j) * D + d] = nc;
+      }
+      move[j] = std::sqrt(mv);
+      maxMove = std::max(maxMove, move[j]);
+    }
+    if (reseeded) {
+      for (size_t i = 0; i < n; ++i) L.fullSearch(i, a[i], u[i], l[i]);
+    } else {
+      for (size_t i = 0; i < n; ++i) {
+        u[i] += move[a[i]];
+        l[i] -= maxMove;
+      }
+    }
+    if (maxMove <= p.toleranceM && !reseeded) {
+      res.converged = true;
+      break;
+    }
+    progress.check(0.1 + 0.9 * double(it) / double(p.maxIterations), "k-means: iterating");
+    // Reassign with the bounds.
+    for (int j = 0; j < k; ++j) {
+      double b = HUGE_VAL;
+      for (int q = 0; q < k; ++q)
+        if (q != j) b = std::min(b, L.centreDist(j, q));
+      s[j] = 0.5 * b;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      const double bound = std::max(s[a[i]], l[i]);
+      if (u[i] <= bound) continue;
+      u[i] = std::sqrt(L.dist2(i, a[i]));
+      if (u[i] <= bound) continue;
+      L.fullSearch(i, a[i], u[i], l[i]);
+    }
+  }
+
+  res.labels = std::move(a);
+  res.sizes.assign(k, 0);
+  res.centres.assign(k, Eigen::Vector3d::Zero());
+  for (size_t i = 0; i < n; ++i) {
+    ++res.sizes[res.labels[i]];
+    res.inertia += L.dist2(i, res.labels[i]);
+  }
+  for (int j = 0; j < k; ++j)
+    for (int d = 0; d < D; ++d) res.centres[j][d] = L.c[size_t(j) * D + d];
+  return res;
+}
+
+}  // namespace
+
+KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& p, Progress& progress) {
+  if (idx.empty()) throwUsage("selection", "no points for k-means", "the selection is empty");
+  if (p.k <= 0) throwUsage("k", "k must be at least 1");
+  if (size_t(p.k) > idx.size())
+    throwUsage("k", "k = " + std::to_string(p.k) + " exceeds the " + std::to_string(idx.size()) + " points",
+               "lower k or select more points");
+  if (p.maxIterations < 1) throwUsage("max-iterations", "k-means needs at least one iteration");
+  if (!(p.toleranceM >= 0)) throwUsage("tolerance", "the k-means tolerance must be >= 0");
+  const int D = p.useZ ? 3 : 2;
+  const size_t n = idx.size();
+  std::vector<double> x(n * D);
+  for (size_t i = 0; i < n; ++i) {
+    if (idx[i] >= map.size()) throwUsage("selection", "index " + std::to_string(idx[i]) + " is past the map's end");
+    for (int d = 0; d < D; ++d) x[i * D + d] = map.points[idx[i]][d];
+  }
+  KMeansResult r = D == 3 ? run<3>(x, n, p, progress) : run<2>(x, n, p, progress);
+  if (!p.useZ) {
+    std::vector<double> zs(p.k, 0.0);
+    for (size_t i = 0; i < n; ++i) zs[r.labels[i]] += map.points[idx[i]].z();
+    for (int j = 0; j < p.k; ++j) r.centres[j].z() = r.sizes[j] ? zs[j] / double(r.sizes[j]) : 0.0;
+  }
+  return r;
+}
+
+std::vector<Indices> splitWithKMeans(const Map& map, const Indices& cluster, int k, uint64_t seed) {
+  KMeansParams p;
+  p.k = k;
+  p.seed = seed;
+  const KMeansResult r = kMeans(map, cluster, p);
+  std::vector<Indices> parts(k);
+  for (size_t i = 0; i < cluster.size(); ++i) parts[r.labels[i]].push_back(cluster[i]);
+  return parts;
+}
+
+}  // namespace cc

@@ -1,0 +1,1 @@
+list(APPEND CORE_SOURCES src/cluster/euclidean.cpp src/cluster/kmeans.cpp src/cluster/split.cpp)

@@ -1,0 +1,1 @@
+list(APPEND CORE_SOURCES src/geo/polygon.cpp src/geo/geojson_read.cpp src/geo/geojson_write.cpp)
