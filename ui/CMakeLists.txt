@@ -3,11 +3,11 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets Concurrent Charts OpenGL Test)
 set(CROPCLOUD_VTK_MODULES
     VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::FiltersSources VTK::FiltersCore
     VTK::FiltersGeneral VTK::GUISupportQt VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingCore
-    VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingLOD VTK::IOImage)
+    VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingLOD VTK::RenderingLabel VTK::IOImage)
 find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonColor FiltersSources FiltersCore FiltersGeneral GUISupportQt
     InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
-    RenderingLOD IOImage)
+    RenderingLOD RenderingLabel IOImage)
 set(CROPCLOUD_VTK_MODULES ${CROPCLOUD_VTK_MODULES} PARENT_SCOPE)
 
 set(CMAKE_AUTOMOC ON)

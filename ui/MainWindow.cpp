@@ -1,44 +1,176 @@
 #include "MainWindow.h"
 
-#include <QFileDialog>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
 #include <QMenuBar>
-#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QStatusBar>
+#include <QTimer>
+#include <QUndoStack>
 
-#include "cropcloud/error.h"
-#include "cropcloud/io.h"
+#include "DocumentController.h"
+#include "ProjectModel.h"
+#include "actions/FileActions.h"
+#include "actions/ToolActions.h"
+#include "actions/ViewActions.h"
+#include "commands/ProjectCommands.h"
+#include "jobs/JobRunner.h"
+#include "panels/LayersPanel.h"
+#include "panels/TreesPanel.h"
+#include "panels/ZRefPanel.h"
+#include "tools/TreeTool.h"
 #include "view/CloudView.h"
+#include "view/ScenePresenter.h"
 
 namespace cc::ui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), view_(new CloudView(this)) {
-  setWindowTitle("cropcloud");
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      dialogs_(Dialogs::interactive(this)),
+      model_(new ProjectModel(this)),
+      view_(new CloudView(this)),
+      jobs_(new JobRunner(this)),
+      scene_(new ScenePresenter(model_, view_, this)),
+      docs_(new DocumentController(model_, jobs_, &dialogs_, this)) {
+  dialogs_.status = [this](const QString& t) { statusBar()->showMessage(t, 8000); };
   setCentralWidget(view_);
-  auto* file = menuBar()->addMenu("&File");
-  file->addAction("&Open map...", this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, "Open map", {},
-                                                   "Point clouds (*.las *.pcd *.ply *.xyz *.txt *.csv)");
-    if (!p.isEmpty()) openMap(p);
-  }, QKeySequence::Open);
-  file->addAction("Save &screenshot...", this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, "Save screenshot", "cropcloud.png", "PNG (*.png)");
-    if (!p.isEmpty() && !view_->saveScreenshot(p)) QMessageBox::warning(this, "cropcloud", "Could not write " + p);
-  });
-  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
-  resize(1400, 900);
+  setAcceptDrops(true);
+  fileActions_ = new FileActions(this, docs_, view_, &dialogs_);
+  buildEditMenu();
+  viewActions_ = new ViewActions(this, view_, scene_);
+  tools_ = new ToolActions(this, model_, view_, scene_);
+  connect(tools_, &ToolActions::message, this, [this](const QString& t) { statusBar()->showMessage(t, 10000); });
+  buildDocks();
+  wireStatusBar();
+  connect(model_, &ProjectModel::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(model_, &ProjectModel::pathChanged, this, &MainWindow::updateTitle);
+  connect(model_, &ProjectModel::mapChanged, this, &MainWindow::updateTitle);
+  updateTitle();
+  resize(1500, 950);
 }
 
-bool MainWindow::openMap(const QString& path) {
-  try {
-    map_ = readMap(path.toStdString());
-  } catch (const std::exception& e) {
-    QMessageBox::critical(this, "cropcloud: cannot open map", e.what());
-    return false;
-  }
-  view_->showMap(map_);
-  statusBar()->showMessage(QString("%1 points  -  %2").arg(map_.size()).arg(path));
-  setWindowTitle("cropcloud - " + path);
-  return true;
+MainWindow::~MainWindow() {
+  jobs_->cancelAll();
+  // A clean exit leaves no recovery file behind; only a crash does.
+  if (!model_->modified()) docs_->removeRecovery();
+}
+
+void MainWindow::setDialogs(const Dialogs& d) {
+  dialogs_ = d;
+  if (!dialogs_.status) dialogs_.status = [this](const QString& t) { statusBar()->showMessage(t, 8000); };
+}
+
+void MainWindow::buildEditMenu() {
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = model_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = model_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  edit->addAction(undo);
+  edit->addAction(redo);
+}
+
+void MainWindow::buildDocks() {
+  auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    addDockWidget(area, d);
+    return d;
+  };
+  layers_ = new LayersPanel(this);
+  layers_->addLayer("map", tr("Map points"));
+  layers_->addLayer("zref", tr("Z-ref (picked points, plane)"));
+  layers_->addLayer("trees", tr("Trees and furrows"));
+  connect(layers_, &LayersPanel::layerToggled, scene_, &ScenePresenter::setLayerVisible);
+  dock(tr("Layers"), "layersDock", layers_, Qt::LeftDockWidgetArea);
+  zref_ = new ZRefPanel(model_, this);
+  dock(tr("Z-ref"), "zrefDock", zref_, Qt::LeftDockWidgetArea);
+  connect(zref_, &ZRefPanel::fitRequested, this, &MainWindow::fitGround);
+  connect(zref_, &ZRefPanel::hideBelowChanged, this,
+          [this] { scene_->setHideBelow(zref_->hideBelow(), zref_->hideMarginM()); });
+  trees_ = new TreesPanel(model_, this);
+  dock(tr("Trees"), "treesDock", trees_, Qt::BottomDockWidgetArea);
+  connect(trees_, &TreesPanel::newFurrowRequested, this, [this] { tools_->treeTool()->newFurrow(); });
+  connect(trees_, &TreesPanel::exportFailed, this, [this](const QString& m) { dialogs_.error(tr("Export"), m); });
+}
+
+void MainWindow::wireStatusBar() {
+  coords_ = new QLabel(this);
+  coords_->setMinimumWidth(380);
+  count_ = new QLabel(this);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->hide();
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  statusBar()->addPermanentWidget(coords_);
+  statusBar()->addPermanentWidget(count_);
+  connect(cancel_, &QPushButton::clicked, jobs_, &JobRunner::cancelAll);
+  auto* poll = new QTimer(this);
+  poll->setInterval(100);
+  connect(poll, &QTimer::timeout, this, [this] {
+    progress_->setValue(static_cast<int>(jobs_->fraction() * 1000));
+    progress_->setFormat(jobs_->stage() + " %p%");
+  });
+  connect(jobs_, &JobRunner::busyChanged, this, [this, poll](bool busy, const QString& title) {
+    progress_->setVisible(busy);
+    cancel_->setVisible(busy);
+    if (busy) poll->start(), statusBar()->showMessage(title);
+    else poll->stop(), statusBar()->clearMessage();
+  });
+  connect(view_, &CloudView::cursorMoved, this, [this](const ViewEvent& ev) {
+    if (!model_->hasMap() || !ev.valid) return coords_->clear();
+    const Eigen::Vector3d o = ev.world + model_->map()->offset;
+    coords_->setText(ev.onPoint ? QString("X %1  Y %2  Z %3").arg(o.x(), 0, 'f', 3).arg(o.y(), 0, 'f', 3).arg(o.z(), 0, 'f', 3)
+                                : QString("X %1  Y %2").arg(o.x(), 0, 'f', 3).arg(o.y(), 0, 'f', 3));
+  });
+  connect(scene_, &ScenePresenter::pointCountChanged, this, [this](size_t drawn, size_t total) {
+    count_->setText(drawn == total ? tr("%L1 points").arg(total) : tr("%L1 of %L2 points shown").arg(drawn).arg(total));
+  });
+}
+
+void MainWindow::updateTitle() {
+  QString name = model_->path().isEmpty() ? tr("untitled") : QFileInfo(model_->path()).fileName();
+  if (model_->hasMap()) name += " - " + QFileInfo(QString::fromStdString(model_->map()->sourcePath)).fileName();
+  setWindowTitle(name + "[*] - cropcloud");
+  setWindowModified(model_->modified());
+}
+
+void MainWindow::fitGround(const QString& method) {
+  if (!model_->hasMap()) return dialogs_.error(tr("Fit ground"), tr("Open a map first."));
+  auto map = model_->map();
+  const std::string m = method.toStdString();
+  jobs_->run<GroundModel>(
+      tr("Fitting ground (%1)").arg(method),
+      [map, m](Progress& p) { return fitGroundByName(*map, allIndices(*map), m, p); },
+      [this, m](GroundModel& g) {
+        model_->undoStack()->push(new SetZRefCommand(model_, ZRef{ZRef::Mode::Ground, 0, {}, m}, g,
+                                                     tr("Fit ground (%1)").arg(QString::fromStdString(m))));
+      },
+      [this](const QString& msg) { dialogs_.error(tr("Ground fitting failed"), msg); });
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (docs_->confirmDiscard()) e->accept();
+  else e->ignore();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const auto urls = e->mimeData()->urls();
+  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+  if (docs_->confirmDiscard()) fileActions_->openAny(urls.first().toLocalFile());
 }
 
 }  // namespace cc::ui

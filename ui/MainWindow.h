@@ -1,22 +1,73 @@
-// MainWindow: the layout shell of the desktop application.
+// MainWindow: the layout shell. It owns the model, the view, the job runner and the docks, and wires them;
+// menu and toolbar behaviour lives in actions/, document handling in DocumentController.
 #pragma once
 #include <QMainWindow>
 
-#include "cropcloud/map.h"
+#include "Dialogs.h"
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
 
 namespace cc::ui {
 class CloudView;
+class DocumentController;
+class FileActions;
+class JobRunner;
+class LayersPanel;
+class ProjectModel;
+class ScenePresenter;
+class ToolActions;
+class TreesPanel;
+class ViewActions;
+class ZRefPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(QWidget* parent = nullptr);
-  bool openMap(const QString& path);  // shows a dialog and returns false on error
+  ~MainWindow() override;
+
+  // Replaces the message boxes (tests, --screenshot).
+  void setDialogs(const Dialogs& d);
   CloudView* view() const { return view_; }
+  ProjectModel* model() const { return model_; }
+  JobRunner* jobs() const { return jobs_; }
+  DocumentController* documents() const { return docs_; }
+  ScenePresenter* scene() const { return scene_; }
+  ToolActions* tools() const { return tools_; }
+  ViewActions* viewActions() const { return viewActions_; }
+  TreesPanel* treesPanel() const { return trees_; }
+  ZRefPanel* zrefPanel() const { return zref_; }
+  LayersPanel* layersPanel() const { return layers_; }
+  FileActions* fileActions() const { return fileActions_; }
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
 
  private:
+  void buildDocks();
+  void buildEditMenu();
+  void wireStatusBar();
+  void updateTitle();
+  void fitGround(const QString& method);
+  Dialogs dialogs_;
+  ProjectModel* model_;
   CloudView* view_;
-  Map map_;
+  JobRunner* jobs_;
+  ScenePresenter* scene_;
+  DocumentController* docs_;
+  FileActions* fileActions_ = nullptr;
+  ViewActions* viewActions_ = nullptr;
+  ToolActions* tools_ = nullptr;
+  TreesPanel* trees_ = nullptr;
+  ZRefPanel* zref_ = nullptr;
+  LayersPanel* layers_ = nullptr;
+  QLabel *coords_, *count_;
+  QProgressBar* progress_;
+  QPushButton* cancel_;
 };
 
 }  // namespace cc::ui

@@ -1,1 +1,26 @@
-list(APPEND UI_SOURCES view/CloudView.cpp view/CloudView.h MainWindow.cpp MainWindow.h)
+list(APPEND UI_SOURCES
+  Dialogs.cpp Dialogs.h
+  DocumentController.cpp DocumentController.h
+  MainWindow.cpp MainWindow.h
+  ProjectModel.cpp ProjectModel.h
+  actions/FileActions.cpp actions/FileActions.h
+  actions/ToolActions.cpp actions/ToolActions.h
+  actions/ViewActions.cpp actions/ViewActions.h
+  commands/ProjectCommands.cpp commands/ProjectCommands.h
+  jobs/JobRunner.cpp jobs/JobRunner.h
+  jobs/TreeMetrics.cpp jobs/TreeMetrics.h
+  panels/LayersPanel.cpp panels/LayersPanel.h
+  panels/ResultTableModel.cpp panels/ResultTableModel.h
+  panels/TableExport.cpp panels/TableExport.h
+  panels/TreesPanel.cpp panels/TreesPanel.h
+  panels/ZRefPanel.cpp panels/ZRefPanel.h
+  tools/Tool.h
+  tools/TreeTool.cpp tools/TreeTool.h
+  tools/ZRefTool.cpp tools/ZRefTool.h
+  view/CloudView.cpp view/CloudView.h
+  view/Colouring.cpp view/Colouring.h
+  view/Overlay.cpp view/Overlay.h
+  view/PickIndex.cpp view/PickIndex.h
+  view/PointLayer.cpp view/PointLayer.h
+  view/SceneLayers.cpp view/SceneLayers.h
+  view/ScenePresenter.cpp view/ScenePresenter.h)

@@ -1,84 +1,324 @@
 #include "view/CloudView.h"
 
-#include <vtkActor.h>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QTimer>
+#include <cmath>
+#include <limits>
+#include <vtkAxesActor.h>
 #include <vtkCamera.h>
-#include <vtkCellArray.h>
-#include <vtkFloatArray.h>
+#include <vtkCaptionActor2D.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkLookupTable.h>
-#include <vtkPNGWriter.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
-#include <vtkRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLegendScaleActor.h>
+#include <vtkObjectFactory.h>
+#include <vtkOrientationMarkerWidget.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include <vtkWindowToImageFilter.h>
+#include <vtkScalarBarActor.h>
+#include <vtkScalarsToColors.h>
+#include <vtkTextProperty.h>
+
+#include "view/PickIndex.h"
 
 namespace cc::ui {
+namespace {
+
+// Plan view: the left button pans instead of rotating, so the map stays north-up and orthographic.
+class TopViewStyle : public vtkInteractorStyleTrackballCamera {
+ public:
+  static TopViewStyle* New();
+  vtkTypeMacro(TopViewStyle, vtkInteractorStyleTrackballCamera);
+  void OnLeftButtonDown() override {
+    FindPokedRenderer(Interactor->GetEventPosition()[0], Interactor->GetEventPosition()[1]);
+    if (CurrentRenderer) StartPan();
+  }
+  void OnLeftButtonUp() override {
+    if (State == VTKIS_PAN) EndPan();
+  }
+  void OnMiddleButtonDown() override { OnLeftButtonDown(); }
+  void OnMiddleButtonUp() override { OnLeftButtonUp(); }
+};
+vtkStandardNewMacro(TopViewStyle);
+
+void styleText(vtkTextProperty* t, int size) {
+  t->SetColor(0.95, 0.95, 0.95);
+  t->SetFontSize(size);
+  t->ShadowOn();
+  t->ItalicOff();
+  t->BoldOff();
+}
+
+}  // namespace
 
 CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   setRenderWindow(window);
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  renderer_->SetBackground(0.12, 0.13, 0.15);
-  renderer_->SetBackground2(0.28, 0.30, 0.34);
+  renderer_->SetBackground(0.10, 0.11, 0.13);
+  renderer_->SetBackground2(0.30, 0.32, 0.36);
   renderer_->GradientBackgroundOn();
   window->AddRenderer(renderer_);
+  points_.attach(renderer_);
+
+  legend_ = vtkSmartPointer<vtkScalarBarActor>::New();
+  legend_->SetNumberOfLabels(6);
+  legend_->SetMaximumWidthInPixels(110);
+  legend_->SetPosition(0.90, 0.12);
+  legend_->SetWidth(0.09);
+  legend_->SetHeight(0.6);
+  legend_->SetLabelFormat("%.2f");
+  legend_->UnconstrainedFontSizeOn();
+  styleText(legend_->GetTitleTextProperty(), 14);
+  styleText(legend_->GetLabelTextProperty(), 12);
+  legend_->SetAnnotationTextProperty(legend_->GetLabelTextProperty());
+  legend_->VisibilityOff();
+  renderer_->AddActor2D(legend_);
+
+  scale_ = vtkSmartPointer<vtkLegendScaleActor>::New();
+  scale_->AllAxesOff();
+  scale_->LegendVisibilityOn();
+  scale_->SetLabelModeToDistance();
+  styleText(scale_->GetLegendLabelProperty(), 13);
+  styleText(scale_->GetLegendTitleProperty(), 13);
+  renderer_->AddViewProp(scale_);
+
+  auto* iren = interactor();
+  for (vtkInteractorStyle* s : {static_cast<vtkInteractorStyle*>(vtkInteractorStyleTrackballCamera::New()),
+                                static_cast<vtkInteractorStyle*>(TopViewStyle::New())}) {
+    s->AddObserver(vtkCommand::StartInteractionEvent, this, &CloudView::onStart);
+    s->AddObserver(vtkCommand::EndInteractionEvent, this, &CloudView::onEnd);
+    styles_.push_back(vtkSmartPointer<vtkInteractorStyle>::Take(s));
+  }
+  iren->SetInteractorStyle(styles_[0]);
+
+  auto axes = vtkSmartPointer<vtkAxesActor>::New();
+  for (auto* cap : {axes->GetXAxisCaptionActor2D(), axes->GetYAxisCaptionActor2D(), axes->GetZAxisCaptionActor2D()})
+    styleText(cap->GetCaptionTextProperty(), 12);
+  axes_ = vtkSmartPointer<vtkOrientationMarkerWidget>::New();
+  axes_->SetOrientationMarker(axes);
+  axes_->SetInteractor(iren);
+  axes_->SetViewport(0.0, 0.0, 0.14, 0.2);
+  axes_->SetEnabled(1);
+  axes_->InteractiveOff();
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
 }
 
-void CloudView::showMap(const Map& map) {
-  auto pts = vtkSmartPointer<vtkPoints>::New();
-  pts->SetDataTypeToFloat();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(map.size()));
-  auto z = vtkSmartPointer<vtkFloatArray>::New();
-  z->SetName("elevation");
-  z->SetNumberOfValues(static_cast<vtkIdType>(map.size()));
-  for (size_t i = 0; i < map.size(); ++i) {
-    const auto& p = map.points[i];
-    pts->SetPoint(static_cast<vtkIdType>(i), p.x(), p.y(), p.z());
-    z->SetValue(static_cast<vtkIdType>(i), p.z());
-  }
-  auto verts = vtkSmartPointer<vtkCellArray>::New();
-  for (vtkIdType i = 0; i < static_cast<vtkIdType>(map.size()); ++i) verts->InsertNextCell(1, &i);
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(pts);
-  poly->SetVerts(verts);
-  poly->GetPointData()->SetScalars(z);
+CloudView::~CloudView() = default;
 
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
-  lut->SetHueRange(0.667, 0.0);
-  lut->Build();
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(poly);
-  mapper->SetLookupTable(lut);
-  const Bounds b = localBounds(map);
-  if (b.valid) mapper->SetScalarRange(b.min.z(), b.max.z());
-  if (cloudActor_) renderer_->RemoveActor(cloudActor_);
-  cloudActor_ = vtkSmartPointer<vtkActor>::New();
-  cloudActor_->SetMapper(mapper);
-  cloudActor_->GetProperty()->SetPointSize(2);
-  renderer_->AddActor(cloudActor_);
+void CloudView::onStart(vtkObject*, unsigned long, void*) {
+  points_.setInteracting(true);
+  emit cameraMoving(true);
+}
+
+void CloudView::onEnd(vtkObject*, unsigned long, void*) {
+  points_.setInteracting(false);
+  emit cameraMoving(false);
+  requestRender();
+}
+
+void CloudView::setMapData(std::shared_ptr<const Map> map, const PointGeometry& g,
+                           std::shared_ptr<const PickIndex> index) {
+  map_ = std::move(map);
+  index_ = std::move(index);
+  lodIds_ = g.lodSubset;
+  points_.setGeometry(g, map_ ? map_->size() : 0);
   resetView();
 }
 
+void CloudView::setColouring(const Colouring& c) {
+  points_.setColours(c.rgb);
+  legend_->SetVisibility(c.lut != nullptr);
+  if (c.lut) {
+    legend_->SetLookupTable(c.lut);
+    legend_->SetTitle(c.title.toStdString().c_str());
+  }
+  requestRender();
+}
+
+void CloudView::setTopView(bool top) {
+  top_ = top;
+  applyCameraMode();
+  resetView();
+}
+
+void CloudView::applyCameraMode() {
+  interactor()->SetInteractorStyle(styles_[top_ ? 1 : 0]);
+  renderer_->GetActiveCamera()->SetParallelProjection(top_);
+}
+
 void CloudView::resetView() {
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  if (map_ && !map_->empty()) {
+    const Bounds b = localBounds(*map_);
+    const Eigen::Vector3d c = (b.min + b.max) / 2;
+    const double span = std::max({b.max.x() - b.min.x(), b.max.y() - b.min.y(), 1.0});
+    cam->SetFocalPoint(c.data());
+    if (top_) {
+      cam->SetPosition(c.x(), c.y(), b.max.z() + 2 * span);
+      cam->SetViewUp(0, 1, 0);
+    } else {
+      // An oblique view from the south, like standing at the field's edge.
+      cam->SetPosition(c.x(), c.y() - 1.1 * span, c.z() + 0.8 * span);
+      cam->SetViewUp(0, 0, 1);
+    }
+  }
   renderer_->ResetCamera();
-  renderWindow()->Render();
+  if (top_ && map_ && !map_->empty()) {
+    const Bounds b = localBounds(*map_);
+    const double aspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
+    cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
+  }
+  renderer_->ResetCameraClippingRange();
+  requestRender();
+}
+
+void CloudView::setPointSize(double px) {
+  points_.setPointSize(px);
+  requestRender();
+}
+
+void CloudView::setTool(Tool* tool) {
+  if (tool_) tool_->deactivate();
+  tool_ = tool;
+  toolOwnsMouse_ = false;
+  if (tool_) {
+    tool_->activate();
+    if (tool_->wantsTopView() && !top_) setTopView(true);
+  }
+}
+
+void CloudView::requestRender() {
+  if (renderQueued_) return;
+  renderQueued_ = true;
+  QTimer::singleShot(0, this, [this] {
+    renderQueued_ = false;
+    renderWindow()->Render();
+  });
+}
+
+QPoint CloudView::worldToWidget(const Eigen::Vector3d& p) const {
+  renderer_->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+  renderer_->WorldToDisplay();
+  double d[3];
+  renderer_->GetDisplayPoint(d);
+  const double dpr = devicePixelRatioF();
+  return QPoint(static_cast<int>(std::lround(d[0] / dpr)), static_cast<int>(std::lround(height() - d[1] / dpr)));
+}
+
+double CloudView::worldPerPixelAt(double depth) const {
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const double h = std::max(1, height());
+  if (cam->GetParallelProjection()) return 2 * cam->GetParallelScale() / h;
+  return 2 * std::tan(cam->GetViewAngle() * M_PI / 360.0) * depth / h;
+}
+
+ViewEvent CloudView::pickAt(const QPoint& px) const {
+  ViewEvent ev;
+  ev.pixel = px;
+  ev.topView = top_;
+  if (!map_ || map_->empty()) return ev;
+  const double dpr = devicePixelRatioF();
+  auto toWorld = [&](double zDisplay) {
+    renderer_->SetDisplayPoint(px.x() * dpr, (height() - px.y()) * dpr, zDisplay);
+    renderer_->DisplayToWorld();
+    double w[4];
+    renderer_->GetWorldPoint(w);
+    return Eigen::Vector3d(w[0] / w[3], w[1] / w[3], w[2] / w[3]);
+  };
+  const Eigen::Vector3d nearP = toWorld(0.0), farP = toWorld(1.0);
+  const std::vector<uint8_t>& visible = points_.visibleMask();
+  if (top_) {
+    ev.valid = true;
+    ev.world = nearP;
+    ev.worldPerPixel = worldPerPixelAt(0);
+    if (index_) {
+      int64_t best = -1;
+      float z = std::numeric_limits<float>::lowest();
+      index_->forEachInDisc(nearP.x(), nearP.y(), 4 * ev.worldPerPixel, [&](uint32_t i) {
+        if ((visible.empty() || visible[i]) && map_->points[i].z() > z) z = map_->points[i].z(), best = i;
+      });
+      if (best >= 0) ev.onPoint = true, ev.pointIndex = best, ev.world.z() = z;
+    }
+    return ev;
+  }
+  // 3D: the visible point nearest the camera within a few pixels of the ray (the decimated subset is dense enough).
+  const Eigen::Vector3d dir = (farP - nearP).normalized();
+  const double pxAtUnit = worldPerPixelAt(1.0);
+  double bestT = std::numeric_limits<double>::max();
+  int64_t best = -1;
+  auto test = [&](uint32_t i) {
+    if (!visible.empty() && !visible[i]) return;
+    const Eigen::Vector3d q = map_->points[i].cast<double>() - nearP;
+    const double t = q.dot(dir);
+    if (t <= 0 || t >= bestT) return;
+    const double tol = 4 * pxAtUnit * t;
+    if ((q - t * dir).squaredNorm() <= tol * tol) bestT = t, best = i;
+  };
+  if (!lodIds_.empty())
+    for (uint32_t i : lodIds_) test(i);
+  else
+    for (uint32_t i = 0; i < map_->size(); ++i) test(i);
+  if (best >= 0) {
+    ev.valid = ev.onPoint = true;
+    ev.pointIndex = best;
+    ev.world = map_->points[best].cast<double>();
+    ev.worldPerPixel = pxAtUnit * bestT;
+  }
+  return ev;
+}
+
+bool CloudView::routeToTool(QEvent* e) {
+  if (e->type() == QEvent::KeyPress) return tool_ && tool_->key(static_cast<QKeyEvent*>(e)->key());
+  auto* me = static_cast<QMouseEvent*>(e);
+  if (e->type() == QEvent::MouseMove) {
+    static QElapsedTimer hover;
+    const bool due = top_ || !hover.isValid() || hover.elapsed() > 40;
+    if (!due && !toolOwnsMouse_) return false;
+    hover.restart();
+    ViewEvent ev = pickAt(me->pos());
+    ev.modifiers = me->modifiers();
+    emit cursorMoved(ev);
+    return tool_ && tool_->move(ev) && toolOwnsMouse_;
+  }
+  if (!tool_ || me->button() != Qt::LeftButton) return false;
+  ViewEvent ev = pickAt(me->pos());
+  ev.button = me->button();
+  ev.modifiers = me->modifiers();
+  if (e->type() == QEvent::MouseButtonPress) {
+    setFocus();
+    toolOwnsMouse_ = tool_->press(ev);
+    return toolOwnsMouse_;
+  }
+  if (e->type() == QEvent::MouseButtonRelease && toolOwnsMouse_) {
+    toolOwnsMouse_ = false;
+    tool_->release(ev);
+    return true;
+  }
+  return false;
+}
+
+bool CloudView::event(QEvent* e) {
+  switch (e->type()) {
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseButtonRelease:
+    case QEvent::MouseMove:
+    case QEvent::KeyPress:
+      if (routeToTool(e)) return true;
+      break;
+    default:
+      break;
+  }
+  return QVTKOpenGLNativeWidget::event(e);
 }
 
 bool CloudView::saveScreenshot(const QString& path) {
   renderWindow()->Render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(renderWindow());
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetFileName(path.toLocal8Bit().constData());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  return writer->GetErrorCode() == 0;
+  const QImage img = grabFramebuffer();
+  return !img.isNull() && img.save(path, "PNG");
 }
 
 }  // namespace cc::ui

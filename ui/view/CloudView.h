@@ -1,27 +1,75 @@
-// CloudView: the VTK widget that draws a map (one vtkPolyData of vertices, coloured by elevation).
+// CloudView: the VTK widget. Draws the map layer and overlays, switches between a 3D orbit and an orthographic
+// top (plan) view, shows axes, a scale bar and the colour legend, swaps in the decimated level of detail while the
+// camera moves, picks world positions under the cursor and routes mouse/keys to the active tool.
 #pragma once
+#include <Eigen/Core>
 #include <QVTKOpenGLNativeWidget.h>
+#include <memory>
 #include <vtkSmartPointer.h>
 
 #include "cropcloud/map.h"
+#include "tools/Tool.h"
+#include "view/Colouring.h"
+#include "view/PointLayer.h"
 
-class vtkRenderer;
-class vtkActor;
+#include <vtkRenderer.h>
+class vtkScalarBarActor;
+class vtkOrientationMarkerWidget;
+class vtkLegendScaleActor;
+class vtkInteractorStyle;
+class vtkObject;
 
 namespace cc::ui {
+class PickIndex;
 
 class CloudView : public QVTKOpenGLNativeWidget {
   Q_OBJECT
  public:
   explicit CloudView(QWidget* parent = nullptr);
-  void showMap(const Map& map);
+  ~CloudView() override;
+  vtkRenderer* renderer() const { return renderer_; }
+  PointLayer& points() { return points_; }
+
+  void setMapData(std::shared_ptr<const Map> map, const PointGeometry& g, std::shared_ptr<const PickIndex> index);
+  void setColouring(const Colouring& c);
+  void setTopView(bool top);
+  bool topView() const { return top_; }
   void resetView();
-  // Renders the current view into a PNG file; returns false when it could not be written.
+  void setPointSize(double px);
+  void setTool(Tool* tool);
+  Tool* tool() const { return tool_; }
+
+  // Widget pixel of a local-frame world point, and the pick under a widget pixel.
+  QPoint worldToWidget(const Eigen::Vector3d& local) const;
+  ViewEvent pickAt(const QPoint& pixel) const;
+  // Renders now and writes a PNG; false when the file could not be written.
   bool saveScreenshot(const QString& path);
+  void requestRender();
+
+ signals:
+  void cursorMoved(const ViewEvent& where);
+  void cameraMoving(bool moving);
+
+ protected:
+  bool event(QEvent* e) override;
 
  private:
+  bool routeToTool(QEvent* e);
+  void onStart(vtkObject*, unsigned long, void*);
+  void onEnd(vtkObject*, unsigned long, void*);
+  void applyCameraMode();
+  double worldPerPixelAt(double depth) const;
   vtkSmartPointer<vtkRenderer> renderer_;
-  vtkSmartPointer<vtkActor> cloudActor_;
+  vtkSmartPointer<vtkScalarBarActor> legend_;
+  vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
+  vtkSmartPointer<vtkLegendScaleActor> scale_;
+  std::vector<vtkSmartPointer<vtkInteractorStyle>> styles_;
+  PointLayer points_;
+  std::shared_ptr<const Map> map_;
+  std::shared_ptr<const PickIndex> index_;
+  std::vector<uint32_t> lodIds_;
+  Tool* tool_ = nullptr;
+  bool top_ = false, renderQueued_ = false, toolOwnsMouse_ = false;
 };
 
 }  // namespace cc::ui

@@ -1,0 +1,202 @@
+// The .cropcloud file: nlohmann-json with a schema_version; every number is checked to be finite on read.
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cropcloud/error.h"
+#include "cropcloud/io.h"
+#include "cropcloud/project.h"
+
+namespace cc {
+namespace {
+using nlohmann::json;
+
+const char* modeName(ZRef::Mode m) {
+  switch (m) {
+    case ZRef::Mode::Level: return "level";
+    case ZRef::Mode::Points: return "points";
+    case ZRef::Mode::Ground: return "ground";
+    case ZRef::Mode::None: break;
+  }
+  return "none";
+}
+
+json vec2(const Eigen::Vector2d& v) { return json::array({v.x(), v.y()}); }
+json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec2List(const std::vector<Eigen::Vector2d>& vs) {
+  json a = json::array();
+  for (const auto& v : vs) a.push_back(vec2(v));
+  return a;
+}
+
+// Reading helpers: each names the field that is wrong so the dialog can say it.
+struct Reader {
+  const std::string& source;
+  [[noreturn]] void fail(const std::string& what) const {
+    throwInput(source, what, "the project file is damaged or was not written by cropcloud");
+  }
+  double num(const json& j, const std::string& field) const {
+    if (!j.is_number()) fail("'" + field + "' is not a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail("'" + field + "' is not finite");
+    return v;
+  }
+  const json& at(const json& j, const char* key) const {
+    if (!j.is_object() || !j.contains(key)) fail(std::string("missing '") + key + "'");
+    return j.at(key);
+  }
+  std::string str(const json& j, const char* key, const std::string& dflt = {}) const {
+    if (!j.contains(key)) return dflt;
+    if (!j.at(key).is_string()) fail(std::string("'") + key + "' is not text");
+    return j.at(key).get<std::string>();
+  }
+  const json& array(const json& j, const char* key) const {
+    static const json empty = json::array();
+    if (!j.contains(key)) return empty;
+    if (!j.at(key).is_array()) fail(std::string("'") + key + "' is not a list");
+    return j.at(key);
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> vec(const json& j, const std::string& field) const {
+    if (!j.is_array() || j.size() != N) fail("'" + field + "' is not a list of " + std::to_string(N) + " numbers");
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = num(j[i], field);
+    return v;
+  }
+  std::vector<Eigen::Vector2d> vec2s(const json& j, const std::string& field) const {
+    if (!j.is_array()) fail("'" + field + "' is not a list");
+    std::vector<Eigen::Vector2d> out;
+    for (const auto& e : j) out.push_back(vec<2>(e, field));
+    return out;
+  }
+};
+
+ZRef readZRef(const Reader& r, const json& j) {
+  ZRef z;
+  const std::string mode = r.str(j, "mode", "none");
+  if (mode == "level") {
+    z.mode = ZRef::Mode::Level;
+    z.levelZ = r.num(r.at(j, "level_z"), "zref.level_z");
+  } else if (mode == "points") {
+    z.mode = ZRef::Mode::Points;
+    for (const auto& p : r.array(j, "points")) z.points.push_back(r.vec<3>(p, "zref.points"));
+    if (z.points.empty()) r.fail("zref mode 'points' without points");
+  } else if (mode == "ground") {
+    z.mode = ZRef::Mode::Ground;
+    z.groundMethod = r.str(j, "ground_method");
+  } else if (mode != "none") {
+    r.fail("unknown zref mode '" + mode + "'");
+  }
+  return z;
+}
+
+}  // namespace
+
+std::string projectToJson(const Project& p) {
+  json j;
+  j["schema_version"] = Project::kSchemaVersion;
+  j["maps"] = p.mapPaths;
+  j["offset"] = vec3(p.offset);
+  json z = {{"mode", modeName(p.zref.mode)}};
+  if (p.zref.mode == ZRef::Mode::Level) z["level_z"] = p.zref.levelZ;
+  if (p.zref.mode == ZRef::Mode::Points) {
+    z["points"] = json::array();
+    for (const auto& q : p.zref.points) z["points"].push_back(vec3(q));
+  }
+  if (p.zref.mode == ZRef::Mode::Ground) z["ground_method"] = p.zref.groundMethod;
+  j["zref"] = z;
+  j["trees"] = json::array();
+  for (const auto& t : p.trees)
+    j["trees"].push_back({{"furrow", t.furrow}, {"centre", vec2(t.centre)}, {"radius_m", t.radiusM}});
+  j["active_furrow"] = p.activeFurrow;
+  if (!p.plotGridJson.empty()) j["plot_grid"] = json::parse(p.plotGridJson);
+  j["selections"] = json::array();
+  for (const auto& s : p.selections) j["selections"].push_back({{"name", s.name}, {"polygon", vec2List(s.polygon)}});
+  j["annotations"] = json::array();
+  for (const auto& a : p.annotations)
+    j["annotations"].push_back(
+        {{"kind", a.kind}, {"label", a.label}, {"note", a.note}, {"vertices", vec2List(a.vertices)}});
+  j["parameters"] = p.parameters;
+  // Dumped with full double precision by nlohmann (round-trip), so UTM coordinates keep their millimetres.
+  return j.dump(2) + "\n";
+}
+
+Project projectFromJson(const std::string& text, const std::string& source) {
+  const Reader r{source};
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    r.fail(std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) r.fail("not a cropcloud project (the top level is not an object)");
+  const json& version = r.at(j, "schema_version");
+  if (!version.is_number_integer()) r.fail("'schema_version' is not an integer");
+  if (version.get<int>() > Project::kSchemaVersion || version.get<int>() < 1)
+    throwInput(source, "schema_version " + std::to_string(version.get<int>()) + " is not supported",
+               "this cropcloud reads versions up to " + std::to_string(Project::kSchemaVersion));
+  Project p;
+  for (const auto& m : r.array(j, "maps")) {
+    if (!m.is_string()) r.fail("'maps' holds something that is not a path");
+    p.mapPaths.push_back(m.get<std::string>());
+  }
+  if (j.contains("offset")) p.offset = r.vec<3>(j["offset"], "offset");
+  if (j.contains("zref")) p.zref = readZRef(r, j["zref"]);
+  for (const auto& t : r.array(j, "trees")) {
+    TreeMark m;
+    const double furrow = r.num(r.at(t, "furrow"), "trees.furrow");
+    if (furrow < 1 || furrow != std::floor(furrow)) r.fail("a tree's furrow is not a positive whole number");
+    m.furrow = static_cast<int>(furrow);
+    m.centre = r.vec<2>(r.at(t, "centre"), "trees.centre");
+    m.radiusM = r.num(r.at(t, "radius_m"), "trees.radius_m");
+    if (m.radiusM <= 0) r.fail("a tree's radius_m is not positive");
+    p.trees.push_back(m);
+  }
+  if (j.contains("active_furrow")) p.activeFurrow = static_cast<int>(r.num(j["active_furrow"], "active_furrow"));
+  if (p.activeFurrow < 1) r.fail("'active_furrow' is not positive");
+  if (j.contains("plot_grid") && !j["plot_grid"].is_null()) p.plotGridJson = j["plot_grid"].dump();
+  for (const auto& s : r.array(j, "selections"))
+    p.selections.push_back({r.str(s, "name"), r.vec2s(r.at(s, "polygon"), "selections.polygon")});
+  for (const auto& a : r.array(j, "annotations")) {
+    Annotation an;
+    an.kind = r.str(a, "kind", "marker");
+    an.label = r.str(a, "label");
+    an.note = r.str(a, "note");
+    an.vertices = r.vec2s(r.at(a, "vertices"), "annotations.vertices");
+    p.annotations.push_back(an);
+  }
+  if (j.contains("parameters")) {
+    if (!j["parameters"].is_object()) r.fail("'parameters' is not an object");
+    for (const auto& [k, v] : j["parameters"].items()) p.parameters[k] = r.num(v, "parameters." + k);
+  }
+  return p;
+}
+
+void saveProject(const Project& project, const std::string& path) {
+  const std::string text = projectToJson(project);
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throwProcessing(path, "could not write the project file");
+  });
+}
+
+Project loadProject(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throwInput(path, "cannot open the project file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return projectFromJson(ss.str(), path);
+}
+
+std::vector<int> treeNumbers(const std::vector<TreeMark>& trees) {
+  std::map<int, int> count;
+  std::vector<int> out;
+  out.reserve(trees.size());
+  for (const auto& t : trees) out.push_back(++count[t.furrow]);
+  return out;
+}
+
+}  // namespace cc

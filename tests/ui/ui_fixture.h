@@ -1,0 +1,42 @@
+// Shared helpers of the GUI tests: a generated orchard scene written to a temporary LAS file, a MainWindow whose
+// dialogs are recorded instead of shown, and mouse input at projected world coordinates.
+#pragma once
+#include <Eigen/Core>
+#include <QString>
+#include <QStringList>
+#include <memory>
+
+#include "MainWindow.h"
+#include "cropcloud/synth.h"
+
+namespace cc::test {
+
+struct OrchardFile {
+  OrchardScene scene;
+  QString lasPath;
+};
+// Generated once per process (deterministic seed) under the build tree.
+const OrchardFile& orchardFile();
+QString scratchPath(const QString& name);
+
+struct Window {
+  std::unique_ptr<ui::MainWindow> window;
+  QStringList errors;           // titles + texts the app tried to show as error dialogs
+  ui::Dialogs::Answer answer = ui::Dialogs::Answer::No;  // reply to every question
+  int questions = 0;
+};
+// A shown, exposed MainWindow with recording dialogs.
+std::unique_ptr<Window> makeWindow();
+// Opens a map / project through the document controller and waits for the job; returns whether it loaded.
+bool openMapAndWait(Window& w, const QString& path);
+bool openProjectAndWait(Window& w, const QString& path);
+
+// Local frame of the loaded map for an original-frame XY (z at the overlay level).
+Eigen::Vector3d localOf(const ui::MainWindow& w, const Eigen::Vector2d& original);
+// Mouse input on the view at a local-frame world position.
+void pressAt(ui::MainWindow& w, const Eigen::Vector3d& local);
+void moveTo(ui::MainWindow& w, const Eigen::Vector3d& local);
+void releaseAt(ui::MainWindow& w, const Eigen::Vector3d& local);
+void renderNow(ui::MainWindow& w);
+
+}  // namespace cc::test

@@ -1,0 +1,20 @@
+// Dialogs: the questions and messages the application puts to the user, behind std::functions so tests and the
+// headless --screenshot mode can answer them without a modal dialog blocking the event loop.
+#pragma once
+#include <QString>
+#include <functional>
+
+class QWidget;
+
+namespace cc::ui {
+
+struct Dialogs {
+  enum class Answer { Yes, No, Cancel };
+  std::function<void(const QString& title, const QString& text)> error;
+  std::function<Answer(const QString& title, const QString& text, bool withCancel)> ask;
+  std::function<void(const QString& text)> status;  // transient status bar messages
+  // Message boxes parented to window.
+  static Dialogs interactive(QWidget* window);
+};
+
+}  // namespace cc::ui

@@ -1,0 +1,142 @@
+#include "ProjectModel.h"
+
+#include <QFileInfo>
+
+#include "cropcloud/error.h"
+#include "cropcloud/io.h"
+
+namespace cc::ui {
+namespace {
+// Points drawn while the camera moves: enough to read the scene, few enough for software OpenGL.
+constexpr size_t kLodPoints = 1500000;
+}  // namespace
+
+LoadedMap loadMapForView(const std::string& path, Progress& progress) {
+  LoadedMap m;
+  m.map = std::make_shared<Map>(readMap(path, progress));
+  if (m.map->empty()) throwInput(path, "the map holds no points");
+  progress.check(0.9, "indexing points");
+  m.index = std::make_shared<PickIndex>(*m.map);
+  progress.check(0.95, "preparing the view");
+  m.geometry = buildPointGeometry(*m.map, kLodPoints);
+  return m;
+}
+
+ProjectModel::ProjectModel(QObject* parent) : QObject(parent) {
+  connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+double ProjectModel::canopyMinHeightM() const {
+  auto it = project_.parameters.find("canopy_min_height_m");
+  return it == project_.parameters.end() ? 0.3 : it->second;
+}
+
+void ProjectModel::setMap(LoadedMap m) {
+  loaded_ = std::move(m);
+  const std::string path = QFileInfo(QString::fromStdString(loaded_.map->sourcePath)).absoluteFilePath().toStdString();
+  project_.mapPaths = {path.empty() ? loaded_.map->sourcePath : path};
+  project_.offset = loaded_.map->offset;
+  emit mapChanged();
+  recomputeGround();
+  recomputeTrees();
+}
+
+void ProjectModel::resetProject(const Project& p, const QString& path) {
+  project_ = p;
+  if (loaded_.map) project_.offset = loaded_.map->offset;
+  fitted_.reset();
+  selectedTree_ = -1;
+  undo_.clear();
+  setPath(path);
+  emit projectReset();
+  recomputeGround();
+  recomputeTrees();
+  emit activeFurrowChanged(project_.activeFurrow);
+}
+
+void ProjectModel::setPath(const QString& path) {
+  path_ = path;
+  emit pathChanged(path);
+}
+
+void ProjectModel::setZRef(const ZRef& z, std::optional<GroundModel> fitted) {
+  project_.zref = z;
+  fitted_ = std::move(fitted);
+  recomputeGround();
+  recomputeTrees();
+}
+
+void ProjectModel::recomputeGround() {
+  ground_.reset();
+  groundProblem_.clear();
+  heights_.clear();
+  if (loaded_.map) {
+    try {
+      if (project_.zref.mode == ZRef::Mode::Ground) {
+        if (fitted_) ground_ = *fitted_;
+        else groundProblem_ = "the ground model has not been fitted yet";
+      } else if (project_.zref.mode != ZRef::Mode::None) {
+        ground_ = zrefPlane(project_.zref, *loaded_.map);
+      }
+    } catch (const Error& e) {
+      groundProblem_ = QString::fromStdString(e.what());
+    }
+    if (ground_) heights_ = heightsAboveGround(*loaded_.map, allIndices(*loaded_.map), *ground_);
+  }
+  emit zrefChanged();
+}
+
+void ProjectModel::recomputeTrees() {
+  metrics_ = {};
+  if (loaded_.map && ground_)
+    metrics_ = computeTreeMetrics(*loaded_.map, *loaded_.index, *ground_, project_.trees, canopyMinHeightM());
+  else
+    for (size_t k = 0; k < project_.trees.size(); ++k) {
+      // Without a z-ref the positions and radii are still shown; heights wait for it.
+      TreeRow r;
+      r.furrow = project_.trees[k].furrow;
+      r.tree = treeNumbers(project_.trees)[k];
+      r.centre = project_.trees[k].centre;
+      r.radiusM = project_.trees[k].radiusM;
+      r.crownDiameterM = 2 * r.radiusM;
+      r.canopyHeightM = r.treeToTreeM = std::numeric_limits<double>::quiet_NaN();
+      metrics_.trees.push_back(r);
+    }
+  if (selectedTree_ >= static_cast<int>(project_.trees.size())) selectTree(-1);
+  emit treesChanged();
+}
+
+void ProjectModel::insertTree(int index, const TreeMark& t) {
+  project_.trees.insert(project_.trees.begin() + index, t);
+  recomputeTrees();
+}
+
+void ProjectModel::removeTree(int index) {
+  project_.trees.erase(project_.trees.begin() + index);
+  if (selectedTree_ == index) selectTree(-1);
+  recomputeTrees();
+}
+
+void ProjectModel::setTree(int index, const TreeMark& t) {
+  project_.trees[static_cast<size_t>(index)] = t;
+  recomputeTrees();
+}
+
+void ProjectModel::setActiveFurrow(int furrow) {
+  project_.activeFurrow = furrow;
+  emit activeFurrowChanged(furrow);
+}
+
+void ProjectModel::setParameter(const std::string& name, double value) {
+  project_.parameters[name] = value;
+  emit parametersChanged();
+  recomputeTrees();
+}
+
+void ProjectModel::selectTree(int index) {
+  if (index == selectedTree_) return;
+  selectedTree_ = index;
+  emit selectedTreeChanged(index);
+}
+
+}  // namespace cc::ui

@@ -1,0 +1,90 @@
+// ProjectModel: the QObject wrapper of cc::Project and of what is derived from it (the loaded map, the z-ref
+// ground model, heights above it, the tree metrics). The one source of truth: views and panels observe its
+// fine-grained signals; edits arrive only through QUndoCommands (commands/) calling the mutators below.
+#pragma once
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+#include <optional>
+
+#include "cropcloud/ground.h"
+#include "cropcloud/project.h"
+#include "jobs/TreeMetrics.h"
+#include "view/PickIndex.h"
+#include "view/PointLayer.h"
+
+namespace cc::ui {
+
+// A map as the load job delivers it: the data, its pick index and the VTK geometry, all built off the UI thread.
+struct LoadedMap {
+  std::shared_ptr<Map> map;
+  std::shared_ptr<PickIndex> index;
+  PointGeometry geometry;
+};
+LoadedMap loadMapForView(const std::string& path, Progress& progress);
+
+class ProjectModel : public QObject {
+  Q_OBJECT
+ public:
+  explicit ProjectModel(QObject* parent = nullptr);
+
+  const Project& project() const { return project_; }
+  const LoadedMap& loaded() const { return loaded_; }
+  std::shared_ptr<const Map> map() const { return loaded_.map; }
+  bool hasMap() const { return loaded_.map != nullptr; }
+  QUndoStack* undoStack() { return &undo_; }
+  const QString& path() const { return path_; }
+  bool modified() const { return !undo_.isClean(); }
+
+  // The z-ref as a ground model (local frame), when one is set and valid; heights above it per point.
+  const GroundModel* ground() const { return ground_ ? &*ground_ : nullptr; }
+  const std::vector<float>& heights() const { return heights_; }
+  QString groundProblem() const { return groundProblem_; }
+  const TreeMetrics& treeMetrics() const { return metrics_; }
+  double canopyMinHeightM() const;
+
+  // Whole-document operations (not undoable; they clear the undo stack).
+  void setMap(LoadedMap m);                       // keeps the project's edits, records the map path
+  void resetProject(const Project& p, const QString& path);
+  void setPath(const QString& path);
+  void markSaved() { undo_.setClean(); }
+
+  // Mutators for commands/ only.
+  void setZRef(const ZRef& z, std::optional<GroundModel> fitted = std::nullopt);
+  void insertTree(int index, const TreeMark& t);
+  void removeTree(int index);
+  void setTree(int index, const TreeMark& t);
+  void setActiveFurrow(int furrow);
+  void setParameter(const std::string& name, double value);
+
+  // View state shared by the table and the tree tool (not part of the document).
+  int selectedTree() const { return selectedTree_; }
+  void selectTree(int index);
+
+ signals:
+  void mapChanged();
+  void zrefChanged();
+  void treesChanged();
+  void activeFurrowChanged(int furrow);
+  void projectReset();
+  void pathChanged(const QString& path);
+  void modifiedChanged(bool modified);
+  void selectedTreeChanged(int index);
+  void parametersChanged();
+
+ private:
+  void recomputeGround();
+  void recomputeTrees();
+  Project project_;
+  LoadedMap loaded_;
+  std::optional<GroundModel> ground_, fitted_;
+  QString groundProblem_;
+  std::vector<float> heights_;
+  TreeMetrics metrics_;
+  QUndoStack undo_;
+  QString path_;
+  int selectedTree_ = -1;
+};
+
+}  // namespace cc::ui

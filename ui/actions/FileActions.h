@@ -1,0 +1,28 @@
+// File menu reactions (ParaView style): open map / project, recent files, save, save as, screenshot, quit.
+#pragma once
+#include <QObject>
+
+class QMainWindow;
+class QMenu;
+
+namespace cc::ui {
+class DocumentController;
+class CloudView;
+struct Dialogs;
+
+class FileActions : public QObject {
+  Q_OBJECT
+ public:
+  FileActions(QMainWindow* window, DocumentController* docs, CloudView* view, Dialogs* dialogs);
+  void openAny(const QString& path);  // .cropcloud -> project, anything else -> map
+
+ private:
+  void rebuildRecent();
+  QMainWindow* window_;
+  DocumentController* docs_;
+  CloudView* view_;
+  Dialogs* dialogs_;
+  QMenu* recent_;
+};
+
+}  // namespace cc::ui

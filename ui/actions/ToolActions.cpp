@@ -1,0 +1,50 @@
+#include "actions/ToolActions.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QMainWindow>
+#include <QMenuBar>
+#include <QToolBar>
+
+#include "tools/TreeTool.h"
+#include "tools/ZRefTool.h"
+#include "view/CloudView.h"
+#include "view/ScenePresenter.h"
+
+namespace cc::ui {
+
+ToolActions::ToolActions(QMainWindow* w, ProjectModel* model, CloudView* view, ScenePresenter* scene)
+    : QObject(w), view_(view), scene_(scene), window_(w) {
+  group_ = new QActionGroup(this);
+  menu_ = w->menuBar()->addMenu(tr("&Tools"));
+  bar_ = w->addToolBar(tr("Tools"));
+  bar_->setObjectName("toolsToolbar");
+  zrefTool_ = new ZRefTool(model, this);
+  treeTool_ = new TreeTool(model, this);
+  navigate_ = add(tr("&Navigate"), Qt::Key_N, nullptr, tr("Orbit, pan and zoom (N)"));
+  zrefAction_ = add(tr("&Z-ref"), Qt::Key_Z, zrefTool_, tr("Click ground points to set the reference plane (Z)"));
+  treesAction_ = add(tr("T&rees"), Qt::Key_C, treeTool_,
+                     tr("Top view: click a tree centre and drag its canopy radius; Space = new furrow (C)"));
+  navigate_->setChecked(true);
+  for (Tool* t : {static_cast<Tool*>(zrefTool_), static_cast<Tool*>(treeTool_)})
+    connect(t, &Tool::message, this, &ToolActions::message);
+}
+
+QAction* ToolActions::add(const QString& text, const QKeySequence& key, Tool* tool, const QString& tip) {
+  QAction* a = menu_->addAction(text);
+  a->setCheckable(true);
+  a->setShortcut(key);
+  a->setToolTip(tip);
+  a->setStatusTip(tip);
+  group_->addAction(a);
+  bar_->addAction(a);
+  connect(a, &QAction::toggled, this, [this, tool](bool on) {
+    if (!on) return;
+    view_->setTool(tool);
+    scene_->setTool(tool);
+    if (tool) emit message(tool->name() + ": " + qobject_cast<QAction*>(sender())->statusTip());
+  });
+  return a;
+}
+
+}  // namespace cc::ui

@@ -1,0 +1,57 @@
+#include "panels/TableExport.h"
+
+#include <QAbstractItemModel>
+#include <QItemSelectionModel>
+#include <QTableView>
+#include <fstream>
+#include <set>
+
+#include "cropcloud/error.h"
+#include "cropcloud/io.h"
+
+namespace cc::ui {
+namespace {
+QString csvField(QString s) {
+  if (s.contains(',') || s.contains('"') || s.contains('\n')) s = '"' + s.replace('"', "\"\"") + '"';
+  return s;
+}
+}  // namespace
+
+QString tableAsTsv(const QTableView* view) {
+  const QAbstractItemModel* m = view->model();
+  std::set<int> rows, cols;
+  for (const QModelIndex& i : view->selectionModel()->selectedIndexes()) rows.insert(i.row()), cols.insert(i.column());
+  if (rows.empty())
+    for (int r = 0; r < m->rowCount(); ++r) rows.insert(r);
+  if (cols.empty())
+    for (int c = 0; c < m->columnCount(); ++c) cols.insert(c);
+  QStringList lines, header;
+  for (int c : cols) header << m->headerData(c, Qt::Horizontal).toString();
+  lines << header.join('\t');
+  for (int r : rows) {
+    QStringList f;
+    for (int c : cols) f << m->index(r, c).data(Qt::DisplayRole).toString();
+    lines << f.join('\t');
+  }
+  return lines.join('\n') + '\n';
+}
+
+void writeTableCsv(const QAbstractItemModel* m, const QString& path) {
+  QStringList lines, header;
+  for (int c = 0; c < m->columnCount(); ++c) header << csvField(m->headerData(c, Qt::Horizontal, Qt::UserRole).toString());
+  lines << header.join(',');
+  for (int r = 0; r < m->rowCount(); ++r) {
+    QStringList f;
+    for (int c = 0; c < m->columnCount(); ++c) f << csvField(m->index(r, c).data(Qt::EditRole).toString());
+    lines << f.join(',');
+  }
+  const std::string text = (lines.join('\n') + '\n').toStdString();
+  writeAtomically(path.toStdString(), [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throwProcessing(path.toStdString(), "could not write the table");
+  });
+}
+
+}  // namespace cc::ui

@@ -1,0 +1,15 @@
+// Copy and CSV export for any result table: what the user sees (sorted order, displayed columns) is what goes out.
+#pragma once
+#include <QString>
+
+class QAbstractItemModel;
+class QTableView;
+
+namespace cc::ui {
+
+// Tab-separated text of the selected cells (whole table when nothing is selected), with the header row.
+QString tableAsTsv(const QTableView* view);
+// Writes the table as CSV (header row, full precision values from Qt::EditRole); throws cc::Error on failure.
+void writeTableCsv(const QAbstractItemModel* model, const QString& path);
+
+}  // namespace cc::ui

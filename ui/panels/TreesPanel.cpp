@@ -1,0 +1,120 @@
+#include "panels/TreesPanel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QFileDialog>
+#include <QHeaderView>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "ProjectModel.h"
+#include "panels/ResultTableModel.h"
+#include "panels/TableExport.h"
+
+namespace cc::ui {
+namespace {
+QTableView* makeView(QAbstractItemModel* m, QWidget* parent) {
+  auto* v = new QTableView(parent);
+  v->setModel(m);
+  v->setSortingEnabled(true);
+  v->setSelectionBehavior(QAbstractItemView::SelectRows);
+  v->setAlternatingRowColors(true);
+  v->verticalHeader()->hide();
+  v->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  auto* copy = new QAction(QObject::tr("Copy"), v);
+  copy->setShortcut(QKeySequence::Copy);
+  copy->setShortcutContext(Qt::WidgetShortcut);
+  QObject::connect(copy, &QAction::triggered, v, [v] { QApplication::clipboard()->setText(tableAsTsv(v)); });
+  v->addAction(copy);
+  v->setContextMenuPolicy(Qt::ActionsContextMenu);
+  return v;
+}
+}  // namespace
+
+TreesPanel::TreesPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+  trees_ = new ResultTableModel({{tr("Furrow"), "furrow", 0}, {tr("Tree"), "tree", 0}, {tr("X"), "x", 3},
+                                 {tr("Y"), "y", 3}, {tr("Radius (m)"), "radius", 2},
+                                 {tr("Canopy height (m)"), "canopy_height", 2},
+                                 {tr("Crown diameter (m)"), "crown_diameter", 2},
+                                 {tr("Tree-to-tree (m)"), "tree_to_tree", 2}},
+                                this);
+  furrows_ = new ResultTableModel({{tr("Furrow"), "furrow", 0}, {tr("Trees"), "n_trees", 0},
+                                   {tr("Mean canopy height (m)"), "mean_canopy_height", 2},
+                                   {tr("Mean crown diameter (m)"), "mean_crown_diameter", 2},
+                                   {tr("Mean tree-to-tree (m)"), "mean_tree_to_tree", 2},
+                                   {tr("To next furrow (m)"), "furrow_to_next", 2}},
+                                  this);
+  treesSorted_ = new QSortFilterProxyModel(this);
+  treesSorted_->setSourceModel(trees_);
+  treesSorted_->setSortRole(Qt::EditRole);
+  treesView_ = makeView(treesSorted_, this);
+  furrowsView_ = makeView(furrows_, this);
+  summary_ = new QLabel(this);
+  summary_->setWordWrap(true);
+
+  auto* newFurrow = new QPushButton(tr("New furrow (Space)"), this);
+  auto* exportTrees = new QPushButton(tr("Export trees CSV..."), this);
+  auto* exportFurrows = new QPushButton(tr("Export furrows CSV..."), this);
+  connect(newFurrow, &QPushButton::clicked, this, &TreesPanel::newFurrowRequested);
+  connect(exportTrees, &QPushButton::clicked, this, [this] { exportCsv(trees_, "trees.csv"); });
+  connect(exportFurrows, &QPushButton::clicked, this, [this] { exportCsv(furrows_, "furrows.csv"); });
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(newFurrow);
+  buttons->addStretch();
+  buttons->addWidget(exportTrees);
+  buttons->addWidget(exportFurrows);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(summary_);
+  layout->addWidget(treesView_, 3);
+  layout->addWidget(furrowsView_, 1);
+  layout->addLayout(buttons);
+
+  connect(model_, &ProjectModel::treesChanged, this, &TreesPanel::refresh);
+  connect(model_, &ProjectModel::activeFurrowChanged, this, &TreesPanel::refresh);
+  connect(treesView_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& cur) {
+            if (cur.isValid()) model_->selectTree(treesSorted_->mapToSource(cur).row());
+          });
+  connect(model_, &ProjectModel::selectedTreeChanged, this, [this](int i) {
+    if (i < 0 || i >= trees_->rowCount()) return treesView_->clearSelection();
+    treesView_->selectRow(treesSorted_->mapFromSource(trees_->index(i, 0)).row());
+  });
+  refresh();
+}
+
+void TreesPanel::refresh() {
+  const TreeMetrics& m = model_->treeMetrics();
+  std::vector<std::vector<double>> rows;
+  for (const TreeRow& t : m.trees)
+    rows.push_back({double(t.furrow), double(t.tree), t.centre.x(), t.centre.y(), t.radiusM, t.canopyHeightM,
+                    t.crownDiameterM, t.treeToTreeM});
+  trees_->setRows(std::move(rows));
+  std::vector<std::vector<double>> frows;
+  for (const FurrowRow& f : m.furrows)
+    frows.push_back({double(f.furrow), double(f.trees), f.meanCanopyHeightM, f.meanCrownDiameterM, f.meanTreeToTreeM,
+                     f.furrowToNextM});
+  furrows_->setRows(std::move(frows));
+  QString s = tr("Active furrow: %1. %2 trees.").arg(model_->project().activeFurrow).arg(m.trees.size());
+  if (!model_->ground()) s += tr(" Set a z-ref to measure canopy heights.");
+  summary_->setText(s);
+  const int sel = model_->selectedTree();
+  if (sel >= 0 && sel < trees_->rowCount()) treesView_->selectRow(treesSorted_->mapFromSource(trees_->index(sel, 0)).row());
+}
+
+void TreesPanel::exportCsv(ResultTableModel* table, const QString& name) {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export CSV"), name, tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  try {
+    writeTableCsv(table, path);
+  } catch (const std::exception& e) {
+    emit exportFailed(QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace cc::ui

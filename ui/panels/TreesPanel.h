@@ -1,0 +1,37 @@
+// TreesPanel: seed 002's results, live — one row per tree (furrow, tree, x, y, radius, canopy height, crown
+// diameter, tree-to-tree distance) and one per furrow (averages, furrow-to-furrow distance). Sortable, copyable
+// (Ctrl+C), CSV export; selecting a tree row selects the tree in the view and back.
+#pragma once
+#include <QWidget>
+
+class QTableView;
+class QSortFilterProxyModel;
+class QLabel;
+
+namespace cc::ui {
+class ProjectModel;
+class ResultTableModel;
+
+class TreesPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit TreesPanel(ProjectModel* model, QWidget* parent = nullptr);
+  ResultTableModel* treesTable() const { return trees_; }
+  ResultTableModel* furrowsTable() const { return furrows_; }
+  QTableView* treesView() const { return treesView_; }
+
+ signals:
+  void newFurrowRequested();
+  void exportFailed(const QString& message);
+
+ private:
+  void refresh();
+  void exportCsv(ResultTableModel* table, const QString& name);
+  ProjectModel* model_;
+  ResultTableModel *trees_, *furrows_;
+  QSortFilterProxyModel* treesSorted_;
+  QTableView *treesView_, *furrowsView_;
+  QLabel* summary_;
+};
+
+}  // namespace cc::ui

@@ -1,0 +1,163 @@
+#include "view/Colouring.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <vtkColorTransferFunction.h>
+#include <vtkLookupTable.h>
+#include <vtkMath.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVariant.h>
+
+namespace cc::ui {
+namespace {
+
+// Viridis control points: perceptually ordered and readable for colour-blind users.
+const double kViridis[][3] = {{0.267, 0.005, 0.329}, {0.283, 0.141, 0.458}, {0.254, 0.265, 0.530},
+                              {0.207, 0.372, 0.553}, {0.164, 0.471, 0.558}, {0.128, 0.567, 0.551},
+                              {0.135, 0.659, 0.518}, {0.267, 0.749, 0.441}, {0.478, 0.821, 0.318},
+                              {0.741, 0.873, 0.150}, {0.993, 0.906, 0.144}};
+
+vtkSmartPointer<vtkColorTransferFunction> ramp(double lo, double hi) {
+  auto f = vtkSmartPointer<vtkColorTransferFunction>::New();
+  const int n = 11;
+  for (int i = 0; i < n; ++i)
+    f->AddRGBPoint(lo + (hi - lo) * i / (n - 1), kViridis[i][0], kViridis[i][1], kViridis[i][2]);
+  return f;
+}
+
+// 1st and 99th percentiles of a sample of values (a stride sample keeps this fast on 20 M points).
+std::pair<double, double> robustRange(const std::vector<float>& v) {
+  std::vector<float> s;
+  const size_t step = std::max<size_t>(1, v.size() / 200000);
+  for (size_t i = 0; i < v.size(); i += step)
+    if (std::isfinite(v[i])) s.push_back(v[i]);
+  if (s.empty()) return {0, 1};
+  const size_t a = s.size() / 100, b = s.size() - 1 - s.size() / 100;
+  std::nth_element(s.begin(), s.begin() + a, s.end());
+  const double lo = s[a];
+  std::nth_element(s.begin(), s.begin() + b, s.end());
+  const double hi = s[b];
+  return {lo, hi > lo ? hi : lo + 1};
+}
+
+Colouring continuous(const std::vector<float>& v, const QString& title) {
+  const auto [lo, hi] = robustRange(v);
+  auto f = ramp(lo, hi);
+  unsigned char table[256][3];
+  for (int i = 0; i < 256; ++i) {
+    double c[3];
+    f->GetColor(lo + (hi - lo) * i / 255.0, c);
+    for (int k = 0; k < 3; ++k) table[i][k] = static_cast<unsigned char>(std::lround(c[k] * 255));
+  }
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
+  unsigned char* out = rgb->GetPointer(0);
+  const double scale = 255.0 / (hi - lo);
+  for (size_t i = 0; i < v.size(); ++i) {
+    const int k = std::isfinite(v[i]) ? std::clamp(static_cast<int>((v[i] - lo) * scale), 0, 255) : 0;
+    std::copy(table[k], table[k] + 3, out + 3 * i);
+  }
+  return {rgb, f, title};
+}
+
+void categoryColour(int c, unsigned char out[3]) {
+  // Golden-angle hues give neighbouring ids clearly different colours.
+  const double h = std::fmod(c * 0.618033988749895, 1.0);
+  double rgb[3];
+  vtkMath::HSVToRGB(h, 0.65, 0.95, rgb, rgb + 1, rgb + 2);
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<unsigned char>(rgb[k] * 255);
+}
+
+Colouring categorical(const std::vector<int>& labels, const QString& title, bool asprs) {
+  std::map<int, size_t> present;
+  for (int l : labels) ++present[l];
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  lut->IndexedLookupOn();
+  lut->SetNumberOfTableValues(static_cast<vtkIdType>(std::min<size_t>(present.size(), 64)));
+  std::map<int, std::array<unsigned char, 3>> colour;
+  static const std::map<int, std::array<unsigned char, 3>> kAsprs = {
+      {0, {160, 160, 160}}, {1, {200, 200, 200}}, {2, {166, 118, 60}}, {3, {144, 238, 144}},
+      {4, {60, 179, 60}},   {5, {0, 110, 0}},     {6, {220, 60, 60}},  {7, {255, 0, 255}},
+      {9, {60, 120, 255}},  {17, {255, 200, 0}}};
+  vtkIdType slot = 0;
+  for (const auto& [l, n] : present) {
+    std::array<unsigned char, 3> c{};
+    if (l < 0)
+      c = {90, 90, 90};
+    else if (asprs && kAsprs.count(l))
+      c = kAsprs.at(l);
+    else
+      categoryColour(l, c.data());
+    colour[l] = c;
+    if (slot < lut->GetNumberOfTableValues()) {
+      lut->SetTableValue(slot++, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+      lut->SetAnnotation(vtkVariant(l), (asprs ? className(l) : l < 0 ? QString("none") : QString::number(l))
+                                            .toStdString());
+    }
+  }
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(static_cast<vtkIdType>(labels.size()));
+  unsigned char* out = rgb->GetPointer(0);
+  for (size_t i = 0; i < labels.size(); ++i) std::copy(colour[labels[i]].begin(), colour[labels[i]].end(), out + 3 * i);
+  return {rgb, lut, title};
+}
+
+}  // namespace
+
+QString colourByName(ColourBy c) {
+  switch (c) {
+    case ColourBy::Elevation: return "Elevation";
+    case ColourBy::Height: return "Height above ground";
+    case ColourBy::Intensity: return "Intensity";
+    case ColourBy::Classification: return "Classification";
+    case ColourBy::Rgb: return "RGB";
+    case ColourBy::Cluster: return "Cluster";
+    case ColourBy::Plot: return "Plot";
+  }
+  return {};
+}
+
+QString className(int c) {
+  static const std::map<int, const char*> names = {
+      {0, "never classified"}, {1, "unclassified"}, {2, "ground"}, {3, "low vegetation"},
+      {4, "medium vegetation"}, {5, "high vegetation"}, {6, "building"}, {7, "noise"},
+      {9, "water"}, {17, "bridge"}};
+  auto it = names.find(c);
+  return QString("%1 %2").arg(c).arg(it == names.end() ? "class" : it->second);
+}
+
+Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* heights,
+                    const std::vector<int>* labels) {
+  if (mode == ColourBy::Height && heights && heights->size() == map.size())
+    return continuous(*heights, "Height above z-ref (m)");
+  if (mode == ColourBy::Intensity && map.hasIntensity())
+    return continuous(std::vector<float>(map.intensity.begin(), map.intensity.end()), "Intensity");
+  if (mode == ColourBy::Classification && map.hasClassification())
+    return categorical(std::vector<int>(map.classification.begin(), map.classification.end()), "Class", true);
+  if ((mode == ColourBy::Cluster || mode == ColourBy::Plot) && labels && labels->size() == map.size())
+    return categorical(*labels, colourByName(mode), false);
+  if (mode == ColourBy::Rgb && map.hasRgb()) {
+    auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(static_cast<vtkIdType>(map.size()));
+    unsigned char* out = rgb->GetPointer(0);
+    // LAS stores 16-bit channels, but many writers put 8-bit values in them: scale by the actual maximum.
+    uint16_t mx = 0;
+    for (const auto& c : map.rgb) mx = std::max({mx, c[0], c[1], c[2]});
+    const double s = mx > 255 ? 255.0 / 65535.0 : 1.0;
+    for (size_t i = 0; i < map.size(); ++i)
+      for (int k = 0; k < 3; ++k) out[3 * i + k] = static_cast<unsigned char>(map.rgb[i][k] * s);
+    return {rgb, nullptr, "RGB"};
+  }
+  std::vector<float> z(map.size());
+  for (size_t i = 0; i < map.size(); ++i) z[i] = static_cast<float>(map.points[i].z() + map.offset.z());
+  Colouring c = continuous(z, "Elevation (m)");
+  if (mode != ColourBy::Elevation) c.title = "Elevation (m) - " + colourByName(mode) + " not available";
+  return c;
+}
+
+}  // namespace cc::ui
