@@ -69,7 +69,11 @@ void MainWindow::buildEditMenu() {
   QAction* undo = model_->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = model_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  // Ctrl+Shift+Z everywhere, plus the platform's own redo key when it differs (a duplicate would be ambiguous).
+  QList<QKeySequence> redoKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)};
+  for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::Redo))
+    if (!redoKeys.contains(k)) redoKeys << k;
+  redo->setShortcuts(redoKeys);
   edit->addAction(undo);
   edit->addAction(redo);
 }
@@ -89,12 +93,15 @@ void MainWindow::buildDocks() {
   connect(layers_, &LayersPanel::layerToggled, scene_, &ScenePresenter::setLayerVisible);
   dock(tr("Layers"), "layersDock", layers_, Qt::LeftDockWidgetArea);
   zref_ = new ZRefPanel(model_, this);
-  dock(tr("Z-ref"), "zrefDock", zref_, Qt::LeftDockWidgetArea);
+  QDockWidget* zrefDock = dock(tr("Z-ref"), "zrefDock", zref_, Qt::LeftDockWidgetArea);
+  resizeDocks({zrefDock}, {300}, Qt::Horizontal);
   connect(zref_, &ZRefPanel::fitRequested, this, &MainWindow::fitGround);
   connect(zref_, &ZRefPanel::hideBelowChanged, this,
           [this] { scene_->setHideBelow(zref_->hideBelow(), zref_->hideMarginM()); });
   trees_ = new TreesPanel(model_, this);
-  dock(tr("Trees"), "treesDock", trees_, Qt::BottomDockWidgetArea);
+  QDockWidget* treesDock = dock(tr("Trees"), "treesDock", trees_, Qt::BottomDockWidgetArea);
+  // The view is what users look at: the table starts short and the side panels narrow.
+  resizeDocks({treesDock}, {230}, Qt::Vertical);
   connect(trees_, &TreesPanel::newFurrowRequested, this, [this] { tools_->treeTool()->newFurrow(); });
   connect(trees_, &TreesPanel::exportFailed, this, [this](const QString& m) { dialogs_.error(tr("Export"), m); });
 }

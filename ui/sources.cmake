@@ -22,5 +22,6 @@ list(APPEND UI_SOURCES
   view/Overlay.cpp view/Overlay.h
   view/PickIndex.cpp view/PickIndex.h
   view/PointLayer.cpp view/PointLayer.h
+  view/ScaleBar.cpp view/ScaleBar.h
   view/SceneLayers.cpp view/SceneLayers.h
   view/ScenePresenter.cpp view/ScenePresenter.h)

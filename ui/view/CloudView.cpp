@@ -12,7 +12,6 @@
 #include <vtkCaptionActor2D.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkLegendScaleActor.h>
 #include <vtkObjectFactory.h>
 #include <vtkOrientationMarkerWidget.h>
 #include <vtkRenderWindowInteractor.h>
@@ -77,13 +76,9 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   legend_->VisibilityOff();
   renderer_->AddActor2D(legend_);
 
-  scale_ = vtkSmartPointer<vtkLegendScaleActor>::New();
-  scale_->AllAxesOff();
-  scale_->LegendVisibilityOn();
-  scale_->SetLabelModeToDistance();
-  styleText(scale_->GetLegendLabelProperty(), 13);
-  styleText(scale_->GetLegendTitleProperty(), 13);
-  renderer_->AddViewProp(scale_);
+  scale_.attach(renderer_);
+  // The scale bar follows every zoom: recompute it just before each frame.
+  renderer_->AddObserver(vtkCommand::StartEvent, this, &CloudView::onFrame);
 
   auto* iren = interactor();
   for (vtkInteractorStyle* s : {static_cast<vtkInteractorStyle*>(vtkInteractorStyleTrackballCamera::New()),
@@ -108,6 +103,16 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
 }
 
 CloudView::~CloudView() = default;
+
+void CloudView::onFrame(vtkObject*, unsigned long, void*) {
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const int* size = renderer_->GetSize();
+  const double h = std::max(1, size[1]);
+  const double mpp = cam->GetParallelProjection()
+                         ? 2 * cam->GetParallelScale() / h
+                         : 2 * std::tan(cam->GetViewAngle() * M_PI / 360.0) * cam->GetDistance() / h;
+  scale_.update(mpp, size[0], size[1]);
+}
 
 void CloudView::onStart(vtkObject*, unsigned long, void*) {
   points_.setInteracting(true);
@@ -167,6 +172,7 @@ void CloudView::resetView() {
     }
   }
   renderer_->ResetCamera();
+  if (!top_) cam->Zoom(1.5);
   if (top_ && map_ && !map_->empty()) {
     const Bounds b = localBounds(*map_);
     const double aspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());

@@ -11,11 +11,11 @@
 #include "tools/Tool.h"
 #include "view/Colouring.h"
 #include "view/PointLayer.h"
+#include "view/ScaleBar.h"
 
 #include <vtkRenderer.h>
 class vtkScalarBarActor;
 class vtkOrientationMarkerWidget;
-class vtkLegendScaleActor;
 class vtkInteractorStyle;
 class vtkObject;
 
@@ -57,12 +57,13 @@ class CloudView : public QVTKOpenGLNativeWidget {
   bool routeToTool(QEvent* e);
   void onStart(vtkObject*, unsigned long, void*);
   void onEnd(vtkObject*, unsigned long, void*);
+  void onFrame(vtkObject*, unsigned long, void*);
   void applyCameraMode();
   double worldPerPixelAt(double depth) const;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkScalarBarActor> legend_;
   vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
-  vtkSmartPointer<vtkLegendScaleActor> scale_;
+  ScaleBar scale_;
   std::vector<vtkSmartPointer<vtkInteractorStyle>> styles_;
   PointLayer points_;
   std::shared_ptr<const Map> map_;
