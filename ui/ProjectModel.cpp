@@ -7,8 +7,9 @@
 
 namespace cc::ui {
 namespace {
-// Points drawn while the camera moves: enough to read the scene, few enough for software OpenGL.
-constexpr size_t kLodPoints = 1500000;
+// Points drawn while the camera moves: enough to read the scene, few enough for software OpenGL (bench_ui measured
+// about 1.5 us per drawn point under Xvfb/llvmpipe on the shared 2-core machine).
+constexpr size_t kLodPoints = 400000;
 }  // namespace
 
 LoadedMap loadMapForView(const std::string& path, Progress& progress) {
