@@ -49,6 +49,17 @@ MainWindow::MainWindow(QWidget* parent)
   connect(model_, &ProjectModel::modifiedChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::pathChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::mapChanged, this, &MainWindow::updateTitle);
+  // A project saved with a fitted ground stores the method, not the model: refit it when the project opens.
+  connect(model_, &ProjectModel::projectReset, this, [this] {
+    const ZRef z = model_->project().zref;
+    if (z.mode != ZRef::Mode::Ground || model_->ground() || !model_->hasMap()) return;
+    auto map = model_->map();
+    jobs_->run<GroundModel>(
+        tr("Refitting ground (%1)").arg(QString::fromStdString(z.groundMethod)),
+        [map, z](Progress& p) { return fitGroundByName(*map, allIndices(*map), z.groundMethod, p); },
+        [this, z](GroundModel& g) { model_->setZRef(z, g); },
+        [this](const QString& msg) { dialogs_.error(tr("Ground fitting failed"), msg); });
+  });
   updateTitle();
   resize(1500, 950);
 }
