@@ -35,7 +35,7 @@ struct KMeansParams {
   int k = 0;                   // number of clusters (seed 000: the plot count; seed 001: K = 4 touching plants)
   bool useZ = false;           // false: cluster on (x, y) (plots, plants seen from above); true: (x, y, z)
   int maxIterations = 100;     // Lloyd iterations at most
-  double toleranceM = 1e-4;    // stop when no centre moves more than this (metres)
+  double toleranceM = 1e-3;    // stop when no centre moves more than this (metres): 1 mm is below any plot/plant need
   uint64_t seed = 1;           // k-means++ seeding is random but reproducible for a seed
   size_t seedingSample = 50000;  // k-means++ runs on at most this many points (a deterministic sample)
 };
@@ -49,7 +49,7 @@ struct KMeansResult {
   double inertia = 0;  // sum of squared distances to the assigned centre (in the clustered dimensions)
 };
 
-// k-means++ seeding, then exact Lloyd iterations accelerated with Hamerly's bounds (the same result as plain
+// Greedy k-means++ seeding (2 + ln k candidates per step), then exact Lloyd iterations accelerated with Hamerly's bounds (the same result as plain
 // Lloyd, far fewer distance computations). An emptied cluster is re-seeded at the point farthest from its centre.
 // Throws Usage on k <= 0, k > idx.size(), empty idx, maxIterations < 1, toleranceM < 0.
 KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& params,

@@ -12,9 +12,10 @@ namespace cc {
 
 namespace {
 
+// The coordinates travel with the item so distance checks read contiguous memory instead of chasing idx.
 struct Item {
   uint64_t key;  // column: (ix << 32) | iy, both >= 1 so that iy - 1 never underflows
-  float z;
+  float x, y, z;
   uint32_t pos;  // position in the selection
   bool operator<(const Item& o) const { return key != o.key ? key < o.key : (z != o.z ? z < o.z : pos < o.pos); }
 };
@@ -62,7 +63,7 @@ ClusterSet euclideanClusters(const Map& map, const Indices& idx, const Euclidean
     const auto& p = map.points[idx[k]];
     const uint64_t ix = uint64_t(std::floor((p.x() - x0) / tol)) + 1;
     const uint64_t iy = uint64_t(std::floor((p.y() - y0) / tol)) + 1;
-    items[k] = {(ix << 32) | iy, p.z(), uint32_t(k)};
+    items[k] = {(ix << 32) | iy, p.x(), p.y(), p.z(), uint32_t(k)};
   }
   std::sort(items.begin(), items.end());
   progress.check(0.3, "clustering: linking");
@@ -81,17 +82,18 @@ ClusterSet euclideanClusters(const Map& map, const Indices& idx, const Euclidean
   UnionFind uf(n);  // over sorted positions
   const float tolf = float(tol);
   const double tol2 = tol * tol;
+  auto near = [tol2](const Item& a, const Item& b) {
+    const double dx = double(a.x) - b.x, dy = double(a.y) - b.y, dz = double(a.z) - b.z;
+    return dx * dx + dy * dy + dz * dz <= tol2;
+  };
   auto linkWindow = [&](size_t a, size_t c) {
     // Point a against the points of column c with z in [z_a - tol, z_a + tol].
     const float za = items[a].z;
     const uint32_t b0 = colStart[c], b1 = colStart[c + 1];
     const Item* first = std::lower_bound(items.data() + b0, items.data() + b1, za - tolf,
                                          [](const Item& it, float z) { return it.z < z; });
-    const auto& pa = map.points[idx[items[a].pos]];
-    for (const Item* it = first; it != items.data() + b1 && it->z <= za + tolf; ++it) {
-      const auto& pb = map.points[idx[it->pos]];
-      if ((pa - pb).cast<double>().squaredNorm() <= tol2) uf.unite(uint32_t(a), uint32_t(it - items.data()));
-    }
+    for (const Item* it = first; it != items.data() + b1 && it->z <= za + tolf; ++it)
+      if (near(items[a], *it)) uf.unite(uint32_t(a), uint32_t(it - items.data()));
   };
 
   size_t q = 0;  // first column with key >= (ix + 1, iy - 1), advances monotonically
@@ -107,11 +109,8 @@ ClusterSet euclideanClusters(const Map& map, const Indices& idx, const Euclidean
     for (size_t r = q; r < ncol && colKey[r] <= (((ix + 1) << 32) | (iy + 1)); ++r) forward[nf++] = r;
     const uint32_t a0 = colStart[c], a1 = colStart[c + 1];
     for (uint32_t a = a0; a < a1; ++a) {
-      const auto& pa = map.points[idx[items[a].pos]];
-      for (uint32_t b = a + 1; b < a1 && items[b].z <= items[a].z + tolf; ++b) {
-        const auto& pb = map.points[idx[items[b].pos]];
-        if ((pa - pb).cast<double>().squaredNorm() <= tol2) uf.unite(a, b);
-      }
+      for (uint32_t b = a + 1; b < a1 && items[b].z <= items[a].z + tolf; ++b)
+        if (near(items[a], items[b])) uf.unite(a, b);
       for (int f = 0; f < nf; ++f) linkWindow(a, forward[f]);
     }
   }

@@ -38,6 +38,33 @@ struct Lloyd {
     }
     return std::sqrt(s);
   }
+  // Nearest centre of point i and a lower bound on the distance to every other, searching only the centres
+  // that can be nearer than its current centre c: by the triangle inequality a centre q with
+  // |c - q| >= 2 |x - c| cannot be nearer. nbr[c] lists the other centres by ascending distance from c.
+  void boundedSearch(size_t i, int& a, double& u, double& l,
+                     const std::vector<std::vector<std::pair<double, int>>>& nbr) const {
+    const int c = a;
+    const double dc = std::sqrt(dist2(i, c));
+    double b1 = dc, b2 = HUGE_VAL;
+    int best = c;
+    const auto& list = nbr[c];
+    size_t q = 0;
+    for (; q < list.size() && list[q].first < 2 * dc; ++q) {
+      const double d = std::sqrt(dist2(i, list[q].second));
+      if (d < b1) {
+        b2 = b1;
+        b1 = d;
+        best = list[q].second;
+      } else if (d < b2) {
+        b2 = d;
+      }
+    }
+    // Centres not visited are at least |c - q| - |x - c| away.
+    if (q < list.size()) b2 = std::min(b2, list[q].first - dc);
+    a = best;
+    u = b1;
+    l = b2;
+  }
   // Nearest and second-nearest centre of point i.
   void fullSearch(size_t i, int& best, double& u, double& l) const {
     double b1 = HUGE_VAL, b2 = HUGE_VAL;
@@ -68,34 +95,51 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
   std::vector<size_t> sample(m);
   for (size_t s = 0; s < m; ++s) sample[s] = size_t((unsigned __int128)s * n / m);
   std::mt19937_64 rng(p.seed);
-  std::vector<double> d2(m, HUGE_VAL);
-  size_t pick = std::min(m - 1, size_t(uniform01(rng) * double(m)));
-  for (int j = 0; j < k; ++j) {
-    for (int d = 0; d < D; ++d) L.c[size_t(j) * D + d] = x[sample[pick] * D + d];
-    double total = 0;
-    for (size_t s = 0; s < m; ++s) {
-      double t = 0;
-      for (int d = 0; d < D; ++d) {
-        const double e = x[sample[s] * D + d] - L.c[size_t(j) * D + d];
-        t += e * e;
-      }
-      d2[s] = std::min(d2[s], t);
-      total += d2[s];
+  // Greedy k-means++ (as scikit-learn): each step draws 2 + ln k candidates by D^2 sampling and keeps the one that
+  // lowers the potential most. Better seeds mean far fewer Lloyd iterations on fields of similar plots.
+  auto sampleDist2 = [&](size_t s, const double* c) {
+    double t = 0;
+    for (int d = 0; d < D; ++d) {
+      const double e = x[sample[s] * D + d] - c[d];
+      t += e * e;
     }
-    if (j + 1 == k) break;
+    return t;
+  };
+  const int trials = 2 + int(std::log(double(k)));
+  std::vector<double> d2(m), cand(m), bestCand(m);
+  const size_t first = std::min(m - 1, size_t(uniform01(rng) * double(m)));
+  for (int d = 0; d < D; ++d) L.c[d] = x[sample[first] * D + d];
+  double total = 0;
+  for (size_t s = 0; s < m; ++s) total += (d2[s] = sampleDist2(s, &L.c[0]));
+  for (int j = 1; j < k; ++j) {
     if (!(total > 0))
-      throwUsage("k", "the selection has fewer than k = " + std::to_string(k) + " distinct points",
-                 "lower k");
-    double r = uniform01(rng) * total;
-    pick = m - 1;
-    for (size_t s = 0; s < m; ++s) {
-      r -= d2[s];
-      if (r < 0 && d2[s] > 0) {
-        pick = s;
-        break;
+      throwUsage("k", "the selection has fewer than k = " + std::to_string(k) + " distinct points", "lower k");
+    double bestPot = HUGE_VAL;
+    size_t bestPick = 0;
+    for (int t = 0; t < trials; ++t) {
+      double r = uniform01(rng) * total;
+      size_t pick = m - 1;
+      for (size_t s = 0; s < m; ++s) {
+        r -= d2[s];
+        if (r < 0 && d2[s] > 0) {
+          pick = s;
+          break;
+        }
+      }
+      while (d2[pick] == 0 && pick > 0) --pick;
+      double c[3];
+      for (int d = 0; d < D; ++d) c[d] = x[sample[pick] * D + d];
+      double pot = 0;
+      for (size_t s = 0; s < m; ++s) pot += (cand[s] = std::min(d2[s], sampleDist2(s, c)));
+      if (pot < bestPot) {
+        bestPot = pot;
+        bestPick = pick;
+        bestCand.swap(cand);
       }
     }
-    while (d2[pick] == 0 && pick > 0) --pick;
+    for (int d = 0; d < D; ++d) L.c[size_t(j) * D + d] = x[sample[bestPick] * D + d];
+    d2.swap(bestCand);
+    total = bestPot;
     progress.check(0.1 * double(j) / double(k), "k-means: seeding");
   }
 
@@ -105,6 +149,7 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
   for (size_t i = 0; i < n; ++i) L.fullSearch(i, a[i], u[i], l[i]);
   std::vector<double> s(k), move(k), sum(size_t(k) * D);
   std::vector<size_t> cnt(k);
+  std::vector<std::vector<std::pair<double, int>>> nbr(k);
   KMeansResult res;
   for (int it = 1; it <= p.maxIterations; ++it) {
     res.iterations = it;
@@ -164,17 +209,19 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
     progress.check(0.1 + 0.9 * double(it) / double(p.maxIterations), "k-means: iterating");
     // Reassign with the bounds.
     for (int j = 0; j < k; ++j) {
-      double b = HUGE_VAL;
+      auto& list = nbr[j];
+      list.clear();
       for (int q = 0; q < k; ++q)
-        if (q != j) b = std::min(b, L.centreDist(j, q));
-      s[j] = 0.5 * b;
+        if (q != j) list.emplace_back(L.centreDist(j, q), q);
+      std::sort(list.begin(), list.end());
+      s[j] = list.empty() ? HUGE_VAL : 0.5 * list.front().first;
     }
     for (size_t i = 0; i < n; ++i) {
       const double bound = std::max(s[a[i]], l[i]);
       if (u[i] <= bound) continue;
       u[i] = std::sqrt(L.dist2(i, a[i]));
       if (u[i] <= bound) continue;
-      L.fullSearch(i, a[i], u[i], l[i]);
+      L.boundedSearch(i, a[i], u[i], l[i], nbr);
     }
   }
 
