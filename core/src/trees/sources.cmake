@@ -1,0 +1,1 @@
+list(APPEND CORE_SOURCES src/trees/trees.cpp)
