@@ -1,0 +1,1 @@
+list(APPEND CORE_SOURCES src/eval/csv_table.cpp src/eval/metrics.cpp)
