@@ -10,6 +10,10 @@ int main(int argc, char** argv) {
   cc::cli::Runner run;
   cc::cli::addInfo(app, run);
   cc::cli::addConvert(app, run);
+  cc::cli::addHeights(app, run);
+  cc::cli::addPlants(app, run);
+  cc::cli::addTrees(app, run);
+  cc::cli::addEvaluate(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -30,5 +30,9 @@ int guarded(const std::function<int()>& body);
 using Runner = std::function<int()>;
 void addInfo(CLI::App& app, Runner& run);
 void addConvert(CLI::App& app, Runner& run);
+void addHeights(CLI::App& app, Runner& run);
+void addPlants(CLI::App& app, Runner& run);
+void addTrees(CLI::App& app, Runner& run);
+void addEvaluate(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

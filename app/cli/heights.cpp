@@ -1,0 +1,87 @@
+// cropcloud-cli heights MAP --regions REGIONS.geojson [--ground METHOD] [--per-region] [--percentiles ...]
+//   [--pot-height H] --table OUT.csv
+// One row per polygon: id, point count, ground elevation at the polygon's centroid (original frame) and the height
+// statistics of seed 000. The ground is fitted once on the whole map by default (METHOD "auto": the ground helper
+// picks a plane or the local grid model), because a plot polygon often holds too little bare soil for a plane of
+// its own; --per-region fits METHOD inside each polygon instead (seed 000's per-box plane, for boxes that include
+// the ground between plots).
+#include <iostream>
+
+#include "cli/common.h"
+#include "cli/csv_out.h"
+#include "cropcloud/geo.h"
+#include "cropcloud/ground.h"
+#include "cropcloud/heights.h"
+#include "cropcloud/io.h"
+
+namespace cc::cli {
+
+void addHeights(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("heights", "Height statistics above ground per polygon of a GeoJSON file");
+  struct Opts {
+    std::string map, regions, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5";
+    double potHeight = 0;
+    bool perRegion = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("MAP", o->map, "Point-cloud file")->required();
+  cmd->add_option("--regions", o->regions, "GeoJSON FeatureCollection of Polygon/MultiPolygon (original frame)")
+      ->required();
+  cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
+  cmd->add_flag("--per-region", o->perRegion, "Fit the ground inside each polygon instead of once on the map");
+  cmd->add_option("--percentiles", o->percentiles, "Comma-separated percentiles in [0, 100]")->capture_default_str();
+  cmd->add_option("--pot-height", o->potHeight, "Subtract a known pot height from every height (seed 001), m");
+  cmd->add_option("--table", o->table, "Output CSV")->required();
+  cmd->callback([&run, o] {
+    run = [o] {
+      StderrProgress progress;
+      HeightStatsParams hp;
+      hp.percentiles = parseNumberList(o->percentiles, "--percentiles");
+      hp.potHeightM = o->potHeight;
+      const std::vector<Region> regions = readGeoJsonRegions(o->regions);
+      const Map m = readMap(o->map, progress);
+      if (m.empty()) throwInput(o->map, "the map holds no points");
+      GroundModel whole;
+      if (!o->perRegion) whole = fitGroundByName(m, allIndices(m), o->ground, progress);
+      const XYGridIndex index(m);
+      std::vector<std::string> header = {"id", "n_points", "ground_z", "h_max", "h_mean"};
+      for (double p : hp.percentiles) header.push_back(percentileColumnName(p));
+      std::vector<std::vector<std::string>> rows;
+      size_t empty = 0;
+      for (size_t r = 0; r < regions.size(); ++r) {
+        progress.check(double(r) / double(regions.size()), "heights per region");
+        const Indices idx = index.inRegion(regions[r]);
+        std::vector<std::string> row = {regions[r].id, std::to_string(idx.size())};
+        const Eigen::Vector2d c = regionCentroid(regions[r]) - m.offset.head<2>();
+        if (idx.empty()) {
+          ++empty;
+          row.push_back(o->perRegion ? "" : num(whole.groundZAt(c.x(), c.y()) + m.offset.z(), 4));
+          row.resize(header.size());
+          rows.push_back(row);
+          continue;
+        }
+        GroundModel g = whole;
+        if (o->perRegion) {
+          try {
+            g = fitGroundByName(m, idx, o->ground, noProgress());
+          } catch (const Error& e) {
+            throwProcessing("region " + regions[r].id, e.problem(), "try without --per-region");
+          }
+        }
+        const HeightStats s = regionHeights(m, idx, g, hp);
+        row.push_back(num(g.groundZAt(c.x(), c.y()) + m.offset.z(), 4));
+        row.push_back(num(s.maxM));
+        row.push_back(num(s.meanM));
+        for (double v : s.valuesM) row.push_back(num(v));
+        rows.push_back(row);
+      }
+      writeCsvRows(o->table, header, rows);
+      std::cerr << "wrote " << rows.size() << " regions to " << o->table;
+      if (empty) std::cerr << " (" << empty << " hold no points: their heights are empty)";
+      std::cerr << "\n";
+      return kOk;
+    };
+  });
+}
+
+}  // namespace cc::cli

@@ -1,0 +1,94 @@
+// cropcloud-cli plants MAP [--tolerance 0.075] [--min-points 5] [--max-points N] [--kmeans K]
+//   [--planting-distance D] [--pot-height H] [--min-height H] [--ground METHOD] --table OUT.csv
+// Single plants (seeds 001, 003, 004): ground, canopy points above a height, Euclidean clusters (or k-means with K
+// plants when --kmeans is given: seed 001 split touching plants with K known), clusters spanning several nominal
+// planting positions cut (seed 003, row direction = principal axis of the canopy), then per-plant traits.
+#include <iostream>
+
+#include "cli/common.h"
+#include "cli/csv_out.h"
+#include "cropcloud/cluster.h"
+#include "cropcloud/ground.h"
+#include "cropcloud/io.h"
+#include "cropcloud/traits.h"
+
+namespace cc::cli {
+
+void addPlants(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("plants", "Detect single plants and measure height, crown width, area, volume");
+  struct Opts {
+    std::string map, table, ground = "auto";
+    double tolerance = 0.075, plantingDistance = 0, potHeight = 0, minHeight = -1;
+    size_t minPoints = 5, maxPoints = 0;
+    int kmeans = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("MAP", o->map, "Point-cloud file")->required();
+  cmd->add_option("--tolerance", o->tolerance, "Euclidean cluster distance, m (seed 003: 0.075)")
+      ->capture_default_str();
+  cmd->add_option("--min-points", o->minPoints, "Smallest plant cluster (seed 004: 5)")->capture_default_str();
+  cmd->add_option("--max-points", o->maxPoints, "Largest plant cluster; 0 = no limit (seed 004: 1000)");
+  cmd->add_option("--kmeans", o->kmeans, "Cluster the canopy into K plants with k-means instead (seed 001)");
+  cmd->add_option("--planting-distance", o->plantingDistance,
+                  "Cut clusters spanning several nominal positions this far apart along the row, m (seed 003)");
+  cmd->add_option("--pot-height", o->potHeight, "Known pot height subtracted from plant heights, m (seed 001)");
+  cmd->add_option("--min-height", o->minHeight,
+                  "Canopy = points higher than this above ground, m (default: pot height + 0.02, else 0.05)");
+  cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
+  cmd->add_option("--table", o->table, "Output CSV")->required();
+  cmd->callback([&run, o] {
+    run = [o] {
+      StderrProgress progress;
+      if (o->kmeans < 0) throwUsage("--kmeans", "K must be at least 1");
+      if (o->plantingDistance < 0) throwUsage("--planting-distance", "the planting distance must be > 0");
+      const Map m = readMap(o->map, progress);
+      if (m.empty()) throwInput(o->map, "the map holds no points");
+      const GroundModel g = fitGroundByName(m, allIndices(m), o->ground, progress);
+      const double minH = o->minHeight >= 0 ? o->minHeight : (o->potHeight > 0 ? o->potHeight + 0.02 : 0.05);
+      Indices canopy;
+      for (uint32_t i = 0; i < m.size(); ++i)
+        if (g.heightOf(m.points[i]) > minH) canopy.push_back(i);
+      if (canopy.empty())
+        throwProcessing("plants", "no point is higher than " + num(minH, 3) + " m above the ground",
+                        "lower --min-height or check the ground model");
+      std::vector<Indices> plants;
+      if (o->kmeans > 0) {
+        KMeansParams kp;
+        kp.k = o->kmeans;
+        const KMeansResult km = kMeans(m, canopy, kp, progress);
+        plants.resize(kp.k);
+        for (size_t i = 0; i < canopy.size(); ++i) plants[km.labels[i]].push_back(canopy[i]);
+      } else {
+        EuclideanClusterParams ep;
+        ep.toleranceM = o->tolerance;
+        ep.minPoints = o->minPoints;
+        ep.maxPoints = o->maxPoints;
+        ClusterSet cs = euclideanClusters(m, canopy, ep, progress);
+        plants = std::move(cs.clusters);
+      }
+      if (o->plantingDistance > 0 && !plants.empty()) {
+        PlantingSplitParams sp;
+        sp.plantingDistanceM = o->plantingDistance;
+        sp.rowDirection = principalDirectionXY(m, canopy);
+        sp.minPiecePoints = o->minPoints;
+        plants = splitByPlantingDistance(m, plants, sp);
+      }
+      PlantTraitsParams tp;
+      tp.potHeightM = o->potHeight;
+      const std::vector<PlantTraits> traits = plantTraitsAll(m, plants, g, tp, progress);
+      std::vector<std::vector<std::string>> rows;
+      for (size_t k = 0; k < traits.size(); ++k) {
+        const PlantTraits& t = traits[k];
+        rows.push_back({std::to_string(k + 1), num(t.position.x(), 3), num(t.position.y(), 3), num(t.position.z(), 3),
+                        std::to_string(t.points), num(t.heightM), num(t.crownWidthM), num(t.crownAreaM2, 5),
+                        num(t.hullVolumeM3, 6)});
+      }
+      writeCsvRows(o->table,
+                   {"plant_id", "x", "y", "z", "n_points", "height", "crown_width", "crown_area", "hull_volume"}, rows);
+      std::cerr << "wrote " << rows.size() << " plants to " << o->table << "\n";
+      return kOk;
+    };
+  });
+}
+
+}  // namespace cc::cli
