@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 
 #include "cropcloud/error.h"
@@ -78,4 +80,23 @@ TEST(XYGridIndex, CircleAndBoxMatchBruteForce) {
   EXPECT_EQ(c, brute);
   EXPECT_TRUE(g.inCircle(100, 100, 1).empty());
   EXPECT_THROW(g.inCircle(0, 0, -1), Error);
+}
+
+TEST(XYGridIndex, PolygonQueryMatchesBruteForce) {
+  // Interior cells are taken whole without per-point tests: compare with the per-point test everywhere.
+  std::vector<Eigen::Vector3d> pts;
+  uint64_t s = 12345;
+  auto U = [&] { return double((s = s * 6364136223846793005ULL + 1442695040888963407ULL) >> 11) / 9007199254740992.0; };
+  for (int i = 0; i < 20000; ++i) pts.push_back({500000 + U() * 10, 5000000 + U() * 10, 0});
+  const Map m = mapFromOriginal(pts);
+  const XYGridIndex g(m, nullptr, 0.3);
+  const double c = std::cos(0.5), sn = std::sin(0.5);
+  auto rot = [&](double x, double y) { return Eigen::Vector2d(500005 + c * x - sn * y, 5000005 + sn * x + c * y); };
+  Region r;
+  r.polygons.push_back({{rot(-4, -2), rot(4, -2), rot(4, 2), rot(-4, 2)}, {{rot(-1, -1), rot(1, -1), rot(0, 1)}}});
+  Indices brute = pointsInPolygon(m, allIndices(m), r.polygons[0]);
+  Indices got = g.inRegion(r);
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, brute);
+  EXPECT_GT(brute.size(), 5000u);
 }

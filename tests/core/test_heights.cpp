@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -125,7 +127,9 @@ TEST(RegionIndices, PolygonInOriginalFrameAtUtmScale) {
   const Indices in = regionIndices(m, allIndices(m), r);
   EXPECT_EQ(in.size(), 15u);  // 5 columns x 3 rows
   XYGridIndex grid(m);
-  EXPECT_EQ(grid.inRegion(r), in);
+  Indices viaGrid = grid.inRegion(r);
+  std::sort(viaGrid.begin(), viaGrid.end());
+  EXPECT_EQ(viaGrid, in);
   // A hole removes the middle column 0.2..0.3 of x.
   r.polygons[0].holes.push_back({{500000.2, 4999999.0}, {500000.3, 4999999.0}, {500000.3, 5000001}, {500000.2, 5000001}});
   EXPECT_EQ(regionIndices(m, allIndices(m), r).size(), 12u);

@@ -56,7 +56,8 @@ class XYGridIndex {
   void forEachInBox(double x0, double y0, double x1, double y1, const std::function<void(uint32_t)>& f) const;
   // Indexed points within radius of (cx, cy) in XY (local frame), in ascending index order.
   Indices inCircle(double cx, double cy, double radiusM) const;
-  // Indexed points inside the polygon (original frame), in ascending index order.
+  // Indexed points inside the polygon (original frame), in grid-cell order (deterministic; sorting 3 M indices
+  // for 120 plots would cost more than the lookup). inRegion merges several polygons in ascending index order.
   Indices inPolygon(const Polygon& polyOriginal) const;
   Indices inRegion(const Region& regionOriginal) const;
 

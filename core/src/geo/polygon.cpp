@@ -180,21 +180,58 @@ Indices XYGridIndex::inCircle(double cx, double cy, double radiusM) const {
   return out;
 }
 
+// Cells no polygon edge touches are wholly inside or outside: one test of their centre decides all their points.
+// Edge cells are found by sampling each edge every half cell and marking the 3 x 3 cells around each sample,
+// which covers every cell an edge passes through (a corner it only clips is next to a sampled cell).
 Indices XYGridIndex::inPolygon(const Polygon& polyOriginal) const {
   checkPolygon(polyOriginal);
   Indices out;
-  if (!map_) return out;
+  if (!map_ || order_.empty()) return out;
   const Polygon poly = toLocal(polyOriginal, map_->offset);
   double x0, y0, x1, y1;
   ringBox(poly.outer, x0, y0, x1, y1);
-  forEachInBox(x0, y0, x1, y1, [&](uint32_t i) {
-    if (pointInPolygon(poly, map_->points[i].x(), map_->points[i].y())) out.push_back(i);
-  });
-  std::sort(out.begin(), out.end());
+  const int i0 = std::max(0, int(std::floor((x0 - x0_) / cell_)));
+  const int j0 = std::max(0, int(std::floor((y0 - y0_) / cell_)));
+  const int i1 = std::min(nx_ - 1, int(std::floor((x1 - x0_) / cell_)));
+  const int j1 = std::min(ny_ - 1, int(std::floor((y1 - y0_) / cell_)));
+  if (i1 < i0 || j1 < j0) return out;
+  const int w = i1 - i0 + 1, h = j1 - j0 + 1;
+  std::vector<uint8_t> edge(size_t(w) * size_t(h), 0);
+  auto markRing = [&](const Ring& r) {
+    for (size_t a = 0, b = r.size() - 1; a < r.size(); b = a++) {
+      const Eigen::Vector2d p = r[b], q = r[a];
+      const int steps = int(std::ceil((q - p).norm() / (0.5 * cell_))) + 1;
+      for (int k = 0; k <= steps; ++k) {
+        const Eigen::Vector2d v = p + (q - p) * (double(k) / steps);
+        const int ci = int(std::floor((v.x() - x0_) / cell_)), cj = int(std::floor((v.y() - y0_) / cell_));
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            const int ii = ci + di - i0, jj = cj + dj - j0;
+            if (ii >= 0 && ii < w && jj >= 0 && jj < h) edge[size_t(jj) * w + ii] = 1;
+          }
+      }
+    }
+  };
+  markRing(poly.outer);
+  for (const Ring& r : poly.holes) markRing(r);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const size_t c = size_t(j) * nx_ + i;
+      if (start_[c] == start_[c + 1]) continue;
+      if (edge[size_t(j - j0) * w + (i - i0)]) {
+        for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+          const auto& pt = map_->points[order_[k]];
+          if (pointInPolygon(poly, pt.x(), pt.y())) out.push_back(order_[k]);
+        }
+      } else if (pointInPolygon(poly, x0_ + (i + 0.5) * cell_, y0_ + (j + 0.5) * cell_)) {
+        out.insert(out.end(), order_.begin() + start_[c], order_.begin() + start_[c + 1]);
+      }
+    }
   return out;
 }
 
 Indices XYGridIndex::inRegion(const Region& regionOriginal) const {
+  if (regionOriginal.polygons.size() == 1) return inPolygon(regionOriginal.polygons[0]);
   Indices out;
   for (const Polygon& p : regionOriginal.polygons) {
     Indices part = inPolygon(p);
