@@ -5,4 +5,8 @@ list(APPEND CLI_SOURCES
   cli/convert.cpp
   cli/synth.cpp
   cli/ground.cpp
+  cli/heights.cpp
+  cli/plants.cpp
+  cli/trees.cpp
+  cli/evaluate.cpp
 )
