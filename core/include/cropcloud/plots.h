@@ -1,0 +1,159 @@
+// Plot detection and per-plot measurement of a row-crop trial (seed 000 sections 3.3-3.4 and 4.2): canopy points ->
+// k-means with k = plot count -> minimum-area oriented box per cluster -> voting on orientation and size -> a grid
+// fitted to the canopy's periodicity (the thesis laid it by hand) -> per-plot ground and region heights, QA flags,
+// a trial-design join and the exports breeding databases take (wide CSV, long CSV, GeoJSON).
+#pragma once
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "cropcloud/ground.h"
+#include "cropcloud/map.h"
+#include "cropcloud/plot_grid.h"
+#include "cropcloud/progress.h"
+
+namespace cc {
+
+// ---- detection ------------------------------------------------------------------------------------------------
+struct PlotDetectParams {
+  int expectedCount = 0;       // k of the k-means = number of plots (seed 000: 112); 0 = estimate from the grid fit
+  double minHeightM = 0;       // canopy threshold above ground; <= 0 = canopyFraction * the map's percentile height
+  double canopyPercentile = 99;     // the "high percentile" of all heights the default threshold derives from
+  double canopyFraction = 0.4;      // share of that height: well above ground noise, below the lowest plots' tops
+  double minCanopyHeightM = 0.15;   // a map whose percentile height is below this has no canopy to detect
+  int rows = 0, cols = 0;      // fix the grid's size (both or neither); 0 = from the occupied cells
+  double orientationBinRad = 0.3;   // seed 000: orientations voted in 0.3 rad ranges
+  double sizeBinM = 0.25;           // bin of the length and width votes (seed 000 binned them "likewise")
+  size_t kmeansSamplePoints = 60000;  // canopy points given to k-means and to the grid fit (every n-th point)
+  uint64_t kmeansSeed = 1;          // k-means++ seeding is deterministic for a seed
+  bool kmeansPlusPlus = true;       // false = seeds drawn uniformly (worse clusters; tests use it to force errors)
+  int kmeansMaxIterations = 60;
+  double profileBinM = 0.05;        // bin of the 1-D canopy profiles the pitches and the box size are read from
+  double occupancyFraction = 0.3;   // a cell holds a plot when its canopy count >= this share of a full cell's
+  PlotNumbering numbering = PlotNumbering::Serpentine;
+  StartCorner startCorner = StartCorner::FirstRowFirstCol;
+};
+
+// A minimum-area oriented bounding box (original frame), canonical: lengthM >= widthM, angleRad of the length axis
+// in (-pi/2, pi/2].
+struct OrientedBox {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double angleRad = 0, lengthM = 0, widthM = 0;
+  size_t points = 0;
+};
+
+struct PlotDetection {
+  PlotGrid grid;                 // the result: what measurePlots, the GUI and GRID.json use
+  double canopyThresholdM = 0;   // height above ground used for canopy points
+  bool thresholdDerived = true;  // false when the caller gave minHeightM
+  size_t canopyPoints = 0, sampledPoints = 0;
+  int k = 0;                     // k-means k actually used
+  bool countEstimated = false;   // true when k came from the periodicity (no expectedCount given)
+  // Voting (seed 000 section 3.3.2): winners averaged; votes = clusters in the winning bin.
+  std::vector<OrientedBox> clusterBoxes;
+  double votedAngleRad = 0, votedLengthM = 0, votedWidthM = 0;
+  int angleVotes = 0, lengthVotes = 0, widthVotes = 0;
+  // Grid fit: final angle (voted, refined on the canopy profile), box size and pitches read from the profiles.
+  int occupiedCells = 0;         // cells holding a plot (the enabled cells of grid)
+  std::vector<double> cellConfidence;  // rows*cols: Jaccard overlap (sampled points) of the cell and its best cluster
+  std::vector<std::string> notes;      // what the user should know (count mismatch, estimated k, ...)
+};
+
+// ground: the field's ground model (fitGroundByName) for heights above ground. Throws Usage for bad parameters
+// (k larger than the canopy point count, rows*cols smaller than the expected count) and Processing when the map
+// has no canopy or no periodic layout.
+PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotDetectParams& params = {},
+                          Progress& progress = noProgress());
+// The detection summary: angle (degrees), sizes, votes, pitches, rows, cols, k and whether it was estimated.
+std::string detectionSummaryJson(const PlotDetection& d);
+
+// Minimum-area oriented box of 2-D points (convex hull, then the edge-aligned rectangles: a minimum-area
+// rectangle has a side on a hull edge). Throws Processing for fewer than 1 point.
+OrientedBox minAreaBox(const std::vector<Eigen::Vector2d>& pts);
+
+// ---- measurement ----------------------------------------------------------------------------------------------
+enum class PlotGroundMode { PlotPlane, FieldModel };
+
+struct PlotMeasureParams {
+  std::vector<double> percentiles{50, 75, 90, 95, 97.5, 99, 99.5};  // seed 000's table
+  PlotGroundMode groundMode = PlotGroundMode::PlotPlane;  // seed 000: each box's points get their own plane
+  double groundBandM = 0.08;        // points within this of the field ground seed the plot plane (~3 sd of VLP-16)
+  double canopyThresholdM = 0;      // n_canopy_points and cover use it; <= 0 = derived as in PlotDetectParams
+  double canopyPercentile = 99, canopyFraction = 0.4;
+  double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's
+  double touchToleranceM = 0.02;    // neighbours closer than this touch
+};
+
+struct PlotMeasurement {
+  PlotCell cell;
+  size_t nPoints = 0, nCanopyPoints = 0, nHeightPoints = 0;  // box (all z); above canopy threshold; above ground band
+  double groundZ = std::numeric_limits<double>::quiet_NaN();  // original-frame ground elevation at the centre
+  double hMax = std::numeric_limits<double>::quiet_NaN(), hMean = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> hPercentiles;  // as PlotTable::percentiles; NaN when the plot has no point above ground
+  // QA
+  bool empty = false, lowDensity = false, touching = false, overlapping = false;
+  double densityPerM2 = 0, canopyCover = 0;  // cover: share of the box's points above the canopy threshold
+  double groundResidualM = std::numeric_limits<double>::quiet_NaN();  // RMS of the plot plane's ground points
+  double confidence = std::numeric_limits<double>::quiet_NaN();       // from the detection, NaN when unknown
+  std::vector<std::string> design;   // values of PlotTable::designColumns after joinDesign
+};
+
+struct PlotTable {
+  std::vector<double> percentiles;
+  std::string groundMethod;  // the field model's method, plus "+plot-plane" in PlotPlane mode
+  double canopyThresholdM = 0;
+  std::vector<PlotMeasurement> plots;  // enabled plots in plot-number order
+  std::vector<std::string> designColumns;
+  std::string crs;
+};
+
+// Points of every enabled box (extended vertically: all z, seed 000 3.3.3), per-plot ground, heights. confidence
+// (optional, rows*cols) comes from PlotDetection::cellConfidence.
+PlotTable measurePlots(const Map& map, const PlotGrid& grid, const GroundModel& field,
+                       const PlotMeasureParams& params = {}, Progress& progress = noProgress(),
+                       const std::vector<double>& confidence = {});
+// Canopy threshold derived as detectPlots does: fraction * the percentile of the heights of all points.
+double deriveCanopyThreshold(const Map& map, const GroundModel& ground, double percentile, double fraction);
+// "h_p97_5" for 97.5.
+std::string percentileColumn(double p);
+
+// ---- trial design ---------------------------------------------------------------------------------------------
+// A CSV with a header holding plot_id, or row and col (1-based), and any other columns (rep, block, entry,
+// germplasm/name, check ...), kept verbatim.
+struct TrialDesign {
+  std::vector<std::string> columns;  // the non-key columns, in file order
+  struct Row {
+    std::string plotId;  // empty when keyed by row/col
+    int row = 0, col = 0;
+    std::vector<std::string> values;
+    int line = 0;        // 1-based line in the file, for messages
+  };
+  std::vector<Row> rows;
+  bool keyedByPlotId = true;
+};
+TrialDesign parseTrialDesign(const std::string& text, const std::string& source);
+TrialDesign readTrialDesign(const std::string& path);
+
+struct DesignJoinReport {
+  std::vector<std::string> unmatchedDesignKeys;  // design rows no plot has
+  std::vector<std::string> plotsWithoutDesign;   // plot ids with no design row
+  size_t matched = 0;
+};
+// Joins by key (plot_id, case-insensitive, or row+col), never by row order; duplicate keys throw Input.
+DesignJoinReport joinDesign(PlotTable& table, const TrialDesign& design);
+
+// ---- exports --------------------------------------------------------------------------------------------------
+// Wide: plot_id,row,col,plot_number,center_x,center_y,n_points,n_canopy_points,ground_z,h_max,h_mean,h_p50..,
+// then QA (empty,low_density,density_per_m2,canopy_cover,ground_residual,touching,overlapping,confidence), then the
+// design columns. Long: plot_id,trait,value,unit,method (one row per plot and numeric trait).
+std::string plotTableWideCsv(const PlotTable& table);
+std::string plotTableLongCsv(const PlotTable& table);
+// FeatureCollection of Polygon features (original frame) carrying the wide table's keys as properties.
+std::string plotTableGeoJson(const PlotTable& table);
+// Writes text through writeAtomically.
+void writeTextFile(const std::string& path, const std::string& text);
+
+}  // namespace cc

@@ -1,0 +1,206 @@
+// Plot detection, seed 000 sections 3.3.1-3.3.3: canopy points, k-means, oriented boxes, voting, then the grid fit.
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include "cropcloud/error.h"
+#include "cropcloud/plots.h"
+#include "plots/grid_fit.h"
+#include "plots/plot_kmeans.h"
+
+namespace cc {
+namespace {
+
+using plots_detail::GridFit;
+
+// Most populated bin of values (width w, optionally circular with period `period`), trying two bin offsets so a
+// cluster of values on a bin edge is not split; returns the members' indices.
+std::vector<size_t> vote(const std::vector<double>& vals, double w, double period) {
+  std::vector<size_t> best;
+  for (double off : {0.0, 0.5 * w}) {
+    std::vector<std::vector<size_t>> bins;
+    for (size_t i = 0; i < vals.size(); ++i) {
+      double t = vals[i] + off;
+      if (period > 0) t -= period * std::floor(t / period);
+      const size_t b = size_t(std::max(0.0, std::floor(t / w)));
+      if (b >= bins.size()) bins.resize(b + 1);
+      bins[b].push_back(i);
+    }
+    for (auto& b : bins)
+      if (b.size() > best.size()) best = b;
+  }
+  return best;
+}
+
+void validate(const Map& map, const PlotDetectParams& p) {
+  if (map.empty()) throwProcessing("plot detection", "the map has no points");
+  if (p.expectedCount < 0) throwUsage("--count", "the plot count must be positive");
+  if (!std::isfinite(p.minHeightM)) throwUsage("--min-height", "must be a finite number");
+  if ((p.rows > 0) != (p.cols > 0) || p.rows < 0 || p.cols < 0)
+    throwUsage("--rows/--cols", "give both rows and cols (positive), or neither");
+  if (p.rows > 0 && p.expectedCount > 0 && p.rows * p.cols < p.expectedCount)
+    throwUsage("--rows/--cols", std::to_string(p.rows) + " x " + std::to_string(p.cols) + " cells cannot hold " +
+                                    std::to_string(p.expectedCount) + " plots",
+               "check --count, --rows and --cols");
+  if (!(p.orientationBinRad > 0) || !(p.sizeBinM > 0) || !(p.profileBinM > 0))
+    throwUsage("plot detection", "bin sizes must be positive");
+  if (!(p.canopyFraction > 0 && p.canopyFraction < 1) || !(p.canopyPercentile > 0 && p.canopyPercentile <= 100))
+    throwUsage("plot detection", "canopy fraction must be in (0, 1) and the percentile in (0, 100]");
+  if (!(p.occupancyFraction > 0 && p.occupancyFraction < 1))
+    throwUsage("plot detection", "occupancy fraction must be in (0, 1)");
+}
+
+PlotGrid toPlotGrid(const GridFit& f, const Map& map, const PlotDetectParams& p) {
+  PlotGrid g;
+  const Eigen::Vector2d u(std::cos(f.angleRad), std::sin(f.angleRad)), v(-u.y(), u.x());
+  g.angleRad = f.angleRad;
+  g.plotLengthM = f.u.extentM;
+  g.plotWidthM = f.v.extentM;
+  g.colPitchM = f.u.pitchM;
+  g.rowPitchM = f.v.pitchM;
+  g.rows = f.rows, g.cols = f.cols;
+  const Eigen::Vector2d local = u * (f.u.centre0 + f.firstCol * f.u.pitchM - 0.5 * f.u.extentM) +
+                                v * (f.v.centre0 + f.firstRow * f.v.pitchM - 0.5 * f.v.extentM);
+  g.origin = local + map.offset.head<2>();
+  g.numbering = p.numbering;
+  g.startCorner = p.startCorner;
+  g.enabled = f.occupied;
+  g.nudges.assign(g.cellCount(), Eigen::Vector2d::Zero());
+  g.crs = map.crs;
+  return g;
+}
+
+// Per cell: Jaccard overlap (on sampled points) of the cell's points and the cluster holding most of them.
+std::vector<double> cellConfidence(const GridFit& f, const std::vector<Eigen::Vector2d>& pts,
+                                   const std::vector<int>& label, int k) {
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<size_t> clusterSize(k, 0), cellSize(size_t(f.rows) * f.cols, 0);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    ++clusterSize[label[i]];
+    const int c = plots_detail::cellOfPoint(f, pts[i]);
+    if (c < 0) continue;
+    ++cellSize[c];
+    pairs.emplace_back(c, label[i]);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<double> conf(cellSize.size(), 0.0);
+  for (size_t a = 0; a < pairs.size();) {
+    size_t b = a;
+    while (b < pairs.size() && pairs[b] == pairs[a]) ++b;
+    const auto [cell, lab] = pairs[a];
+    const double inter = double(b - a);
+    const double j = inter / (double(cellSize[cell]) + double(clusterSize[lab]) - inter);
+    conf[cell] = std::max(conf[cell], j);
+    a = b;
+  }
+  return conf;
+}
+
+}  // namespace
+
+double deriveCanopyThreshold(const Map& map, const GroundModel& ground, double percentile, double fraction) {
+  if (map.empty()) throwProcessing("canopy threshold", "the map has no points");
+  const size_t stride = std::max<size_t>(1, map.size() / 200000);
+  std::vector<double> h;
+  h.reserve(map.size() / stride + 1);
+  for (size_t i = 0; i < map.size(); i += stride) h.push_back(ground.heightOf(map.points[i]));
+  const size_t k = std::min(h.size() - 1, size_t(std::floor(percentile / 100.0 * double(h.size() - 1))));
+  std::nth_element(h.begin(), h.begin() + long(k), h.end());
+  return fraction * h[k];
+}
+
+PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotDetectParams& p, Progress& progress) {
+  validate(map, p);
+  PlotDetection d;
+  progress.check(0.0, "canopy points");
+  if (p.minHeightM > 0) {
+    d.canopyThresholdM = p.minHeightM;
+    d.thresholdDerived = false;
+  } else {
+    const double high = deriveCanopyThreshold(map, ground, p.canopyPercentile, 1.0);
+    if (!(high >= p.minCanopyHeightM))
+      throwProcessing("plot detection", "no canopy: the " + std::to_string(p.canopyPercentile) +
+                                            "th percentile height above ground is " + std::to_string(high) + " m",
+                      "is the ground model right? give --min-height to force a threshold");
+    d.canopyThresholdM = p.canopyFraction * high;
+  }
+  Indices canopy;
+  for (size_t i = 0; i < map.size(); ++i) {
+    if ((i & 0xFFFFF) == 0) progress.check(0.2 * double(i) / double(map.size()), "canopy points");
+    if (ground.heightOf(map.points[i]) > d.canopyThresholdM) canopy.push_back(uint32_t(i));
+  }
+  d.canopyPoints = canopy.size();
+  if (canopy.size() < 16)
+    throwProcessing("plot detection", "no canopy: " + std::to_string(canopy.size()) + " points above " +
+                                          std::to_string(d.canopyThresholdM) + " m",
+                    "lower --min-height or check the ground model");
+  if (p.expectedCount > 0 && size_t(p.expectedCount) > canopy.size())
+    throwUsage("--count", "k = " + std::to_string(p.expectedCount) + " is larger than the " +
+                              std::to_string(canopy.size()) + " canopy points");
+  const size_t stride = std::max<size_t>(1, canopy.size() / std::max<size_t>(1, p.kmeansSamplePoints));
+  std::vector<Eigen::Vector2d> pts;
+  for (size_t i = 0; i < canopy.size(); i += stride)
+    pts.emplace_back(double(map.points[canopy[i]].x()), double(map.points[canopy[i]].y()));
+  d.sampledPoints = pts.size();
+
+  const double degree = M_PI / 180;
+  if (p.expectedCount > 0) {
+    d.k = p.expectedCount;
+  } else {
+    // No count: the grid's periodicity at the sharpest orientation gives it (the profile criterion repeats every 90°).
+    progress.check(0.25, "estimating the plot count");
+    const double a0 = plots_detail::refineAngle(pts, M_PI / 4, M_PI / 4, 0.5 * degree, p.profileBinM);
+    const GridFit f0 = plots_detail::fitGrid(pts, a0, p.profileBinM, p.occupancyFraction, p.rows, p.cols);
+    d.k = int(std::count(f0.occupied.begin(), f0.occupied.end(), 1));
+    d.countEstimated = true;
+    d.notes.push_back("plot count not given: estimated " + std::to_string(d.k) + " from the grid periodicity");
+  }
+  if (d.k < 1) throwProcessing("plot detection", "no plot found in the canopy");
+  if (size_t(d.k) > pts.size())
+    throwUsage("--count", "k = " + std::to_string(d.k) + " is larger than the sampled canopy points (" +
+                              std::to_string(pts.size()) + ")");
+
+  progress.check(0.3, "k-means");
+  const std::vector<int> label =
+      plots_detail::kmeansLabels(pts, d.k, p.kmeansSeed, p.kmeansPlusPlus, p.kmeansMaxIterations, progress);
+  std::vector<std::vector<Eigen::Vector2d>> members(d.k);
+  for (size_t i = 0; i < pts.size(); ++i) members[label[i]].push_back(pts[i]);
+
+  progress.check(0.7, "oriented boxes");
+  std::vector<double> ang, len, wid;
+  for (auto& m : members) {
+    if (m.size() < 3) continue;
+    OrientedBox b = minAreaBox(m);
+    ang.push_back(b.angleRad), len.push_back(b.lengthM), wid.push_back(b.widthM);
+    b.centre += map.offset.head<2>();
+    d.clusterBoxes.push_back(b);
+  }
+  if (d.clusterBoxes.empty()) throwProcessing("plot detection", "every k-means cluster is degenerate");
+  const std::vector<size_t> wa = vote(ang, p.orientationBinRad, M_PI);
+  std::complex<double> s = 0;
+  for (size_t i : wa) s += std::polar(1.0, 2 * ang[i]);
+  d.votedAngleRad = 0.5 * std::arg(s);
+  d.angleVotes = int(wa.size());
+  const std::vector<size_t> wl = vote(len, p.sizeBinM, 0), ww = vote(wid, p.sizeBinM, 0);
+  for (size_t i : wl) d.votedLengthM += len[i] / double(wl.size());
+  for (size_t i : ww) d.votedWidthM += wid[i] / double(ww.size());
+  d.lengthVotes = int(wl.size()), d.widthVotes = int(ww.size());
+
+  // The grid decides the boxes: the voted angle refined on the canopy profile, pitches and sizes from the profiles.
+  progress.check(0.8, "grid fit");
+  const double angle = plots_detail::refineAngle(pts, d.votedAngleRad, 2 * degree, 0.25 * degree, p.profileBinM);
+  const GridFit f = plots_detail::fitGrid(pts, angle, p.profileBinM, p.occupancyFraction, p.rows, p.cols);
+  d.grid = toPlotGrid(f, map, p);
+  d.occupiedCells = int(std::count(f.occupied.begin(), f.occupied.end(), 1));
+  d.cellConfidence = cellConfidence(f, pts, label, d.k);
+  if (p.expectedCount > 0 && d.occupiedCells != p.expectedCount)
+    d.notes.push_back("expected " + std::to_string(p.expectedCount) + " plots, the grid holds " +
+                      std::to_string(d.occupiedCells));
+  if (std::abs(d.grid.plotLengthM - d.votedLengthM) > 0.25 * d.grid.plotLengthM ||
+      std::abs(d.grid.plotWidthM - d.votedWidthM) > 0.25 * d.grid.plotWidthM)
+    d.notes.push_back("the voted box size differs from the grid's by more than 25 %: check k and the grid");
+  progress.check(1.0, "plot detection");
+  return d;
+}
+
+}  // namespace cc

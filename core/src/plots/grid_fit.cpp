@@ -1,0 +1,250 @@
+#include "plots/grid_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include "cropcloud/error.h"
+
+namespace cc::plots_detail {
+namespace {
+
+// Pulse width at half its plateau around the centre bin of a folded profile, with linear interpolation at the edges.
+double halfMaxWidth(const std::vector<double>& prof, size_t centre, double binM) {
+  const size_t n = prof.size();
+  double plateau = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double s = (prof[(i + n - 1) % n] + prof[i] + prof[(i + 1) % n]) / 3;
+    plateau = std::max(plateau, s);
+  }
+  const double half = 0.5 * plateau;
+  if (!(half > 0)) return 0;
+  // Walk out from the centre on each side until the profile drops below half (circularly, at most n bins).
+  auto edge = [&](int dir) {
+    for (size_t s = 1; s < n; ++s) {
+      const double a = prof[(centre + n + dir * int(s - 1)) % n], b = prof[(centre + n + dir * int(s)) % n];
+      if (b < half) return (double(s) - 1 + (a - half) / std::max(a - b, 1e-12)) * binM;
+    }
+    return double(n) * binM;
+  };
+  return std::min(edge(-1) + edge(+1), double(n) * binM);
+}
+
+}  // namespace
+
+AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName) {
+  if (x.size() < 8) throwProcessing("plot grid", std::string("too few canopy points along ") + axisName);
+  AxisFit f;
+  const auto [mn, mx] = std::minmax_element(x.begin(), x.end());
+  f.lo = *mn, f.hi = *mx;
+  const size_t nb = size_t(std::ceil((f.hi - f.lo) / binM)) + 1;
+  std::vector<double> h(nb, 0.0);
+  for (double v : x) h[std::min(nb - 1, size_t((v - f.lo) / binM))] += 1;
+  double mean = 0;
+  for (double c : h) mean += c;
+  mean /= double(nb);
+  std::vector<double> z(nb);
+  for (size_t i = 0; i < nb; ++i) z[i] = h[i] - mean;
+
+  // Unbiased autocorrelation; the first peak after the first trough that reaches 60 % of the highest is the pitch
+  // (the highest can be a multiple of the pitch).
+  const size_t maxLag = nb / 2;
+  std::vector<double> r(maxLag + 2, 0.0);
+  for (size_t L = 0; L <= maxLag + 1 && L < nb; ++L) {
+    double s = 0;
+    for (size_t i = 0; i + L < nb; ++i) s += z[i] * z[i + L];
+    r[L] = s / double(nb - L);
+  }
+  size_t start = 1;
+  while (start < maxLag && r[start] > 0) ++start;
+  size_t best = 0;
+  for (size_t L = start; L <= maxLag; ++L)
+    if (r[L] > r[L - 1] && r[L] >= r[L + 1] && (best == 0 || r[L] > r[best])) best = L;
+  const bool periodic = best > 0 && r[best] > 0.15 * r[0] && maxLag >= 4;
+  std::vector<double> pos(nb);
+  for (size_t i = 0; i < nb; ++i) pos[i] = (double(i) + 0.5) * binM;  // relative to lo
+  if (!periodic) {
+    // One plot along this axis: its extent is the half-maximum width of the whole profile.
+    size_t peak = size_t(std::max_element(h.begin(), h.end()) - h.begin());
+    std::vector<double> padded(h);
+    padded.resize(nb * 2, 0.0);  // zero padding so the walk does not wrap into the other side
+    f.extentM = halfMaxWidth(padded, peak, binM);
+    double sw = 0, sx = 0;
+    for (size_t i = 0; i < nb; ++i) sw += h[i], sx += h[i] * pos[i];
+    f.centre0 = f.lo + sx / sw;
+    f.pitchM = std::max(f.extentM, binM) * 1.5;
+    return f;
+  }
+  for (size_t L = start; L < best; ++L)
+    if (r[L] > r[L - 1] && r[L] >= r[L + 1] && r[L] >= 0.6 * r[best]) {
+      best = L;
+      break;
+    }
+  const double den = r[best - 1] - 2 * r[best] + r[best + 1];
+  const double delta = den < 0 ? 0.5 * (r[best - 1] - r[best + 1]) / den : 0.0;
+  const double p0 = (double(best) + std::clamp(delta, -0.5, 0.5)) * binM;
+
+  // The pitch where the profile's fundamental is strongest, then the phase: a symmetric pulse centred at c has its
+  // fundamental's argument at 2 pi c / P.
+  auto fundamental = [&](double P) {
+    std::complex<double> s = 0;
+    for (size_t i = 0; i < nb; ++i) s += z[i] * std::polar(1.0, 2 * M_PI * pos[i] / P);
+    return s;
+  };
+  double bestP = p0, bestMag = std::abs(fundamental(p0));
+  for (double step : {0.05 * binM, 0.005 * binM}) {
+    const double c = bestP;
+    for (int s = -30; s <= 30; ++s) {
+      const double P = c + s * step;
+      const double m = std::abs(fundamental(P));
+      if (m > bestMag) bestMag = m, bestP = P;
+    }
+  }
+  f.pitchM = bestP;
+  double c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
+  if (c < 0) c += bestP;
+
+  const size_t nf = std::max<size_t>(4, size_t(std::round(bestP / binM)));
+  const double fb = bestP / double(nf);
+  std::vector<double> fsum(nf, 0.0), fcnt(nf, 0.0);
+  for (size_t i = 0; i < nb; ++i) {
+    double d = pos[i] - c + 0.5 * fb;
+    d -= bestP * std::floor(d / bestP);
+    const size_t k = std::min(nf - 1, size_t(d / fb));
+    fsum[k] += h[i];
+    fcnt[k] += 1;
+  }
+  for (size_t k = 0; k < nf; ++k) fsum[k] = fcnt[k] > 0 ? fsum[k] / fcnt[k] : 0.0;
+  f.extentM = std::min(halfMaxWidth(fsum, 0, fb), bestP);
+  f.centre0 = f.lo + c;
+  return f;
+}
+
+double gridSharpness(const std::vector<Eigen::Vector2d>& pts, double a, double binM) {
+  const Eigen::Vector2d u(std::cos(a), std::sin(a)), v(-u.y(), u.x());
+  double total = 0;
+  for (const Eigen::Vector2d& axis : {u, v}) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& p : pts) {
+      const double t = p.dot(axis);
+      lo = std::min(lo, t), hi = std::max(hi, t);
+    }
+    std::vector<uint32_t> h(size_t((hi - lo) / binM) + 1, 0);
+    for (const auto& p : pts) ++h[size_t((p.dot(axis) - lo) / binM)];
+    double s = 0;
+    for (uint32_t c : h) s += double(c) * double(c);
+    total += s;
+  }
+  return total / (double(pts.size()) * double(pts.size()));
+}
+
+double refineAngle(const std::vector<Eigen::Vector2d>& pts, double a0, double halfRange, double step, double binM) {
+  double best = a0, bestS = gridSharpness(pts, a0, binM);
+  double lo = a0 - halfRange, hi = a0 + halfRange;
+  for (int pass = 0; pass < 3; ++pass) {
+    for (double a = lo; a <= hi + 1e-12; a += step) {
+      const double s = gridSharpness(pts, a, binM);
+      if (s > bestS) bestS = s, best = a;
+    }
+    lo = best - step, hi = best + step;
+    step /= 8;
+  }
+  return best;
+}
+
+namespace {
+
+void fitAxes(const std::vector<Eigen::Vector2d>& pts, double a, double binM, AxisFit& fu, AxisFit& fv) {
+  const Eigen::Vector2d u(std::cos(a), std::sin(a)), v(-u.y(), u.x());
+  std::vector<double> pu(pts.size()), pv(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) pu[i] = pts[i].dot(u), pv[i] = pts[i].dot(v);
+  fu = fitAxis(pu, binM, "the rows");
+  fv = fitAxis(pv, binM, "the columns");
+}
+
+double canonicalAngle(double a) {
+  while (a > M_PI / 2) a -= M_PI;
+  while (a <= -M_PI / 2) a += M_PI;
+  return a;
+}
+
+}  // namespace
+
+int cellOfPoint(const GridFit& g, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
+  const double pu = p.dot(u), pv = p.dot(v);
+  const double ku = std::round((pu - g.u.centre0) / g.u.pitchM), kv = std::round((pv - g.v.centre0) / g.v.pitchM);
+  if (std::abs(pu - g.u.centre0 - ku * g.u.pitchM) > 0.5 * g.u.extentM) return -1;
+  if (std::abs(pv - g.v.centre0 - kv * g.v.pitchM) > 0.5 * g.v.extentM) return -1;
+  const long c = long(ku) - g.firstCol, r = long(kv) - g.firstRow;
+  if (c < 0 || r < 0 || c >= g.cols || r >= g.rows) return -1;
+  return int(r * g.cols + c);
+}
+
+GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double binM, double occupancyFraction,
+                int rowsFixed, int colsFixed) {
+  GridFit g;
+  g.angleRad = canonicalAngle(angleRad);
+  fitAxes(pts, g.angleRad, binM, g.u, g.v);
+  if (g.u.extentM < g.v.extentM) {  // the plots' long side is across: turn the frame so u is the length
+    g.angleRad = canonicalAngle(g.angleRad + M_PI / 2);
+    fitAxes(pts, g.angleRad, binM, g.u, g.v);
+  }
+  // Lattice indices covering every point.
+  const long c0 = long(std::floor((g.u.lo - g.u.centre0) / g.u.pitchM)) - 1;
+  const long c1 = long(std::ceil((g.u.hi - g.u.centre0) / g.u.pitchM)) + 1;
+  const long r0 = long(std::floor((g.v.lo - g.v.centre0) / g.v.pitchM)) - 1;
+  const long r1 = long(std::ceil((g.v.hi - g.v.centre0) / g.v.pitchM)) + 1;
+  const int nc = int(c1 - c0 + 1), nr = int(r1 - r0 + 1);
+  GridFit all = g;
+  all.firstCol = int(c0), all.firstRow = int(r0), all.cols = nc, all.rows = nr;
+  std::vector<size_t> cnt(size_t(nc) * nr, 0);
+  for (const auto& p : pts) {
+    const int k = cellOfPoint(all, p);
+    if (k >= 0) ++cnt[k];
+  }
+  std::vector<size_t> nz;
+  for (size_t c : cnt)
+    if (c > 0) nz.push_back(c);
+  if (nz.empty()) throwProcessing("plot grid", "no canopy point falls in a grid cell");
+  std::nth_element(nz.begin(), nz.begin() + long(0.9 * double(nz.size() - 1)), nz.end());
+  const double full = double(nz[size_t(0.9 * double(nz.size() - 1))]);
+  auto occ = [&](int r, int c) { return double(cnt[size_t(r) * nc + c]) >= occupancyFraction * full; };
+
+  int rb = 0, re = nr - 1, cb = 0, ce = nc - 1;
+  if (rowsFixed > 0 && colsFixed > 0) {
+    if (rowsFixed > nr || colsFixed > nc) {
+      // The requested grid is larger than the canopy: centre the occupied lattice in it.
+      rb = -(rowsFixed - nr) / 2, cb = -(colsFixed - nc) / 2;
+    } else {
+      size_t bestSum = 0;
+      for (int r = 0; r + rowsFixed <= nr; ++r)
+        for (int c = 0; c + colsFixed <= nc; ++c) {
+          size_t s = 0;
+          for (int i = 0; i < rowsFixed; ++i)
+            for (int j = 0; j < colsFixed; ++j) s += cnt[size_t(r + i) * nc + c + j];
+          if (s > bestSum) bestSum = s, rb = r, cb = c;
+        }
+    }
+    re = rb + rowsFixed - 1, ce = cb + colsFixed - 1;
+  } else {
+    rb = nr, re = -1, cb = nc, ce = -1;
+    for (int r = 0; r < nr; ++r)
+      for (int c = 0; c < nc; ++c)
+        if (occ(r, c)) rb = std::min(rb, r), re = std::max(re, r), cb = std::min(cb, c), ce = std::max(ce, c);
+  }
+  g.firstRow = int(r0) + rb, g.firstCol = int(c0) + cb;
+  g.rows = re - rb + 1, g.cols = ce - cb + 1;
+  g.occupied.assign(size_t(g.rows) * g.cols, 0);
+  g.counts.assign(size_t(g.rows) * g.cols, 0);
+  for (int r = 0; r < g.rows; ++r)
+    for (int c = 0; c < g.cols; ++c) {
+      const int ar = rb + r, ac = cb + c;
+      if (ar < 0 || ac < 0 || ar >= nr || ac >= nc) continue;
+      g.counts[size_t(r) * g.cols + c] = cnt[size_t(ar) * nc + ac];
+      g.occupied[size_t(r) * g.cols + c] = occ(ar, ac) ? 1 : 0;
+    }
+  return g;
+}
+
+}  // namespace cc::plots_detail
