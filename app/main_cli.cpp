@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   cc::cli::Runner run;
   cc::cli::addInfo(app, run);
   cc::cli::addConvert(app, run);
+  cc::cli::addPlots(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

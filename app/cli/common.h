@@ -30,5 +30,6 @@ int guarded(const std::function<int()>& body);
 using Runner = std::function<int()>;
 void addInfo(CLI::App& app, Runner& run);
 void addConvert(CLI::App& app, Runner& run);
+void addPlots(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

@@ -29,7 +29,6 @@ struct PlotDetectParams {
   double sizeBinM = 0.25;           // bin of the length and width votes (seed 000 binned them "likewise")
   size_t kmeansSamplePoints = 60000;  // canopy points given to k-means and to the grid fit (every n-th point)
   uint64_t kmeansSeed = 1;          // k-means++ seeding is deterministic for a seed
-  bool kmeansPlusPlus = true;       // false = seeds drawn uniformly (worse clusters; tests use it to force errors)
   int kmeansMaxIterations = 60;
   double profileBinM = 0.05;        // bin of the 1-D canopy profiles the pitches and the box size are read from
   double occupancyFraction = 0.3;   // a cell holds a plot when its canopy count >= this share of a full cell's
@@ -117,8 +116,6 @@ PlotTable measurePlots(const Map& map, const PlotGrid& grid, const GroundModel& 
                        const std::vector<double>& confidence = {});
 // Canopy threshold derived as detectPlots does: fraction * the percentile of the heights of all points.
 double deriveCanopyThreshold(const Map& map, const GroundModel& ground, double percentile, double fraction);
-// "h_p97_5" for 97.5.
-std::string percentileColumn(double p);
 
 // ---- trial design ---------------------------------------------------------------------------------------------
 // A CSV with a header holding plot_id, or row and col (1-based), and any other columns (rep, block, entry,

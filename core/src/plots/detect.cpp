@@ -3,10 +3,10 @@
 #include <cmath>
 #include <complex>
 
+#include "cropcloud/cluster.h"
 #include "cropcloud/error.h"
 #include "cropcloud/plots.h"
 #include "plots/grid_fit.h"
-#include "plots/plot_kmeans.h"
 
 namespace cc {
 namespace {
@@ -138,9 +138,12 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
     throwUsage("--count", "k = " + std::to_string(p.expectedCount) + " is larger than the " +
                               std::to_string(canopy.size()) + " canopy points");
   const size_t stride = std::max<size_t>(1, canopy.size() / std::max<size_t>(1, p.kmeansSamplePoints));
+  Indices sample;
   std::vector<Eigen::Vector2d> pts;
-  for (size_t i = 0; i < canopy.size(); i += stride)
+  for (size_t i = 0; i < canopy.size(); i += stride) {
+    sample.push_back(canopy[i]);
     pts.emplace_back(double(map.points[canopy[i]].x()), double(map.points[canopy[i]].y()));
+  }
   d.sampledPoints = pts.size();
 
   const double degree = M_PI / 180;
@@ -161,8 +164,11 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
                               std::to_string(pts.size()) + ")");
 
   progress.check(0.3, "k-means");
-  const std::vector<int> label =
-      plots_detail::kmeansLabels(pts, d.k, p.kmeansSeed, p.kmeansPlusPlus, p.kmeansMaxIterations, progress);
+  KMeansParams kp;
+  kp.k = d.k;
+  kp.seed = p.kmeansSeed;
+  kp.maxIterations = p.kmeansMaxIterations;
+  const std::vector<int> label = kMeans(map, sample, kp, progress).labels;
   std::vector<std::vector<Eigen::Vector2d>> members(d.k);
   for (size_t i = 0; i < pts.size(); ++i) members[label[i]].push_back(pts[i]);
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cropcloud/heights.h"
 #include "cropcloud/plots.h"
 
 namespace cc {
@@ -42,7 +43,7 @@ std::vector<Trait> traitsOf(const PlotTable& t, const PlotMeasurement& m) {
                          {"h_max", m.hMax, "m", "max height above " + g},
                          {"h_mean", m.hMean, "m", "mean height above " + g}};
   for (size_t i = 0; i < t.percentiles.size(); ++i)
-    out.push_back({percentileColumn(t.percentiles[i]), m.hPercentiles[i], "m",
+    out.push_back({percentileColumnName(t.percentiles[i]), m.hPercentiles[i], "m",
                    num(t.percentiles[i], "%g") + "th percentile (linear interpolation) above " + g});
   out.push_back({"canopy_cover", m.canopyCover, "fraction", "share of the box's points above the canopy threshold"});
   out.push_back({"density_per_m2", m.densityPerM2, "1/m2", "points per square metre of the box"});
@@ -66,7 +67,7 @@ json qaJson(const PlotMeasurement& m) {
 std::string plotTableWideCsv(const PlotTable& t) {
   std::ostringstream os;
   os << "plot_id,row,col,plot_number,center_x,center_y,n_points,n_canopy_points,ground_z,h_max,h_mean";
-  for (double p : t.percentiles) os << ',' << percentileColumn(p);
+  for (double p : t.percentiles) os << ',' << percentileColumnName(p);
   os << ",empty,low_density,density_per_m2,canopy_cover,ground_residual,touching,overlapping,confidence";
   for (const auto& c : t.designColumns) os << ',' << csvField(c);
   os << '\n';

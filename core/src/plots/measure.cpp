@@ -2,12 +2,13 @@
 // own ground plane (least squares through the points at the field's ground level inside it) and region heights.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <Eigen/Dense>
 
 #include "cropcloud/error.h"
+#include "cropcloud/heights.h"
 #include "cropcloud/plots.h"
 #include "plots/plot_geometry.h"
-#include "plots/plot_heights.h"
 
 namespace cc {
 namespace {
@@ -101,15 +102,20 @@ void measureOne(const Map& map, const Indices& idx, const GroundModel& field, co
     if (n > 0) m.groundResidualM = std::sqrt(ss / double(n));
   }
   m.groundZ = groundLocalZ + map.offset.z();
-  std::vector<double> above;
+  // Seed 000 3.4.3: the heights are those of the points off the ground plane.
+  std::vector<float> above;
   for (double v : h) {
-    if (v > p.groundBandM) above.push_back(v);
+    if (v > p.groundBandM) above.push_back(float(v));
     if (v > canopyM) ++m.nCanopyPoints;
   }
   m.nHeightPoints = above.size();
   m.canopyCover = m.nPoints ? double(m.nCanopyPoints) / double(m.nPoints) : 0.0;
-  const RegionHeightStats s = plots_detail::regionHeightStats(above, p.percentiles);
-  m.hMax = s.max, m.hMean = s.mean, m.hPercentiles = s.percentiles;
+  m.hPercentiles.assign(p.percentiles.size(), std::numeric_limits<double>::quiet_NaN());
+  if (above.empty()) return;
+  HeightStatsParams hp;
+  hp.percentiles = p.percentiles;
+  const HeightStats s = heightStatsOfValues(above, hp);
+  m.hMax = s.maxM, m.hMean = s.meanM, m.hPercentiles = s.valuesM;
 }
 
 void neighbourQa(const PlotGrid& g, double tol, std::vector<PlotMeasurement>& plots) {
@@ -176,14 +182,6 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
   }
   neighbourQa(grid, p.touchToleranceM, t.plots);
   return t;
-}
-
-std::string percentileColumn(double p) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", p);
-  std::string s = std::string("h_p") + buf;
-  std::replace(s.begin(), s.end(), '.', '_');
-  return s;
 }
 
 }  // namespace cc

@@ -1,13 +1,10 @@
 // PlotGrid <-> JSON. Doubles are written by nlohmann with full round-trip precision, so origins of UTM size come back
 // bit for bit.
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cropcloud/error.h"
-#include "cropcloud/io.h"
 #include "cropcloud/plot_grid.h"
-#include "cropcloud/plots.h"
 
 namespace cc {
 
@@ -108,26 +105,6 @@ PlotGrid plotGridFromJson(const std::string& text, const std::string& source) {
   }
   validatePlotGrid(g);
   return g;
-}
-
-PlotGrid readPlotGrid(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throwInput(path, "cannot open the plot grid file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return plotGridFromJson(ss.str(), path);
-}
-
-void writePlotGrid(const PlotGrid& grid, const std::string& path) { writeTextFile(path, plotGridToJson(grid) + "\n"); }
-
-void writeTextFile(const std::string& path, const std::string& text) {
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throwInput(path, "cannot create the file", "check the folder exists and is writable");
-    out << text;
-    out.flush();
-    if (!out) throwInput(path, "write failed", "is the disk full?");
-  });
 }
 
 }  // namespace cc

@@ -1,0 +1,133 @@
+// cropcloud-cli plots MAP ...: detect the plots of a row-crop trial (seed 000 3.3), write the grid and the per-plot
+// table; and the helpers `heights --grid` shares (plot_table.h).
+#include <iostream>
+#include <memory>
+
+#include "cli/common.h"
+#include "cli/plot_table.h"
+#include "cropcloud/error.h"
+#include "cropcloud/ground.h"
+#include "cropcloud/io.h"
+#include "cropcloud/plots.h"
+
+namespace cc::cli {
+
+void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
+  cmd.add_option("--ground", o.ground, "Field ground model: " + [] {
+    std::string s;
+    for (const auto& n : groundMethodNames()) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  }())->capture_default_str();
+  cmd.add_option("--plot-ground", o.plotGround,
+                 "plot-plane: a plane per plot through its points at the field's ground level (seed 000); "
+                 "field: the field model itself")
+      ->check(CLI::IsMember({"plot-plane", "field"}))
+      ->capture_default_str();
+  cmd.add_option("--percentiles", o.percentiles, "Height percentiles, comma separated")->delimiter(',');
+  cmd.add_option("--design", o.design, "Trial design CSV (plot_id, or row and col, then any columns)");
+  cmd.add_option("--long", o.longTable, "Long CSV: plot_id,trait,value,unit,method");
+  cmd.add_option("--geojson", o.geojson, "GeoJSON polygons with the table's keys (original frame, map CRS)");
+}
+
+PlotMeasureParams measureParams(const PlotTableOptions& o) {
+  PlotMeasureParams p;
+  p.percentiles = o.percentiles;
+  p.groundMode = o.plotGround == "field" ? PlotGroundMode::FieldModel : PlotGroundMode::PlotPlane;
+  return p;
+}
+
+void writePlotTables(PlotTable& table, const PlotTableOptions& o) {
+  if (!o.design.empty()) {
+    const DesignJoinReport rep = joinDesign(table, readTrialDesign(o.design));
+    std::cerr << "design: " << rep.matched << " plots matched";
+    if (!rep.unmatchedDesignKeys.empty()) {
+      std::cerr << "; design keys without a plot:";
+      for (const auto& k : rep.unmatchedDesignKeys) std::cerr << ' ' << k;
+    }
+    if (!rep.plotsWithoutDesign.empty()) {
+      std::cerr << "; plots without a design row:";
+      for (const auto& k : rep.plotsWithoutDesign) std::cerr << ' ' << k;
+    }
+    std::cerr << '\n';
+  }
+  writeTextFile(o.table, plotTableWideCsv(table));
+  if (!o.longTable.empty()) writeTextFile(o.longTable, plotTableLongCsv(table));
+  if (!o.geojson.empty()) writeTextFile(o.geojson, plotTableGeoJson(table));
+}
+
+int runHeightsFromGrid(const std::string& mapPath, const std::string& gridPath, const PlotTableOptions& o) {
+  StderrProgress progress;
+  const PlotGrid grid = readPlotGrid(gridPath);
+  const Map map = readMap(mapPath, progress);
+  const GroundModel ground = fitGroundByName(map, allIndices(map), o.ground, progress);
+  PlotTable table = measurePlots(map, grid, ground, measureParams(o), progress);
+  writePlotTables(table, o);
+  std::cerr << "wrote " << table.plots.size() << " plots to " << o.table << "\n";
+  return kOk;
+}
+
+void addPlots(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("plots", "Detect the plots of a row-crop trial and measure their heights (seed 000)");
+  struct Opts {
+    std::string map, gridOut;
+    int count = 0, rows = 0, cols = 0;
+    double minHeight = 0;
+    std::string numbering = "serpentine", startCorner = "first-row-first-col";
+    uint64_t seed = 1;
+    bool json = false;
+    PlotTableOptions table;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("MAP", o->map, "Field map")->required();
+  cmd->add_option("--count", o->count, "Expected number of plots (k of the k-means); estimated when omitted")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--min-height", o->minHeight,
+                  "Canopy threshold above ground, m (default: 0.4 x the map's 99th-percentile height)");
+  cmd->add_option("--rows", o->rows, "Number of plot rows (with --cols)")->check(CLI::PositiveNumber);
+  cmd->add_option("--cols", o->cols, "Number of plots per row (with --rows)")->check(CLI::PositiveNumber);
+  cmd->add_option("--numbering", o->numbering, "Plot numbering: row-major or serpentine")
+      ->check(CLI::IsMember({"row-major", "serpentine"}))
+      ->capture_default_str();
+  cmd->add_option("--start-corner", o->startCorner,
+                  "Corner of plot 1: first-row-first-col, first-row-last-col, last-row-first-col, last-row-last-col")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "k-means seed")->capture_default_str();
+  cmd->add_option("--grid-out", o->gridOut, "Write the fitted grid (JSON; edit it and rerun heights --grid)")
+      ->required();
+  cmd->add_option("--table", o->table.table, "Per-plot CSV")->required();
+  cmd->add_flag("--json", o->json, "Print the detection summary as JSON");
+  addPlotTableOptions(*cmd, o->table);
+  cmd->callback([&run, o] {
+    run = [o] {
+      if ((o->rows > 0) != (o->cols > 0)) throwUsage("--rows/--cols", "give both --rows and --cols, or neither");
+      PlotDetectParams dp;
+      dp.expectedCount = o->count;
+      dp.minHeightM = o->minHeight;
+      dp.rows = o->rows, dp.cols = o->cols;
+      dp.numbering = parseNumbering(o->numbering);
+      dp.startCorner = parseStartCorner(o->startCorner);
+      dp.kmeansSeed = o->seed;
+      StderrProgress progress;
+      const Map map = readMap(o->map, progress);
+      const GroundModel ground = fitGroundByName(map, allIndices(map), o->table.ground, progress);
+      const PlotDetection det = detectPlots(map, ground, dp, progress);
+      writePlotGrid(det.grid, o->gridOut);
+      PlotMeasureParams mp = measureParams(o->table);
+      mp.canopyThresholdM = det.canopyThresholdM;
+      PlotTable table = measurePlots(map, det.grid, ground, mp, progress, det.cellConfidence);
+      writePlotTables(table, o->table);
+      for (const auto& n : det.notes) std::cerr << "note: " << n << "\n";
+      if (o->json) {
+        std::cout << detectionSummaryJson(det) << "\n";
+      } else {
+        std::cout << det.occupiedCells << " plots in a " << det.grid.rows << " x " << det.grid.cols << " grid at "
+                  << det.grid.angleRad * 180 / M_PI << " deg, " << det.grid.plotLengthM << " x "
+                  << det.grid.plotWidthM << " m; votes: angle " << det.angleVotes << ", length " << det.lengthVotes
+                  << ", width " << det.widthVotes << " of " << det.clusterBoxes.size() << " clusters\n";
+      }
+      return kOk;
+    };
+  });
+}
+
+}  // namespace cc::cli
