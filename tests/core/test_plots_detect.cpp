@@ -25,7 +25,9 @@ struct Outcome {
 
 Outcome runScene(const WheatPlotsParams& wp, PlotDetectParams dp) {
   const WheatPlotsScene scene = makeWheatPlots(wp);
-  const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "ransac-plane");
+  // The scene's true ground plane: these tests measure the detection and extraction, not the ground model.
+  const Eigen::Vector4d& gp = scene.groundPlane;
+  const GroundModel ground = planeModel(gp.head<3>(), gp.w(), "truth-plane");
   Outcome o;
   o.det = detectPlots(scene.map, ground, dp);
   o.table = measurePlots(scene.map, o.det.grid, ground, {}, noProgress(), o.det.cellConfidence);
@@ -47,6 +49,10 @@ Outcome runScene(const WheatPlotsParams& wp, PlotDetectParams dp) {
   const size_t p99 = 5;  // index of 99 in the default percentiles
   EXPECT_EQ(o.table.percentiles[p99], 99.0);
   for (size_t t = 0; t < scene.plots.size(); ++t) {
+    if (matchOfTruth[t] < 0) {
+      o.meanRelP99Error = o.meanRelP99NoiselessError = 1e9;
+      break;
+    }
     const double est = o.table.plots[size_t(matchOfTruth[t])].hPercentiles[p99];
     o.meanRelP99Error += std::abs(est - scene.plots[t].p99PointsHeightM) / scene.plots[t].p99PointsHeightM;
     o.meanRelP99NoiselessError += std::abs(est - scene.plots[t].p99HeightM) / scene.plots[t].p99HeightM;
@@ -64,6 +70,7 @@ double angleErrorDeg(double detectedRad, double truthDeg) {
 }
 
 void expectGood(const Outcome& o, const WheatPlotsParams& wp) {
+  SCOPED_TRACE(detectionSummaryJson(o.det));
   EXPECT_EQ(o.det.occupiedCells, wp.rows * wp.cols);
   EXPECT_GE(o.worstTruthIoU, 0.8) << "a true plot has no detected box";
   EXPECT_GE(o.worstBoxIoU, 0.8) << "a detected box lies off the plots (on a gap)";

@@ -108,7 +108,8 @@ std::string plotTableGeoJson(const PlotTable& t) {
                   {"center_x", m.cell.centre.x()}, {"center_y", m.cell.centre.y()}};
     for (const Trait& tr : traitsOf(t, m))
       props[tr.name] = std::isfinite(tr.value) ? json(tr.value) : json(nullptr);
-    for (auto& [k, v] : qaJson(m).items()) props[k] = v;
+    const json qa = qaJson(m);
+    for (const auto& [k, v] : qa.items()) props[k] = v;
     for (size_t i = 0; i < t.designColumns.size(); ++i)
       props[t.designColumns[i]] = i < m.design.size() ? m.design[i] : "";
     fc["features"].push_back({{"type", "Feature"},
