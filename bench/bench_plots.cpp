@@ -1,0 +1,49 @@
+// Prints the time of the plot detection of 112 plots on a 5-million-point wheat-plots field (target < 3 s on the
+// 2-core machine) and of the per-plot table that follows. Never asserts speed.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "cropcloud/ground.h"
+#include "cropcloud/plots.h"
+#include "cropcloud/synth.h"
+
+namespace {
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  cc::WheatPlotsParams wp;  // 14 x 8 = 112 plots, the Kentland trial of seed 000
+  wp.common.points = argc > 1 ? size_t(std::atof(argv[1])) : 5000000;
+  auto t0 = std::chrono::steady_clock::now();
+  const cc::WheatPlotsScene scene = cc::makeWheatPlots(wp);
+  std::printf("scene: %zu points, %zu plots (generated in %.2f s)\n", scene.map.size(), scene.plots.size(), since(t0));
+
+  t0 = std::chrono::steady_clock::now();
+  const cc::GroundModel ground = cc::fitGroundByName(scene.map, cc::allIndices(scene.map), "ransac-plane");
+  const double tGround = since(t0);
+
+  cc::PlotDetectParams dp;
+  dp.expectedCount = 112;
+  t0 = std::chrono::steady_clock::now();
+  const cc::PlotDetection det = cc::detectPlots(scene.map, ground, dp);
+  const double tDetect = since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  const cc::PlotTable table = cc::measurePlots(scene.map, det.grid, ground, {}, cc::noProgress(), det.cellConfidence);
+  const double tMeasure = since(t0);
+
+  std::printf("ransac-plane ground:          %8.3f s\n", tGround);
+  std::printf("plot detection (112 plots):   %8.3f s   (target < 3 s; %zu canopy points, %zu sampled for k-means)\n",
+              tDetect, det.canopyPoints, det.sampledPoints);
+  std::printf("per-plot table (%zu plots):   %8.3f s\n", table.plots.size(), tMeasure);
+  std::printf("detected %d plots, %d x %d, angle %.3f deg (truth %.3f), %.3f x %.3f m, votes angle %d length %d "
+              "width %d of %zu\n",
+              det.occupiedCells, det.grid.rows, det.grid.cols, det.grid.angleRad * 180 / M_PI, wp.angleDeg,
+              det.grid.plotLengthM, det.grid.plotWidthM, det.angleVotes, det.lengthVotes, det.widthVotes,
+              det.clusterBoxes.size());
+  return 0;
+}
