@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   std::printf("scene: %zu points, %zu plots (generated in %.2f s)\n", scene.map.size(), scene.plots.size(), since(t0));
 
   t0 = std::chrono::steady_clock::now();
-  const cc::GroundModel ground = cc::fitGroundByName(scene.map, cc::allIndices(scene.map), "ransac-plane");
+  const cc::GroundModel ground = cc::fitGroundByName(scene.map, cc::allIndices(scene.map), "local");
   const double tGround = since(t0);
 
   cc::PlotDetectParams dp;
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   const cc::PlotTable table = cc::measurePlots(scene.map, det.grid, ground, {}, cc::noProgress(), det.cellConfidence);
   const double tMeasure = since(t0);
 
-  std::printf("ransac-plane ground:          %8.3f s\n", tGround);
+  std::printf("local ground:                 %8.3f s\n", tGround);
   std::printf("plot detection (112 plots):   %8.3f s   (target < 3 s; %zu canopy points, %zu sampled for k-means)\n",
               tDetect, det.canopyPoints, det.sampledPoints);
   std::printf("per-plot table (%zu plots):   %8.3f s\n", table.plots.size(), tMeasure);

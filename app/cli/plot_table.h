@@ -9,7 +9,7 @@
 namespace cc::cli {
 
 struct PlotTableOptions {
-  std::string ground = "ransac-plane";  // field ground model (fitGroundByName)
+  std::string ground = "local";  // field ground model (fitGroundByName); a single RANSAC plane can lock onto a canopy layer
   std::string plotGround = "plot-plane";  // plot-plane | field
   std::vector<double> percentiles{50, 75, 90, 95, 97.5, 99, 99.5};
   std::string design, table, longTable, geojson;

@@ -23,11 +23,12 @@ struct Outcome {
   double meanRelP99NoiselessError = 0;
 };
 
-Outcome runScene(const WheatPlotsParams& wp, PlotDetectParams dp) {
+// groundMethod empty: the scene's true ground plane, so the test measures the detection and extraction alone.
+Outcome runScene(const WheatPlotsParams& wp, PlotDetectParams dp, const std::string& groundMethod = "") {
   const WheatPlotsScene scene = makeWheatPlots(wp);
-  // The scene's true ground plane: these tests measure the detection and extraction, not the ground model.
   const Eigen::Vector4d& gp = scene.groundPlane;
-  const GroundModel ground = planeModel(gp.head<3>(), gp.w(), "truth-plane");
+  const GroundModel ground = groundMethod.empty() ? planeModel(gp.head<3>(), gp.w(), "truth-plane")
+                                                  : fitGroundByName(scene.map, allIndices(scene.map), groundMethod);
   Outcome o;
   o.det = detectPlots(scene.map, ground, dp);
   o.table = measurePlots(scene.map, o.det.grid, ground, {}, noProgress(), o.det.cellConfidence);
@@ -104,6 +105,12 @@ TEST(PlotsDetect, KentlandLike112PlotsMatchTruth) {
   EXPECT_GT(o.det.angleVotes, 0);
   EXPECT_LE(o.det.angleVotes, 112);
   EXPECT_FALSE(o.det.countEstimated);
+}
+
+// The whole pipeline as the CLI runs it: the field's local ground model fitted to the map.
+TEST(PlotsDetect, WithTheFittedLocalGround) {
+  const WheatPlotsParams wp = scene(12, 8, 6, 6.0, 80000);
+  expectGood(runScene(wp, withCount(48), "local"), wp);
 }
 
 TEST(PlotsDetect, TwentyPlotsUnrotatedNarrowGaps) {
