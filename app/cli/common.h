@@ -32,5 +32,9 @@ void addInfo(CLI::App& app, Runner& run);
 void addConvert(CLI::App& app, Runner& run);
 void addSynth(CLI::App& app, Runner& run);
 void addPlots(CLI::App& app, Runner& run);
+void addHeights(CLI::App& app, Runner& run);
+void addPlants(CLI::App& app, Runner& run);
+void addTrees(CLI::App& app, Runner& run);
+void addEvaluate(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli
