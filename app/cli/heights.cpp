@@ -9,6 +9,7 @@
 
 #include "cli/common.h"
 #include "cli/csv_out.h"
+#include "cli/plot_table.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/heights.h"
@@ -19,21 +20,32 @@ namespace cc::cli {
 void addHeights(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("heights", "Height statistics above ground per polygon of a GeoJSON file");
   struct Opts {
-    std::string map, regions, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5";
+    std::string map, regions, grid, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5";
     double potHeight = 0;
     bool perRegion = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("MAP", o->map, "Point-cloud file")->required();
-  cmd->add_option("--regions", o->regions, "GeoJSON FeatureCollection of Polygon/MultiPolygon (original frame)")
-      ->required();
+  auto* regionsOpt =
+      cmd->add_option("--regions", o->regions, "GeoJSON FeatureCollection of Polygon/MultiPolygon (original frame)");
+  // The plots table (see `plots`) recomputed from an edited grid file; a different table shape, same columns as plots.
+  auto* gridOpt = cmd->add_option("--grid", o->grid, "Plot grid JSON (from plots --grid-out): one row per plot");
+  regionsOpt->excludes(gridOpt);
   cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
   cmd->add_flag("--per-region", o->perRegion, "Fit the ground inside each polygon instead of once on the map");
   cmd->add_option("--percentiles", o->percentiles, "Comma-separated percentiles in [0, 100]")->capture_default_str();
   cmd->add_option("--pot-height", o->potHeight, "Subtract a known pot height from every height (seed 001), m");
   cmd->add_option("--table", o->table, "Output CSV")->required();
   cmd->callback([&run, o] {
-    run = [o] {
+    run = [o]() -> int {
+      if (!o->grid.empty()) {
+        PlotTableOptions t;
+        t.ground = o->ground;
+        t.percentiles = parseNumberList(o->percentiles, "--percentiles");
+        t.table = o->table;
+        return runHeightsFromGrid(o->map, o->grid, t);
+      }
+      if (o->regions.empty()) throwUsage("--regions", "give --regions REGIONS.geojson or --grid GRID.json");
       StderrProgress progress;
       HeightStatsParams hp;
       hp.percentiles = parseNumberList(o->percentiles, "--percentiles");

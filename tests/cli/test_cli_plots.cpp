@@ -1,0 +1,99 @@
+// End-to-end: cropcloud-cli plots on a generated wheat-plots map: exit codes, the summary JSON, the grid file and
+// the table (20 plots, one row each, the brief's columns first), and bad parameters as usage errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/test_util.h"
+#include "cropcloud/io.h"
+#include "cropcloud/plot_grid.h"
+#include "cropcloud/synth.h"
+#include "test_paths.h"
+
+namespace {
+
+std::string slurpFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int runCli(const std::string& dir, const std::string& args, std::string& out) {
+  const std::string cmd = std::string(CC_BIN_DIR "/cropcloud-cli ") + args + " >" + dir + "/out.txt 2>" + dir +
+                          "/err.txt";
+  const int status = std::system(cmd.c_str());
+  out = slurpFile(dir + "/out.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string writeScene(const std::string& dir) {
+  cc::WheatPlotsParams p;
+  p.rows = 4, p.cols = 5, p.angleDeg = 7;
+  p.common.points = 40000;
+  const std::string path = dir + "/field.las";
+  cc::writeMap(cc::makeWheatPlots(p).map, path);
+  return path;
+}
+
+TEST(CliPlots, DetectsTwentyPlotsAndWritesEveryOutput) {
+  const std::string dir = cc::test::scratchDir("cli_plots_detect");
+  const std::string map = writeScene(dir);
+  std::string out;
+  ASSERT_EQ(runCli(dir, "plots " + map + " --count 20 --grid-out " + dir + "/grid.json --table " + dir +
+                            "/plots.csv --long " + dir + "/long.csv --geojson " + dir + "/plots.geojson --json",
+                   out),
+            0)
+      << slurpFile(dir + "/err.txt");
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["rows"], 4);
+  EXPECT_EQ(j["cols"], 5);
+  EXPECT_EQ(j["k"], 20);
+  EXPECT_EQ(j["count_estimated"], false);
+  EXPECT_NEAR(j["angle_deg"].get<double>(), 7.0, 1.0);
+  EXPECT_TRUE(j["voting"].contains("angle_votes"));
+  const cc::PlotGrid g = cc::readPlotGrid(dir + "/grid.json");
+  EXPECT_EQ(g.rows * g.cols, 20);
+  const std::string table = slurpFile(dir + "/plots.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 21);
+  EXPECT_EQ(table.rfind("plot_id,row,col,plot_number,center_x,center_y,n_points,n_canopy_points,ground_z,h_max,"
+                        "h_mean,h_p50,h_p75,h_p90,h_p95,h_p97_5,h_p99,h_p99_5,",
+                        0),
+            0u);
+  EXPECT_EQ(nlohmann::json::parse(slurpFile(dir + "/plots.geojson"))["features"].size(), 20u);
+  EXPECT_EQ(slurpFile(dir + "/long.csv").rfind("plot_id,trait,value,unit,method\n", 0), 0u);
+
+  // heights --grid recomputes the same table from the grid file (here unedited: the same plots and heights).
+  ASSERT_EQ(runCli(dir, "heights " + map + " --ground local --grid " + dir + "/grid.json --table " + dir + "/again.csv",
+                   out),
+            0)
+      << slurpFile(dir + "/err.txt");
+  const std::string again = slurpFile(dir + "/again.csv");
+  EXPECT_EQ(again.substr(0, again.find('\n')), table.substr(0, table.find('\n')));
+  auto firstFields = [](const std::string& csv, int n) {  // the row of R01C01 up to h_p99_5
+    std::string line = csv.substr(csv.find("\nR01C01") + 1);
+    size_t pos = 0;
+    for (int i = 0; i < n; ++i) pos = line.find(',', pos) + 1;
+    return line.substr(0, pos);
+  };
+  EXPECT_EQ(firstFields(again, 18), firstFields(table, 18));
+}
+
+TEST(CliPlots, TooSmallGridIsAUsageError) {
+  const std::string dir = cc::test::scratchDir("cli_plots_usage");
+  const std::string map = writeScene(dir);
+  std::string out;
+  EXPECT_EQ(runCli(dir, "plots " + map + " --count 20 --rows 3 --cols 4 --grid-out " + dir + "/g.json --table " +
+                            dir + "/t.csv",
+                   out),
+            1);
+  EXPECT_NE(slurpFile(dir + "/err.txt").find("cannot hold"), std::string::npos);
+  EXPECT_EQ(runCli(dir, "plots " + map + " --rows 3 --grid-out " + dir + "/g.json --table " + dir + "/t.csv", out), 1);
+}
+
+}  // namespace
