@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   cc::cli::addConvert(app, run);
   cc::cli::addSynth(app, run);
   cc::cli::addGround(app, run);
+  cc::cli::addPlots(app, run);
   cc::cli::addHeights(app, run);
   cc::cli::addPlants(app, run);
   cc::cli::addTrees(app, run);

@@ -32,6 +32,7 @@ void addInfo(CLI::App& app, Runner& run);
 void addConvert(CLI::App& app, Runner& run);
 void addSynth(CLI::App& app, Runner& run);
 void addGround(CLI::App& app, Runner& run);
+void addPlots(CLI::App& app, Runner& run);
 void addHeights(CLI::App& app, Runner& run);
 void addPlants(CLI::App& app, Runner& run);
 void addTrees(CLI::App& app, Runner& run);

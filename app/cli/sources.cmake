@@ -9,4 +9,5 @@ list(APPEND CLI_SOURCES
   cli/plants.cpp
   cli/trees.cpp
   cli/evaluate.cpp
+  cli/plots.cpp
 )

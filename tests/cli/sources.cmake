@@ -1,8 +1,10 @@
-# CLI end-to-end tests: one plain list of files (paths relative to tests/). test_util.cpp gives scratchDir().
+# CLI end-to-end tests: one file per line (paths relative to tests/). test_util.cpp gives scratchDir().
 list(APPEND CLI_TEST_SOURCES
-  cli/test_cli_corrupt.cpp
-  fuzz/corrupt_corpus.cpp
   core/test_util.cpp
+  fuzz/corrupt_corpus.cpp
+  cli/test_cli_corrupt.cpp
   cli/test_cli_io.cpp
   cli/test_cli_synth.cpp
-  cli/test_cli_laz.cpp)
+  cli/test_cli_laz.cpp
+  cli/test_cli_plots.cpp
+)
