@@ -54,6 +54,9 @@ void styleText(vtkTextProperty* t, int size) {
 
 CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  // VTK defaults to an 8x multisampled framebuffer; under software OpenGL (Mesa llvmpipe) that multiplies the
+  // cost of every one of millions of points by the sample count, so draw single-sampled.
+  window->SetMultiSamples(0);
   setRenderWindow(window);
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   renderer_->SetBackground(0.10, 0.11, 0.13);
