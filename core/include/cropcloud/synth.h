@@ -21,9 +21,7 @@ struct SynthCommon {
   uint64_t seed = 1;
   size_t points = 0;                                   // approximate total point count; 0 = the scene's default
   Eigen::Vector3d origin{500000.0, 5000000.0, 100.0};  // UTM-like origin of the scene's local frame
-  // VLP-16-like range noise (sd, metres); mostly vertical, 0.3 of it horizontally. The VLP-16 datasheet gives
-  // an accuracy of +-3 cm (typical), read here as two standard deviations.
-  double noiseM = 0.015;
+  double noiseM = 0.03;  // VLP-16-like range noise (sd, metres); mostly vertical, 0.3 of it horizontally
 };
 // Scene defaults of SynthCommon where the seed's sensor is not a VLP-16 (noise sd in metres).
 inline SynthCommon synthCommonWithNoise(double noiseM) {
