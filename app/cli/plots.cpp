@@ -69,7 +69,7 @@ int runHeightsFromGrid(const std::string& mapPath, const std::string& gridPath, 
 void addPlots(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("plots", "Detect the plots of a row-crop trial and measure their heights (seed 000)");
   struct Opts {
-    std::string map, gridOut;
+    std::string map, gridOut, corners;
     int count = 0, rows = 0, cols = 0;
     double minHeight = 0;
     std::string numbering = "serpentine", startCorner = "first-row-first-col";
@@ -94,6 +94,7 @@ void addPlots(CLI::App& app, Runner& run) {
   cmd->add_option("--seed", o->seed, "k-means seed")->capture_default_str();
   cmd->add_option("--grid-out", o->gridOut, "Write the fitted grid (JSON; edit it and rerun heights --grid)")
       ->required();
+  cmd->add_option("--corners", o->corners, "CSV of each plot's four corners (original frame)");
   cmd->add_option("--table", o->table.table, "Per-plot CSV")->required();
   cmd->add_flag("--json", o->json, "Print the detection summary as JSON");
   addPlotTableOptions(*cmd, o->table);
@@ -112,6 +113,7 @@ void addPlots(CLI::App& app, Runner& run) {
       const GroundModel ground = fitGroundByName(map, allIndices(map), o->table.ground, progress);
       const PlotDetection det = detectPlots(map, ground, dp, progress);
       writePlotGrid(det.grid, o->gridOut);
+      if (!o->corners.empty()) writeTextFile(o->corners, plotCornersCsv(det.grid));
       PlotMeasureParams mp = measureParams(o->table);
       mp.canopyThresholdM = det.canopyThresholdM;
       PlotTable table = measurePlots(map, det.grid, ground, mp, progress, det.cellConfidence);

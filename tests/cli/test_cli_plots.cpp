@@ -46,7 +46,8 @@ TEST(CliPlots, DetectsTwentyPlotsAndWritesEveryOutput) {
   const std::string map = writeScene(dir);
   std::string out;
   ASSERT_EQ(runCli(dir, "plots " + map + " --count 20 --grid-out " + dir + "/grid.json --table " + dir +
-                            "/plots.csv --long " + dir + "/long.csv --geojson " + dir + "/plots.geojson --json",
+                            "/plots.csv --long " + dir + "/long.csv --geojson " + dir + "/plots.geojson --corners " + dir +
+                            "/corners.csv --json",
                    out),
             0)
       << slurpFile(dir + "/err.txt");
@@ -66,6 +67,9 @@ TEST(CliPlots, DetectsTwentyPlotsAndWritesEveryOutput) {
                         0),
             0u);
   EXPECT_EQ(nlohmann::json::parse(slurpFile(dir + "/plots.geojson"))["features"].size(), 20u);
+  const std::string corners = slurpFile(dir + "/corners.csv");
+  EXPECT_EQ(corners.rfind("plot_id,row,col,plot_number,enabled,x1,y1,x2,y2,x3,y3,x4,y4\n", 0), 0u);
+  EXPECT_EQ(std::count(corners.begin(), corners.end(), '\n'), 21);
   EXPECT_EQ(slurpFile(dir + "/long.csv").rfind("plot_id,trait,value,unit,method\n", 0), 0u);
 
   // heights --grid recomputes the same table from the grid file (here unedited: the same plots and heights).
