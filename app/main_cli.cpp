@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cc::cli::addPlants(app, run);
   cc::cli::addTrees(app, run);
   cc::cli::addEvaluate(app, run);
+  cc::cli::addRun(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

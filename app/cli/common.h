@@ -37,5 +37,6 @@ void addHeights(CLI::App& app, Runner& run);
 void addPlants(CLI::App& app, Runner& run);
 void addTrees(CLI::App& app, Runner& run);
 void addEvaluate(CLI::App& app, Runner& run);
+void addRun(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

@@ -10,4 +10,5 @@ list(APPEND CLI_SOURCES
   cli/trees.cpp
   cli/evaluate.cpp
   cli/plots.cpp
+  cli/run.cpp
 )

@@ -1,0 +1,132 @@
+// cropcloud-cli run PROJECT.cropcloud --out DIR [--json]
+// Recomputes headless every table a desktop project holds (issue 5): the trees and furrows tables of seed 002
+// through the same core routine the GUI's trees panel uses (measureOrchard), and, when the project has a plot
+// grid, the plots table through the code of `heights --grid`. Map paths relative to the project file are taken
+// from the project file's folder. Tables are computed on the first map (the one the GUI shows).
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/common.h"
+#include "cli/csv_out.h"
+#include "cli/plot_table.h"
+#include "cropcloud/geo.h"
+#include "cropcloud/ground.h"
+#include "cropcloud/io.h"
+#include "cropcloud/plot_grid.h"
+#include "cropcloud/project.h"
+#include "cropcloud/trees.h"
+
+namespace cc::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+std::string resolveMapPath(const std::string& mapPath, const std::string& projectPath) {
+  const fs::path p(mapPath);
+  if (p.is_absolute()) return p.string();
+  return (fs::absolute(fs::path(projectPath)).parent_path() / p).lexically_normal().string();
+}
+
+// The project's z-ref as the GUI's ProjectModel builds it: level or picks as a plane, Ground as a fitted model.
+GroundModel projectZRef(const Project& p, const Map& m, const std::string& projectPath, Progress& progress) {
+  switch (p.zref.mode) {
+    case ZRef::Mode::Level:
+    case ZRef::Mode::Points:
+      return zrefPlane(p.zref, m);
+    case ZRef::Mode::Ground:
+      return fitGroundByName(m, allIndices(m), p.zref.groundMethod.empty() ? "auto" : p.zref.groundMethod, progress);
+    case ZRef::Mode::None:
+      break;
+  }
+  throwInput(projectPath, "the project has trees but no z-ref, so canopy heights cannot be measured",
+             "set the z-ref in the desktop app (Z-ref panel) and save");
+}
+
+}  // namespace
+
+void addRun(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("run", "Recompute every table of a .cropcloud project (trees, furrows, plots)");
+  struct Opts {
+    std::string project, out;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("PROJECT", o->project, "Project file saved by the desktop app (.cropcloud)")->required();
+  cmd->add_option("--out", o->out, "Output folder (created if missing)")->required();
+  cmd->add_flag("--json", o->json, "Print what was written as JSON on stdout");
+  cmd->callback([&run, o] {
+    run = [o]() -> int {
+      StderrProgress progress;
+      const Project p = loadProject(o->project);
+      if (p.mapPaths.empty()) throwInput(o->project, "the project names no map");
+      if (p.trees.empty() && p.plotGridJson.empty())
+        throwInput(o->project, "the project holds no trees and no plot grid: there is no table to compute");
+      const std::string mapPath = resolveMapPath(p.mapPaths.front(), o->project);
+      const Map m = readMap(mapPath, progress);
+      if (m.empty()) throwInput(mapPath, "the map holds no points");
+      std::error_code ec;
+      fs::create_directories(o->out, ec);
+      if (ec) throwInput(o->out, "cannot create the output folder: " + ec.message());
+      nlohmann::json written = nlohmann::json::array();
+      auto report = [&](const std::string& table, const std::string& path, size_t rows) {
+        written.push_back({{"table", table}, {"path", path}, {"rows", rows}});
+        if (!o->json) std::cout << "wrote " << rows << " " << table << " to " << path << "\n";
+      };
+
+      if (!p.trees.empty()) {
+        const GroundModel zref = projectZRef(p, m, o->project, progress);
+        const std::vector<int> numbers = treeNumbers(p.trees);
+        std::vector<TreeInput> in(p.trees.size());
+        for (size_t k = 0; k < p.trees.size(); ++k) {
+          in[k].furrow = p.trees[k].furrow;
+          in[k].tree = numbers[k];
+          in[k].centreLocal = p.trees[k].centre - m.offset.head<2>();
+          in[k].radiusM = p.trees[k].radiusM;
+        }
+        TreeParams tp;
+        const auto it = p.parameters.find("canopy_min_height_m");
+        if (it != p.parameters.end()) tp.canopyMinHeightM = it->second;
+        const XYGridIndex index(m);
+        const OrchardResult res = measureOrchard(m, index, in, zref, tp, progress);
+        std::vector<std::vector<std::string>> rows, frows;
+        for (const TreeResult& t : res.trees)
+          rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), 3),
+                          num(t.centre.y(), 3), num(t.radiusM), num(t.canopyHeightM), num(t.crownDiameterM),
+                          num(t.crownDiameterPointsM), num(t.treeToTreeM)});
+        for (const FurrowResult& f : res.furrows)
+          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM),
+                           num(f.meanCrownDiameterM), num(f.meanTreeToTreeM), num(f.furrowToNextM)});
+        const std::string treesPath = (fs::path(o->out) / "trees.csv").string();
+        const std::string furrowsPath = (fs::path(o->out) / "furrows.csv").string();
+        writeCsvRows(treesPath,
+                     {"furrow", "tree", "x", "y", "radius", "canopy_height", "crown_diameter", "crown_diameter_points",
+                      "tree_to_tree"},
+                     rows);
+        writeCsvRows(furrowsPath,
+                     {"furrow", "n_trees", "mean_canopy_height", "mean_crown_diameter", "mean_tree_to_tree",
+                      "furrow_to_next"},
+                     frows);
+        report("trees", treesPath, rows.size());
+        report("furrows", furrowsPath, frows.size());
+      }
+
+      if (!p.plotGridJson.empty()) {
+        const PlotGrid grid = plotGridFromJson(p.plotGridJson, o->project);
+        // The defaults of `heights --grid`, whose table this is; a project fitted on a named ground model keeps it.
+        PlotTableOptions t;
+        t.ground = p.zref.mode == ZRef::Mode::Ground && !p.zref.groundMethod.empty() ? p.zref.groundMethod : "auto";
+        t.table = (fs::path(o->out) / "plots.csv").string();
+        const GroundModel field = fitGroundByName(m, allIndices(m), t.ground, progress);
+        PlotTable table = measurePlots(m, grid, field, measureParams(t), progress);
+        writePlotTables(table, t);
+        report("plots", t.table, table.plots.size());
+      }
+      if (o->json) std::cout << nlohmann::json{{"project", o->project}, {"map", mapPath}, {"written", written}}.dump(2)
+                             << "\n";
+      return kOk;
+    };
+  });
+}
+
+}  // namespace cc::cli
