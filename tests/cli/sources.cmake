@@ -7,4 +7,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_synth.cpp
   cli/test_cli_laz.cpp
   cli/test_cli_plots.cpp
+  cli/test_cli_run.cpp
 )
