@@ -1,98 +1,86 @@
 #include "jobs/TreeMetrics.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
+#include "cropcloud/error.h"
+#include "cropcloud/geo.h"
+#include "cropcloud/trees.h"
 #include "view/PickIndex.h"
 
 namespace cc::ui {
-namespace {
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double distanceToLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& u) {
-  const Eigen::Vector2d d = p - a;
-  return std::abs(d.x() * u.y() - d.y() * u.x());
-}
-}  // namespace
-
+// A thin adapter over core's measureOrchard (the function `cropcloud-cli trees` and `run` call), so the table the
+// GUI shows and the one the CLI recomputes from the saved project are the same numbers.
 TreeMetrics computeTreeMetrics(const Map& map, const PickIndex& index, const GroundModel& zref,
                                const std::vector<TreeMark>& trees, double canopyMinHeightM) {
   TreeMetrics m;
+  if (trees.empty()) return m;
   const std::vector<int> numbers = treeNumbers(trees);
-  std::vector<uint8_t> marked(map.size(), 0);
-  std::map<int, std::vector<size_t>> byFurrow;
+  std::vector<TreeInput> in(trees.size());
+  // Only the points near the trees are indexed for core: the view's index finds them without a pass over the map.
+  // The candidate disc is a little wider than the cylinder so core's own circle test alone decides the boundary,
+  // exactly as on the whole map.
+  std::vector<uint8_t> near(map.size(), 0);
+  Indices candidates;
   for (size_t k = 0; k < trees.size(); ++k) {
-    const TreeMark& t = trees[k];
-    TreeRow row;
-    row.furrow = t.furrow;
-    row.tree = numbers[k];
-    row.centre = t.centre;
-    row.radiusM = t.radiusM;
-    row.crownDiameterM = 2 * t.radiusM;
-    const Eigen::Vector2d c = t.centre - map.offset.head<2>();
-    double top = kNaN;
-    index.forEachInDisc(c.x(), c.y(), t.radiusM, [&](uint32_t i) {
-      const double h = zref.heightOf(map.points[i]);
-      if (!(h <= top)) top = h;
-      if (h >= canopyMinHeightM) {
-        ++row.canopyPoints;
-        if (!marked[i]) marked[i] = 1, m.canopyPointIds.push_back(i);
-      }
+    in[k].furrow = trees[k].furrow;
+    in[k].tree = numbers[k];
+    in[k].centreLocal = trees[k].centre - map.offset.head<2>();
+    in[k].radiusM = trees[k].radiusM;
+    const double reach = std::max(trees[k].radiusM, 0.0) * 1.001 + 0.01;
+    index.forEachInDisc(in[k].centreLocal.x(), in[k].centreLocal.y(), reach, [&](uint32_t i) {
+      if (!near[i]) near[i] = 1, candidates.push_back(i);
     });
-    row.canopyHeightM = top;
-    const auto& prev = byFurrow[t.furrow];
-    row.treeToTreeM = prev.empty() ? kNaN : (t.centre - trees[prev.back()].centre).norm();
-    byFurrow[t.furrow].push_back(k);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  const XYGridIndex grid(map, &candidates);
+  TreeParams params;
+  params.canopyMinHeightM = canopyMinHeightM;
+  const OrchardResult res = measureOrchard(map, grid, in, zref, params);
+
+  // Core sorts by (furrow, tree); the GUI keeps the project's creation order.
+  std::map<std::pair<int, int>, const TreeResult*> byKey;
+  for (const TreeResult& r : res.trees) byKey[{r.furrow, r.tree}] = &r;
+  std::fill(near.begin(), near.end(), 0);
+  for (size_t k = 0; k < trees.size(); ++k) {
+    const TreeResult& r = *byKey.at({in[k].furrow, in[k].tree});
+    TreeRow row;
+    row.furrow = r.furrow;
+    row.tree = r.tree;
+    row.centre = r.centre;
+    row.radiusM = r.radiusM;
+    row.canopyHeightM = r.canopyHeightM;
+    row.crownDiameterM = r.crownDiameterM;
+    row.treeToTreeM = r.treeToTreeM;
+    row.canopyPoints = r.canopyPoints;
+    for (uint32_t i : r.cylinderPoints)
+      if (zref.heightOf(map.points[i]) >= canopyMinHeightM && !near[i]) near[i] = 1, m.canopyPointIds.push_back(i);
     m.trees.push_back(row);
   }
-  for (const auto& [furrow, ks] : byFurrow) {
-    FurrowRow f;
-    f.furrow = furrow;
-    f.trees = static_cast<int>(ks.size());
-    int gaps = 0;
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (size_t k : ks) {
-      f.meanCanopyHeightM += m.trees[k].canopyHeightM / ks.size();
-      f.meanCrownDiameterM += m.trees[k].crownDiameterM / ks.size();
-      if (std::isfinite(m.trees[k].treeToTreeM)) f.meanTreeToTreeM += m.trees[k].treeToTreeM, ++gaps;
-      mean += trees[k].centre / static_cast<double>(ks.size());
-    }
-    f.meanTreeToTreeM = gaps ? f.meanTreeToTreeM / gaps : kNaN;
-    if (ks.size() >= 2) {
-      // Total least squares keeps the line well defined for furrows running in any direction.
-      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-      for (size_t k : ks) cov += (trees[k].centre - mean) * (trees[k].centre - mean).transpose();
-      const Eigen::Vector2d u = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors().col(1);
-      double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
-      for (size_t k : ks) {
-        const double s = (trees[k].centre - mean).dot(u);
-        lo = std::min(lo, s), hi = std::max(hi, s);
-      }
-      f.hasLine = true;
-      f.lineStart = mean + lo * u;
-      f.lineEnd = mean + hi * u;
-    } else {
-      f.lineStart = f.lineEnd = mean;
-    }
-    f.furrowToNextM = kNaN;
-    m.furrows.push_back(f);
+  std::map<int, Eigen::Vector2d> centreSum;
+  for (const TreeResult& r : res.trees) {
+    auto it = centreSum.emplace(r.furrow, Eigen::Vector2d::Zero()).first;
+    it->second += r.centre;
   }
-  for (size_t i = 0; i + 1 < m.furrows.size(); ++i) {
-    FurrowRow& a = m.furrows[i];
-    const FurrowRow& b = m.furrows[i + 1];
-    // Distance from both ends of this furrow's range to the next furrow's line (or the reverse if it has none).
-    const FurrowRow& lineOf = b.hasLine ? b : a;
-    const FurrowRow& endsOf = b.hasLine ? a : b;
-    if (!lineOf.hasLine) {
-      a.furrowToNextM = (a.lineStart - b.lineStart).norm();
-      continue;
+  for (const FurrowResult& f : res.furrows) {
+    FurrowRow row;
+    row.furrow = f.furrow;
+    row.trees = static_cast<int>(f.trees);
+    row.meanCanopyHeightM = f.meanCanopyHeightM;
+    row.meanCrownDiameterM = f.meanCrownDiameterM;
+    row.meanTreeToTreeM = f.meanTreeToTreeM;
+    row.furrowToNextM = f.furrowToNextM;
+    row.hasLine = f.hasLine;
+    if (f.hasLine) {
+      row.lineStart = f.endA;
+      row.lineEnd = f.endB;
+    } else {
+      row.lineStart = row.lineEnd = centreSum[f.furrow] / double(std::max<size_t>(f.trees, 1));
     }
-    const Eigen::Vector2d u = (lineOf.lineEnd - lineOf.lineStart).normalized();
-    a.furrowToNextM = 0.5 * (distanceToLine(endsOf.lineStart, lineOf.lineStart, u) +
-                             distanceToLine(endsOf.lineEnd, lineOf.lineStart, u));
+    m.furrows.push_back(row);
   }
   return m;
 }
