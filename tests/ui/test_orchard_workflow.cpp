@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "ProjectModel.h"
+#include "cropcloud/geo.h"
+#include "cropcloud/trees.h"
 #include "actions/ToolActions.h"
 #include "actions/ViewActions.h"
 #include "panels/ResultTableModel.h"
@@ -120,6 +122,43 @@ void OrchardWorkflowTest::treesTableMatchesTruth() {
   QVERIFY(std::isnan(furrows->value(1, 5)));
   QVERIFY(!w.model()->treeMetrics().canopyPointIds.empty());
   QVERIFY(w.isWindowModified());
+}
+
+// The GUI's table is core's measureOrchard on the whole map (what `cropcloud-cli run` computes), number for number.
+void OrchardWorkflowTest::treesTableIsCoreMeasureOrchard() {
+  ui::MainWindow& w = *w_->window;
+  const Map& m = *w.model()->map();
+  const Project& p = w.model()->project();
+  const std::vector<int> numbers = treeNumbers(p.trees);
+  std::vector<TreeInput> in(p.trees.size());
+  for (size_t k = 0; k < p.trees.size(); ++k) {
+    in[k].furrow = p.trees[k].furrow;
+    in[k].tree = numbers[k];
+    in[k].centreLocal = p.trees[k].centre - m.offset.head<2>();
+    in[k].radiusM = p.trees[k].radiusM;
+  }
+  TreeParams tp;
+  tp.canopyMinHeightM = w.model()->canopyMinHeightM();
+  const OrchardResult core = measureOrchard(m, XYGridIndex(m), in, *w.model()->ground(), tp);
+  const ui::TreeMetrics& gui = w.model()->treeMetrics();
+  QCOMPARE(gui.trees.size(), core.trees.size());
+  for (const ui::TreeRow& g : gui.trees) {
+    const TreeResult* c = nullptr;
+    for (const TreeResult& r : core.trees)
+      if (r.furrow == g.furrow && r.tree == g.tree) c = &r;
+    QVERIFY(c);
+    QCOMPARE(g.centre, c->centre);
+    QCOMPARE(g.canopyHeightM, c->canopyHeightM);
+    QCOMPARE(g.crownDiameterM, c->crownDiameterM);
+    QCOMPARE(g.canopyPoints, c->canopyPoints);
+    QVERIFY(g.treeToTreeM == c->treeToTreeM || (std::isnan(g.treeToTreeM) && std::isnan(c->treeToTreeM)));
+  }
+  QCOMPARE(gui.furrows.size(), core.furrows.size());
+  for (size_t k = 0; k < core.furrows.size(); ++k) {
+    QCOMPARE(gui.furrows[k].meanCanopyHeightM, core.furrows[k].meanCanopyHeightM);
+    const double a = gui.furrows[k].furrowToNextM, b = core.furrows[k].furrowToNextM;
+    QVERIFY(a == b || (std::isnan(a) && std::isnan(b)));
+  }
 }
 
 void OrchardWorkflowTest::undoRedoRestoresTheTable() {

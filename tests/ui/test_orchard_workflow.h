@@ -20,6 +20,7 @@ class OrchardWorkflowTest : public QObject {
   void zrefByThreeGroundClicks();
   void treesByClickAndDragWithSpaceBetweenFurrows();
   void treesTableMatchesTruth();
+  void treesTableIsCoreMeasureOrchard();
   void undoRedoRestoresTheTable();
   void dragMovesATreeAsOneUndoStep();
   void screenshotIsWritten();
