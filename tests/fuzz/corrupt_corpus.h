@@ -3,6 +3,7 @@
 // fuzzers (as seeds). Built on tests/core/las_builder.h, independent of core's writer.
 #pragma once
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@ struct CorruptCase {
   std::vector<uint8_t> bytes;
   std::string expectFragment;  // a piece of the message the reader should give (names the broken rule)
 };
+// GoogleTest prints parameters with this (otherwise CTest shows the case's raw bytes in every test name).
+inline void PrintTo(const CorruptCase& c, std::ostream* os) { *os << c.fileName; }
 
 // Every corrupted LAS variant, one per validation rule.
 std::vector<CorruptCase> corruptLasCases();
