@@ -20,6 +20,7 @@
 #include "commands/ProjectCommands.h"
 #include "jobs/JobRunner.h"
 #include "panels/LayersPanel.h"
+#include "panels/PlotsPanel.h"
 #include "panels/TreesPanel.h"
 #include "panels/ZRefPanel.h"
 #include "tools/TreeTool.h"
@@ -101,6 +102,7 @@ void MainWindow::buildDocks() {
   layers_->addLayer("map", tr("Map points"));
   layers_->addLayer("zref", tr("Z-ref (picked points, plane)"));
   layers_->addLayer("trees", tr("Trees and furrows"));
+  layers_->addLayer("plots", tr("Plot grid"));
   connect(layers_, &LayersPanel::layerToggled, scene_, &ScenePresenter::setLayerVisible);
   dock(tr("Layers"), "layersDock", layers_, Qt::LeftDockWidgetArea);
   zref_ = new ZRefPanel(model_, this);
@@ -115,6 +117,11 @@ void MainWindow::buildDocks() {
   resizeDocks({treesDock}, {230}, Qt::Vertical);
   connect(trees_, &TreesPanel::newFurrowRequested, this, [this] { tools_->treeTool()->newFurrow(); });
   connect(trees_, &TreesPanel::exportFailed, this, [this](const QString& m) { dialogs_.error(tr("Export"), m); });
+  plots_ = new PlotsPanel(model_, jobs_, this);
+  QDockWidget* plotsDock = dock(tr("Plots"), "plotsDock", plots_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(treesDock, plotsDock);
+  treesDock->raise();
+  connect(plots_, &PlotsPanel::failed, this, [this](const QString& t, const QString& m) { dialogs_.error(t, m); });
 }
 
 void MainWindow::wireStatusBar() {

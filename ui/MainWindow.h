@@ -15,6 +15,7 @@ class DocumentController;
 class FileActions;
 class JobRunner;
 class LayersPanel;
+class PlotsPanel;
 class ProjectModel;
 class ScenePresenter;
 class ToolActions;
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   ToolActions* tools() const { return tools_; }
   ViewActions* viewActions() const { return viewActions_; }
   TreesPanel* treesPanel() const { return trees_; }
+  PlotsPanel* plotsPanel() const { return plots_; }
   ZRefPanel* zrefPanel() const { return zref_; }
   LayersPanel* layersPanel() const { return layers_; }
   FileActions* fileActions() const { return fileActions_; }
@@ -63,6 +65,7 @@ class MainWindow : public QMainWindow {
   ViewActions* viewActions_ = nullptr;
   ToolActions* tools_ = nullptr;
   TreesPanel* trees_ = nullptr;
+  PlotsPanel* plots_ = nullptr;
   ZRefPanel* zref_ = nullptr;
   LayersPanel* layers_ = nullptr;
   QLabel *coords_, *count_;

@@ -1,6 +1,7 @@
 #include "ProjectModel.h"
 
 #include <QFileInfo>
+#include <cmath>
 
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
@@ -40,6 +41,7 @@ void ProjectModel::setMap(LoadedMap m) {
   emit mapChanged();
   recomputeGround();
   recomputeTrees();
+  recomputePlotLabels();
 }
 
 void ProjectModel::resetProject(const Project& p, const QString& path) {
@@ -49,7 +51,13 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   selectedTree_ = -1;
   undo_.clear();
   setPath(path);
+  grid_.reset();
+  plotTable_ = {};
+  selectedPlot_ = -1;
+  if (!project_.plotGridJson.empty()) grid_ = plotGridFromJson(project_.plotGridJson, path.toStdString());
+  recomputePlotLabels();
   emit projectReset();
+  emit plotGridChanged();
   recomputeGround();
   recomputeTrees();
   emit activeFurrowChanged(project_.activeFurrow);
@@ -138,6 +146,54 @@ void ProjectModel::selectTree(int index) {
   if (index == selectedTree_) return;
   selectedTree_ = index;
   emit selectedTreeChanged(index);
+}
+
+void ProjectModel::setPlotGrid(const std::string& gridJson, const PlotTable& table) {
+  project_.plotGridJson = gridJson;
+  grid_.reset();
+  if (!gridJson.empty()) grid_ = plotGridFromJson(gridJson);
+  plotTable_ = grid_ ? table : PlotTable{};
+  selectedPlot_ = -1;
+  recomputePlotLabels();
+  emit plotGridChanged();
+}
+
+void ProjectModel::recomputePlotLabels() {
+  plotLabels_.clear();
+  if (!grid_ || !loaded_.map) return;
+  const Map& m = *loaded_.map;
+  const PlotGrid& g = *grid_;
+  const std::vector<PlotCell> cells = plotCells(g);
+  const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
+  const Eigen::Vector2d origin = g.origin - m.offset.head<2>();
+  // A point's cell follows from its grid-frame coordinates; the 3 x 3 neighbourhood is tested because nudged
+  // boxes can stray into their neighbours' pitch.
+  auto inside = [&](const PlotCell& c, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d centre = c.centre - m.offset.head<2>();
+    const Eigen::Vector2d d = p - centre;
+    return std::abs(d.dot(u)) <= 0.5 * g.plotLengthM && std::abs(d.dot(v)) <= 0.5 * g.plotWidthM;
+  };
+  plotLabels_.assign(m.size(), -1);
+  for (size_t i = 0; i < m.size(); ++i) {
+    const Eigen::Vector2d p(m.points[i].x(), m.points[i].y());
+    const Eigen::Vector2d d = p - origin;
+    const int c0 = int(std::floor(d.dot(u) / g.colPitchM)), r0 = int(std::floor(d.dot(v) / g.rowPitchM));
+    for (int r = r0 - 1; r <= r0 + 1 && plotLabels_[i] < 0; ++r)
+      for (int c = c0 - 1; c <= c0 + 1; ++c) {
+        if (r < 0 || c < 0 || r >= g.rows || c >= g.cols) continue;
+        const PlotCell& cell = cells[size_t(r) * g.cols + c];
+        if (cell.enabled && inside(cell, p)) {
+          plotLabels_[i] = cell.plotNumber - 1;
+          break;
+        }
+      }
+  }
+}
+
+void ProjectModel::selectPlot(int index) {
+  if (index == selectedPlot_) return;
+  selectedPlot_ = index;
+  emit selectedPlotChanged(index);
 }
 
 }  // namespace cc::ui

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "cropcloud/ground.h"
+#include "cropcloud/plots.h"
 #include "cropcloud/project.h"
 #include "jobs/TreeMetrics.h"
 #include "view/PickIndex.h"
@@ -43,6 +44,13 @@ class ProjectModel : public QObject {
   QString groundProblem() const { return groundProblem_; }
   const TreeMetrics& treeMetrics() const { return metrics_; }
   double canopyMinHeightM() const;
+  // The plot grid (parsed from the project's plotGridJson) and its measured table; empty when there is none.
+  const std::optional<PlotGrid>& plotGrid() const { return grid_; }
+  const PlotTable& plotTable() const { return plotTable_; }
+  int selectedPlot() const { return selectedPlot_; }
+  // Per point: plot number - 1 of the enabled plot holding it, -1 outside every plot (for ColourBy::Plot).
+  const std::vector<int>& plotLabels() const { return plotLabels_; }
+  void selectPlot(int index);  // index into plotTable().plots, -1 = none
 
   // Whole-document operations (not undoable; they clear the undo stack).
   void setMap(LoadedMap m);                       // keeps the project's edits, records the map path
@@ -57,6 +65,8 @@ class ProjectModel : public QObject {
   void setTree(int index, const TreeMark& t);
   void setActiveFurrow(int furrow);
   void setParameter(const std::string& name, double value);
+  // gridJson "" removes the grid; table is the measurement of that grid (derived, kept so undo/redo is instant).
+  void setPlotGrid(const std::string& gridJson, const PlotTable& table);
 
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
@@ -72,10 +82,13 @@ class ProjectModel : public QObject {
   void modifiedChanged(bool modified);
   void selectedTreeChanged(int index);
   void parametersChanged();
+  void plotGridChanged();
+  void selectedPlotChanged(int index);
 
  private:
   void recomputeGround();
   void recomputeTrees();
+  void recomputePlotLabels();
   Project project_;
   LoadedMap loaded_;
   std::optional<GroundModel> ground_, fitted_;
@@ -85,6 +98,10 @@ class ProjectModel : public QObject {
   QUndoStack undo_;
   QString path_;
   int selectedTree_ = -1;
+  std::optional<PlotGrid> grid_;
+  PlotTable plotTable_;
+  std::vector<int> plotLabels_;
+  int selectedPlot_ = -1;
 };
 
 }  // namespace cc::ui

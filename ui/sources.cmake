@@ -10,6 +10,7 @@ list(APPEND UI_SOURCES
   jobs/JobRunner.cpp jobs/JobRunner.h
   jobs/TreeMetrics.cpp jobs/TreeMetrics.h
   panels/LayersPanel.cpp panels/LayersPanel.h
+  panels/PlotsPanel.cpp panels/PlotsPanel.h
   panels/ResultTableModel.cpp panels/ResultTableModel.h
   panels/TableExport.cpp panels/TableExport.h
   panels/TreesPanel.cpp panels/TreesPanel.h

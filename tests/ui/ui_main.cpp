@@ -9,6 +9,7 @@
 
 #include "test_documents.h"
 #include "test_orchard_workflow.h"
+#include "test_plots.h"
 
 int main(int argc, char** argv) {
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::DocumentsTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::PlotsTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   return failed == 0 ? 0 : 1;

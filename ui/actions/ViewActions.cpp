@@ -30,7 +30,7 @@ ViewActions::ViewActions(QMainWindow* w, CloudView* view, ScenePresenter* scene)
   bar->addWidget(new QLabel(tr(" Colour by "), bar));
   colour_ = new QComboBox(bar);
   for (ColourBy c : {ColourBy::Elevation, ColourBy::Height, ColourBy::Intensity, ColourBy::Classification,
-                     ColourBy::Rgb})
+                     ColourBy::Rgb, ColourBy::Plot})
     colour_->addItem(colourByName(c), static_cast<int>(c));
   bar->addWidget(colour_);
   connect(colour_, qOverload<int>(&QComboBox::currentIndexChanged), scene,

@@ -49,4 +49,10 @@ SetActiveFurrowCommand::SetActiveFurrowCommand(ProjectModel* m, int furrow)
 void SetActiveFurrowCommand::redo() { model_->setActiveFurrow(after_); }
 void SetActiveFurrowCommand::undo() { model_->setActiveFurrow(before_); }
 
+SetPlotGridCommand::SetPlotGridCommand(ProjectModel* m, std::string gridJson, PlotTable table, const QString& text)
+    : QUndoCommand(text), model_(m), beforeJson_(m->project().plotGridJson), afterJson_(std::move(gridJson)),
+      beforeTable_(m->plotTable()), afterTable_(std::move(table)) {}
+void SetPlotGridCommand::redo() { model_->setPlotGrid(afterJson_, afterTable_); }
+void SetPlotGridCommand::undo() { model_->setPlotGrid(beforeJson_, beforeTable_); }
+
 }  // namespace cc::ui

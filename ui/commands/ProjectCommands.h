@@ -4,6 +4,7 @@
 #include <QUndoCommand>
 #include <optional>
 
+#include "cropcloud/plots.h"
 #include "cropcloud/project.h"
 
 namespace cc::ui {
@@ -69,6 +70,19 @@ class SetActiveFurrowCommand : public QUndoCommand {
  private:
   ProjectModel* model_;
   int before_, after_;
+};
+
+// Sets (or, with an empty JSON, removes) the plot grid together with its measured table.
+class SetPlotGridCommand : public QUndoCommand {
+ public:
+  SetPlotGridCommand(ProjectModel* m, std::string gridJson, PlotTable table, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  std::string beforeJson_, afterJson_;
+  PlotTable beforeTable_, afterTable_;
 };
 
 }  // namespace cc::ui

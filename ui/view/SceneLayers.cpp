@@ -70,4 +70,36 @@ void drawTrees(const ProjectModel& model, Overlay& o, double z) {
   o.commit();
 }
 
+void drawPlots(const ProjectModel& model, Overlay& o, double z) {
+  o.clear();
+  if (!model.hasMap() || !model.plotGrid()) return o.commit();
+  const Eigen::Vector2d off = model.map()->offset.head<2>();
+  auto at = [&](const Eigen::Vector2d& original) {
+    const Eigen::Vector2d l = original - off;
+    return Eigen::Vector3d(l.x(), l.y(), z);
+  };
+  std::string selectedId;
+  const auto& plots = model.plotTable().plots;
+  if (model.selectedPlot() >= 0 && model.selectedPlot() < static_cast<int>(plots.size()))
+    selectedId = plots[model.selectedPlot()].cell.id;
+  const Rgb disabledColour{140, 140, 140};
+  for (const PlotCell& c : plotCells(*model.plotGrid())) {
+    if (!c.enabled) {
+      for (int k = 0; k < 4; ++k) o.dashed(at(c.corners[k]), at(c.corners[(k + 1) % 4]), 0.3, 0.3, disabledColour);
+      continue;
+    }
+    std::vector<Eigen::Vector3d> ring;
+    for (const Eigen::Vector2d& p : c.corners) ring.push_back(at(p));
+    // The selected outline is drawn slightly higher so it stays on top of its neighbours' shared edges.
+    if (c.id == selectedId) {
+      for (auto& p : ring) p.z() += 0.02;
+      o.polyline(ring, true, colours::cyan);
+    } else {
+      o.polyline(ring, true, colours::orange);
+    }
+    o.label(at(c.centre), QString::fromStdString(c.id));
+  }
+  o.commit();
+}
+
 }  // namespace cc::ui

@@ -10,5 +10,8 @@ class ProjectModel;
 void drawZRef(const ProjectModel& model, Overlay& overlay);
 // z: elevation (local frame) at which the plan-view marks are drawn (just above the canopy).
 void drawTrees(const ProjectModel& model, Overlay& overlay, double z);
+// The plot grid: every enabled cell's outline (orange; the selected plot cyan, disabled cells dashed grey) and its
+// id label ("R03C07").
+void drawPlots(const ProjectModel& model, Overlay& overlay, double z);
 
 }  // namespace cc::ui

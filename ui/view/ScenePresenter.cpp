@@ -10,9 +10,15 @@
 namespace cc::ui {
 
 ScenePresenter::ScenePresenter(ProjectModel* model, CloudView* view, QObject* parent)
-    : QObject(parent), model_(model), view_(view), zref_(1.5), trees_(2.0), preview_(2.5) {
+    : QObject(parent), model_(model), view_(view), zref_(1.5), trees_(2.0), plots_(2.0), preview_(2.5) {
   zref_.attach(view_->renderer());
   trees_.attach(view_->renderer());
+  plots_.attach(view_->renderer());
+  connect(model_, &ProjectModel::plotGridChanged, this, [this] {
+    if (colourBy_ == ColourBy::Plot) recolour();
+    redrawOverlays();
+  });
+  connect(model_, &ProjectModel::selectedPlotChanged, this, &ScenePresenter::redrawOverlays);
   preview_.attach(view_->renderer());
   // Recolouring touches every point: coalesce bursts (a drag) into one pass.
   recolourTimer_.setSingleShot(true);
@@ -55,7 +61,7 @@ void ScenePresenter::flush() {
 void ScenePresenter::recolour() {
   if (!model_->hasMap()) return;
   const Map& map = *model_->map();
-  Colouring c = colourMap(map, colourBy_, &model_->heights(), nullptr);
+  Colouring c = colourMap(map, colourBy_, &model_->heights(), &model_->plotLabels());
   unsigned char* rgb = c.rgb->GetPointer(0);
   for (uint32_t i : model_->treeMetrics().canopyPointIds) {
     rgb[3 * i] = colours::green[0], rgb[3 * i + 1] = colours::green[1], rgb[3 * i + 2] = colours::green[2];
@@ -90,6 +96,7 @@ double ScenePresenter::overlayZ() const {
 void ScenePresenter::redrawOverlays() {
   drawZRef(*model_, zref_);
   drawTrees(*model_, trees_, overlayZ());
+  drawPlots(*model_, plots_, overlayZ());
   preview_.clear();
   if (tool_) tool_->drawPreview(preview_, overlayZ() + 0.01);
   preview_.commit();
@@ -100,6 +107,7 @@ void ScenePresenter::setLayerVisible(const QString& id, bool on) {
   if (id == "map") view_->points().setVisible(on);
   if (id == "zref") zref_.setVisible(on);
   if (id == "trees") trees_.setVisible(on);
+  if (id == "plots") plots_.setVisible(on);
   view_->requestRender();
 }
 

@@ -39,7 +39,7 @@ class ScenePresenter : public QObject {
   ProjectModel* model_;
   CloudView* view_;
   Tool* tool_ = nullptr;
-  Overlay zref_, trees_, preview_;
+  Overlay zref_, trees_, plots_, preview_;
   ColourBy colourBy_ = ColourBy::Elevation;
   bool hideBelow_ = false;
   double marginM_ = 0.15;

@@ -1,0 +1,126 @@
+#include "test_plots.h"
+
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableView>
+#include <QTest>
+#include <cmath>
+
+#include "ProjectModel.h"
+#include "cropcloud/io.h"
+#include "cropcloud/synth.h"
+#include "jobs/JobRunner.h"
+#include "panels/PlotsPanel.h"
+#include "panels/ResultTableModel.h"
+#include "ui_fixture.h"
+
+namespace cc::test {
+namespace {
+struct WheatFile {
+  WheatPlotsScene scene;
+  QString lasPath;
+};
+const WheatFile& wheatFile() {
+  static const WheatFile f = [] {
+    WheatFile w;
+    WheatPlotsParams p;
+    p.rows = 4;
+    p.cols = 5;
+    p.common.seed = 11;
+    p.common.points = 60000;
+    w.scene = makeWheatPlots(p);
+    w.lasPath = scratchPath("wheat_4x5.las");
+    writeMap(w.scene.map, w.lasPath.toStdString());
+    return w;
+  }();
+  return f;
+}
+// Column of the panel's table holding h_p99 (found by its CSV name, not by position).
+int columnOf(const ui::ResultTableModel* t, const QString& title) {
+  for (int c = 0; c < t->columnCount(); ++c)
+    if (t->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString() == title) return c;
+  return -1;
+}
+}  // namespace
+
+void PlotsTest::detectFillsTableWithTrueHeights() {
+  const WheatFile& f = wheatFile();
+  auto w = makeWindow();
+  QVERIFY(openMapAndWait(*w, f.lasPath));
+  ui::PlotsPanel* panel = w->window->plotsPanel();
+  QVERIFY(panel);
+  panel->expectedCount()->setValue(20);
+  QTest::mouseClick(panel->detectButton(), Qt::LeftButton);
+  QElapsedTimer t;
+  t.start();
+  while ((w->window->jobs()->busy() || !w->window->model()->plotGrid()) && t.elapsed() < 120000 && w->errors.isEmpty())
+    QTest::qWait(50);
+  QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
+  QVERIFY(w->window->model()->plotGrid().has_value());
+
+  ui::ResultTableModel* table = panel->table();
+  QCOMPARE(table->rowCount(), 20);
+  const int p99Col = columnOf(table, "h p99 (m)");
+  const int rowCol = columnOf(table, "Row"), colCol = columnOf(table, "Col");
+  QVERIFY(p99Col >= 0 && rowCol >= 0 && colCol >= 0);
+  // Each table row is matched to the true plot whose centre is nearest the measured plot's centre (the grid may
+  // number rows from another corner than the generator does).
+  const PlotTable& measured = w->window->model()->plotTable();
+  QCOMPARE(int(measured.plots.size()), 20);
+  std::vector<int> used(f.scene.plots.size(), 0);
+  for (int r = 0; r < table->rowCount(); ++r) {
+    const PlotMeasurement* m = nullptr;
+    for (const PlotMeasurement& pm : measured.plots)
+      if (pm.cell.row == int(table->value(r, rowCol)) && pm.cell.col == int(table->value(r, colCol))) m = &pm;
+    QVERIFY(m);
+    size_t best = 0;
+    double bestD = 1e9;
+    for (size_t k = 0; k < f.scene.plots.size(); ++k) {
+      const double d = (f.scene.plots[k].centre - m->cell.centre).norm();
+      if (d < bestD) bestD = d, best = k;
+    }
+    QVERIFY2(bestD < 0.5, qPrintable(QString("plot %1 is %2 m from any true plot").arg(r).arg(bestD)));
+    ++used[best];
+    const double truth = f.scene.plots[best].p99PointsHeightM;
+    const double got = table->value(r, p99Col);
+    QVERIFY2(std::abs(got - truth) <= 0.05 * truth,
+             qPrintable(QString("%1: p99 %2 m, truth %3 m").arg(QString::fromStdString(m->cell.id)).arg(got).arg(truth)));
+  }
+  for (int u : used) QCOMPARE(u, 1);
+
+  QUndoStack* undo = w->window->model()->undoStack();
+  undo->undo();
+  QVERIFY(!w->window->model()->plotGrid().has_value());
+  QVERIFY(w->window->model()->project().plotGridJson.empty());
+  QCOMPARE(table->rowCount(), 0);
+  undo->redo();
+  QVERIFY(w->window->model()->plotGrid().has_value());
+  QCOMPARE(table->rowCount(), 20);
+
+  // An edit of the grid is one undo step and re-measures the table.
+  const double angleBefore = w->window->model()->plotGrid()->angleRad;
+  const int steps = undo->count();
+  const int rows0 = w->window->model()->plotGrid()->rows, cols0 = w->window->model()->plotGrid()->cols;
+  QCOMPARE(rows0 * cols0, 20);
+  panel->colsEdit()->setValue(cols0 - 1);
+  t.restart();
+  while ((w->window->jobs()->busy() || undo->count() == steps) && t.elapsed() < 60000 && w->errors.isEmpty())
+    QTest::qWait(50);
+  QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
+  QCOMPARE(undo->count(), steps + 1);
+  QCOMPARE(w->window->model()->plotGrid()->cols, cols0 - 1);
+  QCOMPARE(table->rowCount(), rows0 * (cols0 - 1));
+  undo->undo();
+  QCOMPARE(w->window->model()->plotGrid()->cols, cols0);
+  QCOMPARE(w->window->model()->plotGrid()->angleRad, angleBefore);
+  QCOMPARE(table->rowCount(), 20);
+  QCOMPARE(panel->colsEdit()->value(), cols0);
+
+  // Selecting a row highlights its plot (the model's selection the overlay draws).
+  panel->tableView()->selectRow(3);
+  QVERIFY(w->window->model()->selectedPlot() >= 0);
+  renderNow(*w->window);
+}
+
+}  // namespace cc::test

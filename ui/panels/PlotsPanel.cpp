@@ -1,0 +1,290 @@
+#include "panels/PlotsPanel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSortFilterProxyModel>
+#include <QSpinBox>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ProjectModel.h"
+#include "commands/ProjectCommands.h"
+#include "jobs/JobRunner.h"
+#include "panels/ResultTableModel.h"
+#include "panels/TableExport.h"
+
+namespace cc::ui {
+namespace {
+// The height percentiles the table shows (a subset of PlotMeasureParams::percentiles, seed 000 table 4).
+const double kShown[] = {50, 90, 95, 99};
+
+double percentileOf(const PlotTable& t, const PlotMeasurement& m, double p) {
+  for (size_t i = 0; i < t.percentiles.size() && i < m.hPercentiles.size(); ++i)
+    if (std::abs(t.percentiles[i] - p) < 1e-9) return m.hPercentiles[i];
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+struct DetectResult {
+  PlotDetection detection;
+  PlotTable table;
+  std::shared_ptr<const GroundModel> ground;
+};
+QDoubleSpinBox* metres(QWidget* parent, double lo, double hi, const QString& suffix = " m") {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setRange(lo, hi);
+  s->setDecimals(3);
+  s->setSingleStep(0.05);
+  s->setSuffix(suffix);
+  s->setKeyboardTracking(false);
+  return s;
+}
+}  // namespace
+
+PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
+    : QWidget(parent), model_(model), jobs_(jobs) {
+  std::vector<ResultColumn> cols{{tr("Plot"), "plot_number", 0}, {tr("Row"), "row", 0}, {tr("Col"), "col", 0},
+                                 {tr("Points"), "n_points", 0},  {tr("h max (m)"), "h_max", 3},
+                                 {tr("h mean (m)"), "h_mean", 3}};
+  for (double p : kShown)
+    cols.push_back({tr("h p%1 (m)").arg(p), QString("h_p%1").arg(p), 3});
+  cols.push_back({tr("Ground z"), "ground_z", 3});
+  cols.push_back({tr("Cover"), "canopy_cover", 2});
+  table_ = new ResultTableModel(cols, this);
+  sorted_ = new QSortFilterProxyModel(this);
+  sorted_->setSourceModel(table_);
+  sorted_->setSortRole(Qt::EditRole);
+  view_ = new QTableView(this);
+  view_->setModel(sorted_);
+  view_->setSortingEnabled(true);
+  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  view_->setSelectionMode(QAbstractItemView::SingleSelection);
+  view_->setAlternatingRowColors(true);
+  view_->verticalHeader()->hide();
+  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  auto* copy = new QAction(tr("Copy"), view_);
+  copy->setShortcut(QKeySequence::Copy);
+  copy->setShortcutContext(Qt::WidgetShortcut);
+  connect(copy, &QAction::triggered, view_, [this] { QApplication::clipboard()->setText(tableAsTsv(view_)); });
+  view_->addAction(copy);
+  view_->setContextMenuPolicy(Qt::ActionsContextMenu);
+
+  count_ = new QSpinBox(this);
+  count_->setRange(0, 100000);
+  count_->setSpecialValueText(tr("estimate"));
+  count_->setToolTip(tr("Number of plots (k of the k-means, seed 000: 112); 0 estimates it from the layout"));
+  minHeight_ = new QDoubleSpinBox(this);
+  minHeight_->setRange(0, 20);
+  minHeight_->setDecimals(2);
+  minHeight_->setSingleStep(0.05);
+  minHeight_->setSuffix(" m");
+  minHeight_->setSpecialValueText(tr("auto"));
+  minHeight_->setToolTip(tr("Canopy threshold above ground; auto = 0.4 x the map's p99 height"));
+  detect_ = new QPushButton(tr("Detect plots"), this);
+  export_ = new QPushButton(tr("Export CSV..."), this);
+  summary_ = new QLabel(this);
+  summary_->setWordWrap(true);
+  connect(detect_, &QPushButton::clicked, this, &PlotsPanel::detect);
+  connect(export_, &QPushButton::clicked, this, &PlotsPanel::exportCsv);
+
+  rows_ = new QSpinBox(this);
+  cols_ = new QSpinBox(this);
+  for (QSpinBox* b : {rows_, cols_}) {
+    b->setRange(1, 999);
+    b->setKeyboardTracking(false);
+  }
+  colPitch_ = metres(this, 0.01, 1000);
+  rowPitch_ = metres(this, 0.01, 1000);
+  length_ = metres(this, 0.01, 1000);
+  width_ = metres(this, 0.01, 1000);
+  angle_ = metres(this, -180, 180, QString::fromUtf8(" °"));
+  angle_->setSingleStep(0.25);
+  editTimer_.setSingleShot(true);
+  editTimer_.setInterval(250);
+  connect(&editTimer_, &QTimer::timeout, this, &PlotsPanel::applyEdits);
+  for (QSpinBox* b : {rows_, cols_})
+    connect(b, qOverload<int>(&QSpinBox::valueChanged), this, [this] { editTimer_.start(); });
+  for (QDoubleSpinBox* b : {colPitch_, rowPitch_, length_, width_, angle_})
+    connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { editTimer_.start(); });
+
+  auto* form = new QFormLayout;
+  form->addRow(tr("Expected plots"), count_);
+  form->addRow(tr("Min height"), minHeight_);
+  auto* rc = new QHBoxLayout;
+  rc->addWidget(rows_);
+  rc->addWidget(new QLabel(tr("x"), this));
+  rc->addWidget(cols_);
+  form->addRow(tr("Rows x cols"), rc);
+  auto* size = new QHBoxLayout;
+  size->addWidget(length_);
+  size->addWidget(width_);
+  form->addRow(tr("Plot length, width"), size);
+  auto* pitch = new QHBoxLayout;
+  pitch->addWidget(colPitch_);
+  pitch->addWidget(rowPitch_);
+  form->addRow(tr("Pitch along, across"), pitch);
+  form->addRow(tr("Angle"), angle_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(detect_);
+  buttons->addStretch();
+  buttons->addWidget(export_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(summary_);
+  layout->addWidget(view_, 1);
+
+  connect(model_, &ProjectModel::plotGridChanged, this, &PlotsPanel::refresh);
+  connect(model_, &ProjectModel::mapChanged, this, &PlotsPanel::refresh);
+  connect(view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& cur) {
+    model_->selectPlot(cur.isValid() ? sorted_->mapToSource(cur).row() : -1);
+  });
+  connect(jobs_, &JobRunner::busyChanged, detect_, [this](bool busy) { detect_->setEnabled(!busy); });
+  refresh();
+}
+
+void PlotsPanel::detect() {
+  if (!model_->hasMap()) return emit failed(tr("Detect plots"), tr("Open a map first."));
+  std::shared_ptr<const Map> map = model_->map();
+  std::optional<GroundModel> ground;
+  if (model_->ground()) ground = *model_->ground();
+  PlotDetectParams params;
+  params.expectedCount = count_->value();
+  params.minHeightM = minHeight_->value();
+  jobs_->run<DetectResult>(
+      tr("Detecting plots"),
+      [map, ground, params](Progress& progress) {
+        const GroundModel g = ground ? *ground : fitGroundByName(*map, allIndices(*map), "local", progress);
+        DetectResult r;
+        r.detection = detectPlots(*map, g, params, progress);
+        PlotMeasureParams mp;
+        mp.canopyThresholdM = r.detection.canopyThresholdM;
+        r.table = measurePlots(*map, r.detection.grid, g, mp, progress, r.detection.cellConfidence);
+        r.ground = std::make_shared<const GroundModel>(g);
+        return r;
+      },
+      [this](DetectResult& r) {
+        fieldGround_ = r.ground;
+        model_->undoStack()->push(new SetPlotGridCommand(model_, plotGridToJson(r.detection.grid),
+                                                         std::move(r.table), tr("Detect plots")));
+        QStringList notes;
+        for (const std::string& n : r.detection.notes) notes << QString::fromStdString(n);
+        if (!notes.isEmpty()) summary_->setText(summary_->text() + "\n" + notes.join("\n"));
+      },
+      [this](const QString& message) {
+        emit failed(tr("Detect plots"), message);
+      });
+}
+
+void PlotsPanel::refresh() {
+  const PlotTable& t = model_->plotTable();
+  std::vector<std::vector<double>> rows;
+  for (const PlotMeasurement& m : t.plots) {
+    std::vector<double> r{double(m.cell.plotNumber), double(m.cell.row), double(m.cell.col), double(m.nPoints),
+                          m.hMax, m.hMean};
+    for (double p : kShown) r.push_back(percentileOf(t, m, p));
+    r.push_back(m.groundZ);
+    r.push_back(m.canopyCover);
+    rows.push_back(std::move(r));
+  }
+  table_->setRows(std::move(rows));
+  const auto& g = model_->plotGrid();
+  if (!g) {
+    summary_->setText(model_->hasMap() ? tr("No plot grid. Detect plots to lay one over the canopy.")
+                                       : tr("Open a map to detect plots."));
+  } else {
+    summary_->setText(tr("%1 x %2 grid, plots %3 x %4 m, pitch %5 x %6 m, angle %7 deg; %8 plots measured.")
+                          .arg(g->rows)
+                          .arg(g->cols)
+                          .arg(g->plotLengthM, 0, 'f', 2)
+                          .arg(g->plotWidthM, 0, 'f', 2)
+                          .arg(g->colPitchM, 0, 'f', 2)
+                          .arg(g->rowPitchM, 0, 'f', 2)
+                          .arg(g->angleRad * 180.0 / M_PI, 0, 'f', 2)
+                          .arg(t.plots.size()));
+  }
+  export_->setEnabled(!t.plots.empty());
+  for (QWidget* e : std::initializer_list<QWidget*>{rows_, cols_, colPitch_, rowPitch_, length_, width_, angle_})
+    e->setEnabled(g.has_value());
+  if (g) {
+    // Showing the model's values must not read as a user edit.
+    const QSignalBlocker b1(rows_), b2(cols_), b3(colPitch_), b4(rowPitch_), b5(length_), b6(width_), b7(angle_);
+    rows_->setValue(g->rows);
+    cols_->setValue(g->cols);
+    colPitch_->setValue(g->colPitchM);
+    rowPitch_->setValue(g->rowPitchM);
+    length_->setValue(g->plotLengthM);
+    width_->setValue(g->plotWidthM);
+    angle_->setValue(g->angleRad * 180.0 / M_PI);
+  }
+}
+
+void PlotsPanel::applyEdits() {
+  const auto& current = model_->plotGrid();
+  if (!current || !model_->hasMap()) return;
+  PlotGrid g = *current;
+  if (g.rows != rows_->value() || g.cols != cols_->value()) {
+    g.rows = rows_->value();
+    g.cols = cols_->value();
+    g.enabled.clear();
+    g.nudges.clear();
+  }
+  g.colPitchM = colPitch_->value();
+  g.rowPitchM = rowPitch_->value();
+  g.plotLengthM = length_->value();
+  g.plotWidthM = width_->value();
+  g.angleRad = angle_->value() * M_PI / 180.0;
+  const std::string json = plotGridToJson(g);
+  if (json == model_->project().plotGridJson) return;
+  std::shared_ptr<const Map> map = model_->map();
+  std::shared_ptr<const GroundModel> ground = fieldGround_;
+  if (!ground && model_->ground()) ground = std::make_shared<const GroundModel>(*model_->ground());
+  const double threshold = model_->plotTable().canopyThresholdM;
+  struct Edit {
+    PlotTable table;
+    std::shared_ptr<const GroundModel> ground;
+  };
+  jobs_->run<Edit>(
+      tr("Measuring plots"),
+      [map, ground, g, threshold](Progress& progress) {
+        Edit e;
+        e.ground = ground ? ground
+                          : std::make_shared<const GroundModel>(
+                                fitGroundByName(*map, allIndices(*map), "local", progress));
+        PlotMeasureParams mp;
+        mp.canopyThresholdM = threshold;
+        e.table = measurePlots(*map, g, *e.ground, mp, progress);
+        return e;
+      },
+      [this, json](Edit& e) {
+        fieldGround_ = e.ground;
+        model_->undoStack()->push(new SetPlotGridCommand(model_, json, std::move(e.table), tr("Edit plot grid")));
+      },
+      [this](const QString& message) {
+        emit failed(tr("Edit plot grid"), message);
+        refresh();
+      });
+}
+
+void PlotsPanel::exportCsv() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export plots CSV"), "plots.csv", tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  try {
+    writeTextFile(path.toStdString(), plotTableWideCsv(model_->plotTable()));
+  } catch (const std::exception& e) {
+    emit failed(tr("Export"), QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace cc::ui

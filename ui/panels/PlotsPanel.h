@@ -1,0 +1,62 @@
+// PlotsPanel: the plot grid of a row-crop trial (seed 000, issue 5 tool 3). "Detect plots" runs detectPlots +
+// measurePlots as a job on the z-ref ground (or a "local" ground fit when there is none) and stores the grid through
+// one undo command; the table lists every enabled plot's heights (sortable, Ctrl+C, CSV) and selecting a row
+// highlights that plot's outline in the view.
+#pragma once
+#include <QTimer>
+#include <QWidget>
+#include <memory>
+
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSortFilterProxyModel;
+class QSpinBox;
+class QTableView;
+
+namespace cc {
+struct GroundModel;
+}
+namespace cc::ui {
+class JobRunner;
+class ProjectModel;
+class ResultTableModel;
+
+class PlotsPanel : public QWidget {
+  Q_OBJECT
+ public:
+  PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent = nullptr);
+  ResultTableModel* table() const { return table_; }
+  QTableView* tableView() const { return view_; }
+  QSpinBox* expectedCount() const { return count_; }
+  QDoubleSpinBox* minHeight() const { return minHeight_; }
+  QPushButton* detectButton() const { return detect_; }
+  void detect();
+  // Grid editors (rows, cols, pitches, plot size, angle): each settled change is one undo step, measured as a job.
+  QSpinBox* rowsEdit() const { return rows_; }
+  QSpinBox* colsEdit() const { return cols_; }
+  QDoubleSpinBox* angleEdit() const { return angle_; }
+
+ signals:
+  void failed(const QString& title, const QString& message);
+
+ private:
+  void refresh();
+  void exportCsv();
+  void applyEdits();
+  ProjectModel* model_;
+  JobRunner* jobs_;
+  ResultTableModel* table_;
+  QSortFilterProxyModel* sorted_;
+  QTableView* view_;
+  QSpinBox* count_;
+  QDoubleSpinBox* minHeight_;
+  QPushButton *detect_, *export_;
+  QLabel* summary_;
+  QSpinBox *rows_, *cols_;
+  QDoubleSpinBox *colPitch_, *rowPitch_, *length_, *width_, *angle_;
+  QTimer editTimer_;
+  std::shared_ptr<const GroundModel> fieldGround_;  // the ground of the last detection, reused by edits
+};
+
+}  // namespace cc::ui
