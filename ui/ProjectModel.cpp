@@ -190,6 +190,12 @@ void ProjectModel::recomputePlotLabels() {
   }
 }
 
+void ProjectModel::setPlotTableFor(const std::string& gridJson, const PlotTable& table) {
+  if (!grid_ || gridJson != project_.plotGridJson) return;
+  plotTable_ = table;
+  emit plotGridChanged();
+}
+
 void ProjectModel::selectPlot(int index) {
   if (index == selectedPlot_) return;
   selectedPlot_ = index;

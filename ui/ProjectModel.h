@@ -67,6 +67,8 @@ class ProjectModel : public QObject {
   void setParameter(const std::string& name, double value);
   // gridJson "" removes the grid; table is the measurement of that grid (derived, kept so undo/redo is instant).
   void setPlotGrid(const std::string& gridJson, const PlotTable& table);
+  // The measurement of a grid that arrived without one (an opened project); ignored when the grid has changed since.
+  void setPlotTableFor(const std::string& gridJson, const PlotTable& table);
 
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }

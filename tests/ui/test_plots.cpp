@@ -7,6 +7,7 @@
 #include <QTest>
 #include <cmath>
 
+#include "DocumentController.h"
 #include "ProjectModel.h"
 #include "cropcloud/io.h"
 #include "cropcloud/synth.h"
@@ -121,6 +122,20 @@ void PlotsTest::detectFillsTableWithTrueHeights() {
   panel->tableView()->selectRow(3);
   QVERIFY(w->window->model()->selectedPlot() >= 0);
   renderNow(*w->window);
+
+  // The grid is saved with the project; reopening it measures the table again (the table is derived).
+  const QString project = scratchPath("wheat_4x5.cropcloud");
+  QVERIFY(w->window->documents()->saveAs(project));
+  auto w2 = makeWindow();
+  QVERIFY(openMapAndWait(*w2, f.lasPath));
+  QVERIFY(openProjectAndWait(*w2, project));
+  t.restart();
+  while (w2->window->plotsPanel()->table()->rowCount() == 0 && t.elapsed() < 60000 && w2->errors.isEmpty())
+    QTest::qWait(50);
+  QVERIFY2(w2->errors.isEmpty(), qPrintable(w2->errors.join("\n")));
+  QCOMPARE(w2->window->plotsPanel()->table()->rowCount(), 20);
+  // The project file re-indents the embedded JSON: compare the grids, not the text.
+  QCOMPARE(plotGridToJson(*w2->window->model()->plotGrid()), plotGridToJson(*w->window->model()->plotGrid()));
 }
 
 }  // namespace cc::test

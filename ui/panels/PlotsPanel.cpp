@@ -147,10 +147,16 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
 
   connect(model_, &ProjectModel::plotGridChanged, this, &PlotsPanel::refresh);
   connect(model_, &ProjectModel::mapChanged, this, &PlotsPanel::refresh);
+  // A project opened with a grid carries no table (it is derived): measure it once the map is there.
+  connect(model_, &ProjectModel::plotGridChanged, this, &PlotsPanel::measureIfUnmeasured, Qt::QueuedConnection);
+  connect(model_, &ProjectModel::mapChanged, this, &PlotsPanel::measureIfUnmeasured, Qt::QueuedConnection);
   connect(view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& cur) {
     model_->selectPlot(cur.isValid() ? sorted_->mapToSource(cur).row() : -1);
   });
-  connect(jobs_, &JobRunner::busyChanged, detect_, [this](bool busy) { detect_->setEnabled(!busy); });
+  connect(jobs_, &JobRunner::busyChanged, detect_, [this](bool busy) {
+    detect_->setEnabled(!busy);
+    if (!busy) measuring_ = false;  // a cancelled job reports neither success nor failure
+  });
   refresh();
 }
 
@@ -228,6 +234,33 @@ void PlotsPanel::refresh() {
     width_->setValue(g->plotWidthM);
     angle_->setValue(g->angleRad * 180.0 / M_PI);
   }
+}
+
+void PlotsPanel::measureIfUnmeasured() {
+  const auto& g = model_->plotGrid();
+  if (measuring_ || !g || !model_->hasMap() || !model_->plotTable().plots.empty()) return;
+  std::shared_ptr<const Map> map = model_->map();
+  std::shared_ptr<const GroundModel> ground;
+  if (model_->ground()) ground = std::make_shared<const GroundModel>(*model_->ground());
+  const PlotGrid grid = *g;
+  const std::string json = model_->project().plotGridJson;
+  if (json == unmeasurable_) return;
+  measuring_ = true;
+  jobs_->run<PlotTable>(
+      tr("Measuring plots"),
+      [map, ground, grid](Progress& progress) {
+        const GroundModel field = ground ? *ground : fitGroundByName(*map, allIndices(*map), "local", progress);
+        return measurePlots(*map, grid, field, PlotMeasureParams{}, progress);
+      },
+      [this, json](PlotTable& t) {
+        measuring_ = false;
+        if (t.plots.empty()) unmeasurable_ = json;
+        model_->setPlotTableFor(json, t);
+      },
+      [this](const QString& message) {
+        measuring_ = false;
+        emit failed(tr("Measure plots"), message);
+      });
 }
 
 void PlotsPanel::applyEdits() {

@@ -6,6 +6,7 @@
 #include <QTimer>
 #include <QWidget>
 #include <memory>
+#include <string>
 
 class QDoubleSpinBox;
 class QLabel;
@@ -44,6 +45,7 @@ class PlotsPanel : public QWidget {
   void refresh();
   void exportCsv();
   void applyEdits();
+  void measureIfUnmeasured();
   ProjectModel* model_;
   JobRunner* jobs_;
   ResultTableModel* table_;
@@ -56,6 +58,8 @@ class PlotsPanel : public QWidget {
   QSpinBox *rows_, *cols_;
   QDoubleSpinBox *colPitch_, *rowPitch_, *length_, *width_, *angle_;
   QTimer editTimer_;
+  bool measuring_ = false;
+  std::string unmeasurable_;  // grid JSON whose measurement came back empty: not retried
   std::shared_ptr<const GroundModel> fieldGround_;  // the ground of the last detection, reused by edits
 };
 
