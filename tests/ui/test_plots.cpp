@@ -5,6 +5,7 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 
 #include "DocumentController.h"
@@ -70,6 +71,7 @@ void PlotsTest::detectFillsTableWithTrueHeights() {
   const PlotTable& measured = w->window->model()->plotTable();
   QCOMPARE(int(measured.plots.size()), 20);
   std::vector<int> used(f.scene.plots.size(), 0);
+  double worst = 0;
   for (int r = 0; r < table->rowCount(); ++r) {
     const PlotMeasurement* m = nullptr;
     for (const PlotMeasurement& pm : measured.plots)
@@ -85,10 +87,12 @@ void PlotsTest::detectFillsTableWithTrueHeights() {
     ++used[best];
     const double truth = f.scene.plots[best].p99PointsHeightM;
     const double got = table->value(r, p99Col);
+    worst = std::max(worst, std::abs(got - truth) / truth);
     QVERIFY2(std::abs(got - truth) <= 0.05 * truth,
              qPrintable(QString("%1: p99 %2 m, truth %3 m").arg(QString::fromStdString(m->cell.id)).arg(got).arg(truth)));
   }
   for (int u : used) QCOMPARE(u, 1);
+  qInfo("worst p99 error %.2f %% of the true height over 20 plots", 100 * worst);
 
   QUndoStack* undo = w->window->model()->undoStack();
   undo->undo();
