@@ -1,8 +1,10 @@
 // cropcloud-cli plants MAP [--tolerance 0.075] [--min-points 5] [--max-points N] [--kmeans K]
-//   [--planting-distance D] [--pot-height H] [--min-height H] [--ground METHOD] --table OUT.csv
+//   [--planting-distance D [--stem-peaks]] [--pot-height H] [--min-height H] [--ground METHOD] --table OUT.csv
 // Single plants (seeds 001, 003, 004): ground, canopy points above a height, Euclidean clusters (or k-means with K
 // plants when --kmeans is given: seed 001 split touching plants with K known), clusters spanning several nominal
 // planting positions cut (seed 003, row direction = principal axis of the canopy), then per-plant traits.
+// --stem-peaks: row crops with thin stems and spreading leaves (seed 004 maize) are found as XY density peaks at
+// least half a planting distance apart instead; x, y are then the stem positions, not the point centroids.
 #include <iostream>
 
 #include "cli/common.h"
@@ -21,6 +23,7 @@ void addPlants(CLI::App& app, Runner& run) {
     double tolerance = 0.075, plantingDistance = 0, potHeight = 0, minHeight = -1;
     size_t minPoints = 5, maxPoints = 0;
     int kmeans = 0;
+    bool stemPeaks = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("MAP", o->map, "Point-cloud file")->required();
@@ -31,6 +34,8 @@ void addPlants(CLI::App& app, Runner& run) {
   cmd->add_option("--kmeans", o->kmeans, "Cluster the canopy into K plants with k-means instead (seed 001)");
   cmd->add_option("--planting-distance", o->plantingDistance,
                   "Cut clusters spanning several nominal positions this far apart along the row, m (seed 003)");
+  cmd->add_flag("--stem-peaks", o->stemPeaks,
+               "Plants = stem density peaks half a --planting-distance apart (row crops such as maize, seed 004)");
   cmd->add_option("--pot-height", o->potHeight, "Known pot height subtracted from plant heights, m (seed 001)");
   cmd->add_option("--min-height", o->minHeight,
                   "Canopy = points higher than this above ground, m (default: pot height + 0.02, else 0.05)");
@@ -41,6 +46,9 @@ void addPlants(CLI::App& app, Runner& run) {
       StderrProgress progress;
       if (o->kmeans < 0) throwUsage("--kmeans", "K must be at least 1");
       if (o->plantingDistance < 0) throwUsage("--planting-distance", "the planting distance must be > 0");
+      if (o->stemPeaks && o->plantingDistance <= 0)
+        throwUsage("--stem-peaks", "needs --planting-distance (the nominal in-row distance, m)");
+      if (o->stemPeaks && o->kmeans > 0) throwUsage("--stem-peaks", "cannot be combined with --kmeans");
       const Map m = readMap(o->map, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
       const GroundModel g = fitGroundByName(m, allIndices(m), o->ground, progress);
@@ -52,7 +60,15 @@ void addPlants(CLI::App& app, Runner& run) {
         throwProcessing("plants", "no point is higher than " + num(minH, 3) + " m above the ground",
                         "lower --min-height or check the ground model");
       std::vector<Indices> plants;
-      if (o->kmeans > 0) {
+      std::vector<Eigen::Vector3d> stemPositions;
+      if (o->stemPeaks) {
+        StemPeakParams sp;
+        sp.plantingDistanceM = o->plantingDistance;
+        sp.minPoints = o->minPoints;
+        StemPeaks peaks = detectStemPeaks(m, canopy, sp, progress);
+        plants = std::move(peaks.members);
+        stemPositions = std::move(peaks.positions);
+      } else if (o->kmeans > 0) {
         KMeansParams kp;
         kp.k = o->kmeans;
         const KMeansResult km = kMeans(m, canopy, kp, progress);
@@ -66,7 +82,7 @@ void addPlants(CLI::App& app, Runner& run) {
         ClusterSet cs = euclideanClusters(m, canopy, ep, progress);
         plants = std::move(cs.clusters);
       }
-      if (o->plantingDistance > 0 && !plants.empty()) {
+      if (o->plantingDistance > 0 && !o->stemPeaks && !plants.empty()) {
         PlantingSplitParams sp;
         sp.plantingDistanceM = o->plantingDistance;
         sp.rowDirection = principalDirectionXY(m, canopy);
@@ -79,7 +95,8 @@ void addPlants(CLI::App& app, Runner& run) {
       std::vector<std::vector<std::string>> rows;
       for (size_t k = 0; k < traits.size(); ++k) {
         const PlantTraits& t = traits[k];
-        rows.push_back({std::to_string(k + 1), num(t.position.x(), 3), num(t.position.y(), 3), num(t.position.z(), 3),
+        const Eigen::Vector3d& at = stemPositions.empty() ? t.position : stemPositions[k];
+        rows.push_back({std::to_string(k + 1), num(at.x(), 3), num(at.y(), 3), num(t.position.z(), 3),
                         std::to_string(t.points), num(t.heightM), num(t.crownWidthM), num(t.crownAreaM2, 5),
                         num(t.hullVolumeM3, 6)});
       }

@@ -75,6 +75,30 @@ std::vector<Indices> splitByPlantingDistance(const Map& map, const std::vector<I
 // Principal direction of the XY spread of idx (unit, x >= 0): the row direction of a row of plants.
 Eigen::Vector2d principalDirectionXY(const Map& map, const Indices& idx);
 
+struct StemPeakParams {
+  double plantingDistanceM = 0.15;  // seed 004: maize sown ~0.15 m apart in the row (seed 003 cabbage: ~0.4 m)
+  double cellM = 0.01;              // XY raster cell; seed 004's scan lines are ~1 cm apart
+  double coreRadiusM = 0.02;        // stem + rolled whorl stand within ~1.5 cm of the stem (seed 004's maize)
+  double suppressFraction = 0.5;    // peaks closer than this fraction of the planting distance are one plant
+  double minSupportFraction = 0.6;  // below this fraction of the 90th-percentile peak support a peak is a leaf
+  size_t minPoints = 5;             // seed 004: min cluster size 5; a peak needs this many core points
+};
+
+struct StemPeaks {
+  std::vector<Eigen::Vector3d> positions;  // per plant: XY centroid of its core points, mean z; original frame
+  std::vector<Indices> members;            // canopy points within half a planting distance, nearest peak wins
+  std::vector<size_t> support;             // core points (within coreRadiusM of the peak cell)
+  size_t rejectedWeak = 0;                 // peaks dropped by minSupportFraction or left without members
+};
+
+// Row-crop plant positions from canopy points (seeds 003/004): stems and whorls pile many points onto a few
+// centimetres of XY while leaves spread thinly, so plants are the local maxima of the XY point density (counted
+// within coreRadiusM), suppressed within suppressFraction * plantingDistanceM. Leaves split off by Euclidean
+// clustering and neighbours it merges do not matter here. Needs no row direction. Deterministic.
+// Throws Usage on non-positive or non-finite distances, suppressFraction outside (0, 1], empty idx.
+StemPeaks detectStemPeaks(const Map& map, const Indices& idx, const StemPeakParams& params = {},
+                          Progress& progress = noProgress());
+
 // 3D centroid of each cluster in the original frame (seed 004: cluster centroid = plant position).
 std::vector<Eigen::Vector3d> clusterCentroids(const Map& map, const std::vector<Indices>& clusters);
 
