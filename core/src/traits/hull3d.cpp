@@ -1,10 +1,13 @@
 // The 3D hull goes through qhull (PCL's ConvexHull). Degenerate inputs are caught first: qhull reports them as
-// errors on stderr and PCL then returns an empty hull, which would look like a measurement.
+// errors on stderr and PCL then returns an empty hull, which would look like a measurement. The volume is summed
+// from the hull's triangles here rather than asked of qhull ("FA"), which prints statistics to stderr per hull.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/surface/convex_hull.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
+#include <vector>
 
 #include "cropcloud/traits.h"
 
@@ -30,11 +33,24 @@ double convexHullVolume(const std::vector<Eigen::Vector3d>& pts) {
   pcl::ConvexHull<pcl::PointXYZ> hull;
   hull.setInputCloud(cloud);
   hull.setDimension(3);
-  hull.setComputeAreaVolume(true);
+  hull.setComputeAreaVolume(false);
   pcl::PointCloud<pcl::PointXYZ> out;
-  hull.reconstruct(out);
+  std::vector<pcl::Vertices> facets;
+  hull.reconstruct(out, facets);
   if (out.empty()) return 0.0;
-  return hull.getTotalVolume();
+  // The points were centred on their mean, which lies inside the convex hull, so every facet triangle spans a
+  // tetrahedron with the origin whose volumes add up regardless of the facet's winding.
+  double volume = 0.0;
+  for (const auto& f : facets) {
+    if (f.vertices.size() < 3) continue;
+    const Eigen::Vector3d a = out[f.vertices[0]].getVector3fMap().cast<double>();
+    for (size_t k = 1; k + 1 < f.vertices.size(); ++k) {
+      const Eigen::Vector3d b = out[f.vertices[k]].getVector3fMap().cast<double>();
+      const Eigen::Vector3d c = out[f.vertices[k + 1]].getVector3fMap().cast<double>();
+      volume += std::abs(a.dot(b.cross(c))) / 6.0;
+    }
+  }
+  return volume;
 }
 
 }  // namespace cc
