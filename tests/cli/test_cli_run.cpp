@@ -24,20 +24,8 @@
 
 namespace {
 
-std::string slurpFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int runCli(const std::string& dir, const std::string& args, std::string& out) {
-  const std::string cmd = std::string(CC_BIN_DIR "/cropcloud-cli ") + args + " >" + dir + "/out.txt 2>" + dir +
-                          "/err.txt";
-  const int status = std::system(cmd.c_str());
-  out = slurpFile(dir + "/out.txt");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using cc::test::runCli;
+using cc::test::slurpFile;
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path) {
   std::vector<std::vector<std::string>> rows;

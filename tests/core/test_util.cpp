@@ -1,6 +1,11 @@
 #include "core/test_util.h"
 
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "test_paths.h"
 
@@ -11,6 +16,21 @@ std::string scratchDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+std::string slurpFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int runCli(const std::string& dir, const std::string& args, std::string& out) {
+  const std::string cmd =
+      std::string(CC_BIN_DIR "/cropcloud-cli ") + args + " >" + dir + "/out.txt 2>" + dir + "/err.txt";
+  const int status = std::system(cmd.c_str());
+  out = slurpFile(dir + "/out.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string sharedData(const std::string& sub) {

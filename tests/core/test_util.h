@@ -6,6 +6,11 @@ namespace cc::test {
 
 // A fresh folder under the build tree, removed and recreated on each call with the same name.
 std::string scratchDir(const std::string& name);
+// The whole file as bytes ("" when it cannot be read).
+std::string slurpFile(const std::string& path);
+// Runs the real cropcloud-cli with args (a shell fragment), stdout to dir/out.txt (also returned in out) and stderr
+// to dir/err.txt; returns the exit code, or -1 when the process did not exit normally.
+int runCli(const std::string& dir, const std::string& args, std::string& out);
 // ../shared/data/<sub> if it exists, else "" (tests then GTEST_SKIP with a message).
 std::string sharedData(const std::string& sub);
 
