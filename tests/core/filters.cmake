@@ -1,1 +1,1 @@
-list(APPEND CORE_TEST_SOURCES core/test_filters.cpp)
+list(APPEND CORE_TEST_SOURCES core/test_filters.cpp core/test_filters_equivalence.cpp)

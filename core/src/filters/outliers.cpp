@@ -3,6 +3,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
+#include "filters/knn_grid.h"
 #include "filters/point_grid.h"
 
 namespace cc {
@@ -29,29 +30,24 @@ Indices statisticalOutlierRemoval(const Map& map, const Indices& idx, const Stat
                           std::to_string(idx.size()) + " points", "use a smaller k");
   if (!(params.stdMultiplier >= 0) || !std::isfinite(params.stdMultiplier))
     throwUsage("--std", "the standard-deviation multiplier must be a finite number >= 0");
-  const detail::PointGrid grid(map, idx, 0, std::max(4.0, params.k / 2.0));
-  std::vector<double> meanDist(grid.size());
-  batched(grid.size(), progress, "statistical outlier removal", [&](size_t a, size_t b) {
-    std::vector<float> d2;
-    d2.reserve(params.k + 1);
-    for (size_t s = a; s < b; ++s) {
-      const int found = grid.knn(grid.point(s), params.k, s, d2);
-      double sum = 0;
-      for (int q = 0; q < found; ++q) sum += std::sqrt(double(d2[q]));
-      meanDist[s] = sum / found;
-    }
-  });
-  // Serial sums in slot order: the same on any number of threads.
+  std::vector<double> meanDist(idx.size());
+  detail::forEachKnn(map, idx, params.k, progress, "statistical outlier removal",
+                     [&](size_t position, const float* d2) {
+                       double sum = 0;
+                       for (int q = 0; q < params.k; ++q) sum += std::sqrt(double(d2[q]));
+                       meanDist[position] = sum / params.k;
+                     });
+  // Serial sums in selection order: the same on any number of threads.
   double sum = 0, sum2 = 0;
   for (double m : meanDist) sum += m;
-  const double mean = sum / meanDist.size();
+  const double mean = sum / double(meanDist.size());
   for (double m : meanDist) sum2 += (m - mean) * (m - mean);
-  const double sd = meanDist.size() > 1 ? std::sqrt(sum2 / (meanDist.size() - 1)) : 0.0;
+  const double sd = meanDist.size() > 1 ? std::sqrt(sum2 / double(meanDist.size() - 1)) : 0.0;
   const double limit = mean + params.stdMultiplier * sd;
   Indices kept;
   kept.reserve(idx.size());
-  for (uint32_t i : idx)
-    if (meanDist[grid.slotOf(i)] <= limit) kept.push_back(i);
+  for (size_t q = 0; q < idx.size(); ++q)
+    if (meanDist[q] <= limit) kept.push_back(idx[q]);
   return kept;
 }
 

@@ -1,0 +1,55 @@
+// Stable LSD radix sort of unsigned keys carrying a 32-bit payload, shared by the voxel grid, the kNN grid and
+// Euclidean clustering: cell keys of a few tens of bits sort in 2-4 linear passes, where std::sort of millions of
+// points costs several times more. Stability is what makes ties keep selection order (first point of a voxel).
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace cc::detail {
+
+// Sorts keys ascending (stable), permuting payload alongside. Only the low `bits` bits of the keys are looked at
+// (they must be zero above). Digits of at most 11 bits, as few passes as the bits need.
+template <class Key>
+void radixSortPairs(std::vector<Key>& keys, std::vector<uint32_t>& payload, int bits) {
+  const size_t n = keys.size();
+  if (n < 2 || bits <= 0) return;
+  const int passes = (bits + 10) / 11;
+  const int digit = (bits + passes - 1) / passes;
+  const size_t buckets = size_t(1) << digit;
+  const Key mask = Key(buckets - 1);
+  // One read of the keys fills every pass's histogram.
+  std::vector<uint32_t> count(buckets * size_t(passes), 0);
+  for (Key k : keys)
+    for (int p = 0; p < passes; ++p) ++count[size_t(p) * buckets + size_t((k >> (p * digit)) & mask)];
+  std::vector<Key> k2(n);
+  std::vector<uint32_t> p2(n);
+  for (int p = 0; p < passes; ++p) {
+    uint32_t* c = count.data() + size_t(p) * buckets;
+    // A pass whose digit is the same for every key would copy the arrays unchanged.
+    if (*std::max_element(c, c + buckets) == n) continue;
+    uint32_t sum = 0;
+    for (size_t b = 0; b < buckets; ++b) {
+      const uint32_t t = c[b];
+      c[b] = sum;
+      sum += t;
+    }
+    const int shift = p * digit;
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t pos = c[(keys[i] >> shift) & mask]++;
+      k2[pos] = keys[i];
+      p2[pos] = payload[i];
+    }
+    keys.swap(k2);
+    payload.swap(p2);
+  }
+}
+
+// Number of bits needed to hold values 0..maxValue.
+inline int bitsFor(uint64_t maxValue) {
+  int b = 0;
+  while (b < 64 && (maxValue >> b) != 0) ++b;
+  return b;
+}
+
+}  // namespace cc::detail
