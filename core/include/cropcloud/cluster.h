@@ -25,9 +25,11 @@ struct ClusterSet {
   size_t droppedPoints = 0;                   // points in rejected clusters
 };
 
-// Single-linkage clusters of idx: two points are linked when their 3D distance is <= toleranceM. Uniform XY grid
-// of cell toleranceM, points of a column sorted by z, union-find; O(n log n) for the sort, then near O(n).
-// Throws Usage on toleranceM <= 0 (or not finite), empty idx, maxPoints != 0 && maxPoints < minPoints.
+// Single-linkage clusters of idx: two points are linked when their 3D distance is <= toleranceM. Union-find over
+// a grid sorted by radix sort: dense selections join whole cubic cells of side toleranceM / sqrt(3), sparse ones
+// compare points in XY columns of side toleranceM sorted by z; near O(n) either way.
+// Throws Usage on toleranceM <= 0 (or not finite), empty idx, maxPoints != 0 && maxPoints < minPoints; Input on
+// a NaN or infinite coordinate.
 ClusterSet euclideanClusters(const Map& map, const Indices& idx, const EuclideanClusterParams& params = {},
                              Progress& progress = noProgress());
 

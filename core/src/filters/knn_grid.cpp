@@ -23,17 +23,19 @@ struct Grid {
   std::vector<uint32_t> cellStart; // cells + 1 offsets into the sorted points
 };
 
-// Point-weighted mean occupancy of the cubic cells of side s, estimated on every stride-th point. For Poisson
-// counts the sampled weighted mean is lambda + 1, hence the correction before scaling back up.
-double occupancy(const std::vector<Eigen::Vector3f>& p, double s, const Eigen::Vector3d& lo) {
-  const size_t stride = std::max<size_t>(1, p.size() / 65536);
+}  // namespace
+
+double sampledOccupancy(const Map& map, const Indices& idx, double cellM) {
+  const size_t stride = std::max<size_t>(1, idx.size() / 65536);
   std::vector<uint64_t> keys;
-  keys.reserve(p.size() / stride + 1);
-  for (size_t i = 0; i < p.size(); i += stride) {
-    const uint64_t ix = uint64_t((p[i].x() - lo.x()) / s), iy = uint64_t((p[i].y() - lo.y()) / s);
-    const uint64_t iz = uint64_t((p[i].z() - lo.z()) / s);
+  keys.reserve(idx.size() / stride + 1);
+  for (size_t i = 0; i < idx.size(); i += stride) {
+    const Eigen::Vector3f& p = map.points[idx[i]];
+    const uint64_t ix = uint64_t(int64_t(std::floor(p.x() / cellM))), iy = uint64_t(int64_t(std::floor(p.y() / cellM)));
+    const uint64_t iz = uint64_t(int64_t(std::floor(p.z() / cellM)));
     keys.push_back((ix * 0x9E3779B97F4A7C15ull) ^ (iy * 0xC2B2AE3D27D4EB4Full) ^ (iz * 0x165667B19E3779F9ull));
   }
+  if (keys.empty()) return 0;
   std::sort(keys.begin(), keys.end());
   double sum2 = 0;
   for (size_t a = 0; a < keys.size();) {
@@ -42,9 +44,12 @@ double occupancy(const std::vector<Eigen::Vector3f>& p, double s, const Eigen::V
     sum2 += double(b - a) * double(b - a);
     a = b;
   }
+  // For Poisson counts the sampled weighted mean is lambda + 1, hence the correction before scaling back up.
   const double wm = sum2 / double(keys.size());
   return stride == 1 ? wm : std::max(wm - 1, 1.0 / double(stride)) * double(stride);
 }
+
+namespace {
 
 Grid buildGrid(const Map& map, const Indices& idx, int k) {
   Grid g;
@@ -66,7 +71,7 @@ Grid buildGrid(const Map& map, const Indices& idx, int k) {
   const double target = 0.3 * k;
   double s = std::max(std::sqrt(ext.x() * ext.y() * k / n), 1e-6);
   for (int it = 0; it < 3; ++it) {
-    const double m1 = occupancy(pts, s, lod), m2 = occupancy(pts, 2 * s, lod);
+    const double m1 = sampledOccupancy(map, idx, s), m2 = sampledOccupancy(map, idx, 2 * s);
     const double e = std::clamp(std::log2(std::max(m2, 1e-9) / std::max(m1, 1e-9)), 1.0, 3.0);
     const double ratio = std::clamp(target / m1, 1.0 / 64, 64.0);
     s = std::max(s * std::pow(ratio, 1 / e), 1e-6);

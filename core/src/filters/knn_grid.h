@@ -17,6 +17,10 @@ namespace cc::detail {
 // distances from point idx[p] to the other points of idx, ascending (d2.size() == k; k < idx.size()). Squared
 // distances are computed in float as dx*dx + (dy*dy + dz*dz), as Eigen's squaredNorm does. Runs in parallel in
 // fixed chunks: done must only write to slots of its own position. Throws Usage on bad indices, Input on NaN.
+// Point-weighted mean number of points per occupied cubic cell of side cellM (how many points share a typical
+// point's cell), estimated on at most ~65,000 evenly spaced points of idx. Indices must be valid.
+double sampledOccupancy(const Map& map, const Indices& idx, double cellM);
+
 void forEachKnn(const Map& map, const Indices& idx, int k, Progress& progress, const char* stage,
                 const std::function<void(size_t position, const float* d2)>& done);
 
