@@ -160,6 +160,7 @@ TEST(KMeans, DeterministicForASeedAndSameAsPlainLloyd) {
   p.k = 5;
   p.seed = 7;
   p.toleranceM = 0;
+  p.relativeTolerance = 0;  // run to the fixed point
   const KMeansResult a = kMeans(m, allIndices(m), p);
   const KMeansResult b = kMeans(m, allIndices(m), p);
   EXPECT_EQ(a.labels, b.labels);

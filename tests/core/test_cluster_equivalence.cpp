@@ -7,6 +7,7 @@
 #include <random>
 
 #include "cropcloud/cluster.h"
+#include "cropcloud/error.h"
 
 namespace cc {
 namespace {
@@ -90,6 +91,44 @@ TEST(EuclideanEquivalence, DenseBlobIsOneCluster) {
   p.minPoints = 1;
   const ClusterSet cs = euclideanClusters(m, allIndices(m), p);
   EXPECT_EQ(cs.clusters, bruteForce(m, allIndices(m), 0.01, 1));
+}
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+TEST(KMeansConvergence, AdjacentElongatedPlotsConvergeByTheRelativeRule) {
+  // 6 x 4 plots of 4 x 1.5 m with 0.8 / 0.4 m alleys, k = 24: the 1 mm rule alone kept centres sliding for the
+  // whole iteration budget (the SSE optimum splits long plots); the relative rule stops while they settle.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<Eigen::Vector3d> pts;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 6; ++c)
+      for (int i = 0; i < 500; ++i) pts.push_back({c * 4.8 + 4 * U(rng), r * 1.9 + 1.5 * U(rng), U(rng)});
+  const Map m = mapFromOriginal(pts);
+  KMeansParams p;
+  p.k = 24;
+  const KMeansResult r = kMeans(m, allIndices(m), p);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(r.iterations, p.maxIterations);
+  // Converged means the centres hardly move any more: one more round from them changes little.
+  KMeansParams strict = p;
+  strict.relativeTolerance = 0;
+  strict.toleranceM = 0;
+  strict.maxIterations = 1000;
+  const KMeansResult fixedPoint = kMeans(m, allIndices(m), strict);
+  EXPECT_LT(r.inertia, fixedPoint.inertia * 1.05);
+}
+
+TEST(KMeansConvergence, NegativeRelativeToleranceThrows) {
+  const Map m = mapFromOriginal({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
+  KMeansParams p;
+  p.k = 2;
+  p.relativeTolerance = -1;
+  EXPECT_THROW(kMeans(m, allIndices(m), p), Error);
 }
 
 }  // namespace

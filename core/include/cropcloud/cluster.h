@@ -38,6 +38,9 @@ struct KMeansParams {
   bool useZ = false;           // false: cluster on (x, y) (plots, plants seen from above); true: (x, y, z)
   int maxIterations = 100;     // Lloyd iterations at most
   double toleranceM = 1e-3;    // stop when no centre moves more than this (metres): 1 mm is below any plot/plant need
+  // ... or when the summed squared centre moves fall below this times the data's mean per-dimension variance
+  // (scikit-learn's default rule and value): adjacent plots otherwise keep centres sliding for hundreds of rounds
+  double relativeTolerance = 1e-4;
   uint64_t seed = 1;           // k-means++ seeding is random but reproducible for a seed
   size_t seedingSample = 50000;  // k-means++ runs on at most this many points (a deterministic sample)
 };
@@ -53,7 +56,7 @@ struct KMeansResult {
 
 // Greedy k-means++ seeding (2 + ln k candidates per step), then exact Lloyd iterations accelerated with Hamerly's bounds (the same result as plain
 // Lloyd, far fewer distance computations). An emptied cluster is re-seeded at the point farthest from its centre.
-// Throws Usage on k <= 0, k > idx.size(), empty idx, maxIterations < 1, toleranceM < 0.
+// Throws Usage on k <= 0, k > idx.size(), empty idx, maxIterations < 1, toleranceM < 0, relativeTolerance < 0.
 KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& params,
                     Progress& progress = noProgress());
 

@@ -65,14 +65,68 @@ struct Lloyd {
     u = b1;
     l = b2;
   }
-  // Nearest and second-nearest centre of point i.
-  void fullSearch(size_t i, int& best, double& u, double& l) const {
-    double b1 = HUGE_VAL, b2 = HUGE_VAL;
+  // Nearest centre of every point without testing all k: over a coarse grid on the first two dimensions, a cell
+  // keeps only the centres whose nearest possible distance to the cell is within the smallest farthest one; the
+  // others cannot be nearest to any point of the cell. The lower bound l takes the pruned centres' nearest
+  // possible distance into account, so the bounds stay valid; the nearest centre (ties to the lowest index) is the
+  // one a full search finds.
+  std::vector<double> lo, hi;
+  double gx0 = 0, gy0 = 0, gcell = 1;
+  int gnx = 1, gny = 1;
+  std::vector<std::vector<int>> cand;
+  std::vector<double> prunedMin;
+  void pruneByGrid(Progress& progress) {
+    if (lo.empty()) {
+      lo.assign(D, HUGE_VAL);
+      hi.assign(D, -HUGE_VAL);
+      for (size_t i = 0; i < n; ++i)
+        for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], x[i * D + d]), hi[d] = std::max(hi[d], x[i * D + d]);
+    }
+    const double w = std::max(hi[0] - lo[0], 1e-9), h = std::max(hi[1] - lo[1], 1e-9);
+    gcell = std::max(std::sqrt(w * h / (4.0 * k)), 1e-9);
+    gnx = std::min(512, int(w / gcell) + 1), gny = std::min(512, int(h / gcell) + 1);
+    gx0 = lo[0], gy0 = lo[1];
+    cand.assign(size_t(gnx) * gny, {});
+    prunedMin.assign(size_t(gnx) * gny, HUGE_VAL);
+    std::vector<double> dmin(k), dmax(k);
+    for (int cy = 0; cy < gny; ++cy) {
+      progress.check(0.1 * double(cy) / gny, "k-means: assigning");
+      for (int cx = 0; cx < gnx; ++cx) {
+        double blo[D], bhi[D];
+        for (int d = 0; d < D; ++d) blo[d] = lo[d], bhi[d] = hi[d];
+        blo[0] = gx0 + cx * gcell, bhi[0] = cx == gnx - 1 ? hi[0] : gx0 + (cx + 1) * gcell;
+        blo[1] = gy0 + cy * gcell, bhi[1] = cy == gny - 1 ? hi[1] : gy0 + (cy + 1) * gcell;
+        double best = HUGE_VAL;
+        for (int j = 0; j < k; ++j) {
+          double mn = 0, mx = 0;
+          for (int d = 0; d < D; ++d) {
+            const double cj = c[size_t(j) * D + d];
+            const double g = std::max({0.0, blo[d] - cj, cj - bhi[d]});
+            const double f = std::max(std::abs(cj - blo[d]), std::abs(cj - bhi[d]));
+            mn += g * g, mx += f * f;
+          }
+          dmin[j] = mn, dmax[j] = mx;
+          best = std::min(best, mx);
+        }
+        const size_t cell = size_t(cy) * gnx + cx;
+        // A little slack keeps centres on the boundary against rounding of the bounds.
+        const double keep = best * (1 + 1e-9) + 1e-12;
+        for (int j = 0; j < k; ++j)
+          if (dmin[j] <= keep) cand[cell].push_back(j);
+          else prunedMin[cell] = std::min(prunedMin[cell], dmin[j]);
+      }
+    }
+  }
+  void gridSearch(size_t i, int& best, double& u, double& l) const {
+    const int cx = std::clamp(int((x[i * D] - gx0) / gcell), 0, gnx - 1);
+    const int cy = std::clamp(int((x[i * D + 1] - gy0) / gcell), 0, gny - 1);
+    const size_t cell = size_t(cy) * gnx + cx;
+    double b1 = HUGE_VAL, b2 = prunedMin[cell];
     int a = 0;
-    for (int j = 0; j < k; ++j) {
+    for (int j : cand[cell]) {
       const double d = dist2(i, j);
       if (d < b1) {
-        b2 = b1;
+        b2 = std::min(b2, b1);
         b1 = d;
         a = j;
       } else if (d < b2) {
@@ -146,20 +200,40 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
   // ---- Hamerly-accelerated Lloyd
   std::vector<int> a(n);
   std::vector<double> u(n), l(n);
-  for (size_t i = 0; i < n; ++i) L.fullSearch(i, a[i], u[i], l[i]);
   std::vector<double> s(k), move(k), sum(size_t(k) * D);
   std::vector<size_t> cnt(k);
+  auto accumulate = [&](size_t i) {
+    ++cnt[a[i]];
+    for (int d = 0; d < D; ++d) sum[size_t(a[i]) * D + d] += x[i * D + d];
+  };
+  auto assignAll = [&] {
+    std::fill(sum.begin(), sum.end(), 0.0);
+    std::fill(cnt.begin(), cnt.end(), 0);
+    L.pruneByGrid(progress);
+    for (size_t i = 0; i < n; ++i) {
+      L.gridSearch(i, a[i], u[i], l[i]);
+      accumulate(i);
+    }
+  };
+  assignAll();
+  // scikit-learn's rule next to the absolute one: the summed squared centre shifts below relativeTolerance times
+  // the mean per-dimension variance of the data. On adjacent elongated plots the SSE optimum is not one centre
+  // per plot, so centres keep sliding by centimetres for hundreds of iterations while the partition barely moves.
+  double meanVar = 0;
+  {
+    std::vector<double> mu(D, 0.0), m2(D, 0.0);
+    for (size_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) mu[d] += x[i * D + d];
+    for (int d = 0; d < D; ++d) mu[d] /= double(n);
+    for (size_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) m2[d] += (x[i * D + d] - mu[d]) * (x[i * D + d] - mu[d]);
+    for (int d = 0; d < D; ++d) meanVar += m2[d] / double(n) / D;
+  }
   std::vector<std::vector<std::pair<double, int>>> nbr(k);
   KMeansResult res;
   for (int it = 1; it <= p.maxIterations; ++it) {
     res.iterations = it;
-    // New centres from the current assignment.
-    std::fill(sum.begin(), sum.end(), 0.0);
-    std::fill(cnt.begin(), cnt.end(), 0);
-    for (size_t i = 0; i < n; ++i) {
-      ++cnt[a[i]];
-      for (int d = 0; d < D; ++d) sum[size_t(a[i]) * D + d] += x[i * D + d];
-    }
+    // New centres from the current assignment (sums and counts come from the last assignment pass).
     bool reseeded = false;
     for (int j = 0; j < k; ++j) {
       if (cnt[j] > 0) continue;
@@ -182,7 +256,7 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
       for (int d = 0; d < D; ++d) sum[size_t(j) * D + d] = x[far * D + d];
       reseeded = true;
     }
-    double maxMove = 0;
+    double maxMove = 0, shift2 = 0;
     for (int j = 0; j < k; ++j) {
       double mv = 0;
       for (int d = 0; d < D; ++d) {
@@ -193,21 +267,17 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
       }
       move[j] = std::sqrt(mv);
       maxMove = std::max(maxMove, move[j]);
+      shift2 += mv;
     }
-    if (reseeded) {
-      for (size_t i = 0; i < n; ++i) L.fullSearch(i, a[i], u[i], l[i]);
-    } else {
-      for (size_t i = 0; i < n; ++i) {
-        u[i] += move[a[i]];
-        l[i] -= maxMove;
-      }
-    }
-    if (maxMove <= p.toleranceM && !reseeded) {
+    if (!reseeded && (maxMove <= p.toleranceM || shift2 <= p.relativeTolerance * meanVar)) {
       res.converged = true;
       break;
     }
     progress.check(0.1 + 0.9 * double(it) / double(p.maxIterations), "k-means: iterating");
-    // Reassign with the bounds.
+    if (reseeded) {
+      assignAll();
+      continue;
+    }
     for (int j = 0; j < k; ++j) {
       auto& list = nbr[j];
       list.clear();
@@ -216,12 +286,18 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
       std::sort(list.begin(), list.end());
       s[j] = list.empty() ? HUGE_VAL : 0.5 * list.front().first;
     }
+    // One pass: move the bounds, reassign where they allow a change, and sum the new clusters.
+    std::fill(sum.begin(), sum.end(), 0.0);
+    std::fill(cnt.begin(), cnt.end(), 0);
     for (size_t i = 0; i < n; ++i) {
+      u[i] += move[a[i]];
+      l[i] -= maxMove;
       const double bound = std::max(s[a[i]], l[i]);
-      if (u[i] <= bound) continue;
-      u[i] = std::sqrt(L.dist2(i, a[i]));
-      if (u[i] <= bound) continue;
-      L.boundedSearch(i, a[i], u[i], l[i], nbr);
+      if (u[i] > bound) {
+        u[i] = std::sqrt(L.dist2(i, a[i]));
+        if (u[i] > bound) L.boundedSearch(i, a[i], u[i], l[i], nbr);
+      }
+      accumulate(i);
     }
   }
 
@@ -247,6 +323,7 @@ KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& p, P
                "lower k or select more points");
   if (p.maxIterations < 1) throwUsage("max-iterations", "k-means needs at least one iteration");
   if (!(p.toleranceM >= 0)) throwUsage("tolerance", "the k-means tolerance must be >= 0");
+  if (!(p.relativeTolerance >= 0)) throwUsage("tolerance", "the k-means relative tolerance must be >= 0");
   const int D = p.useZ ? 3 : 2;
   const size_t n = idx.size();
   std::vector<double> x(n * D);
