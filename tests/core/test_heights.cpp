@@ -138,3 +138,41 @@ TEST(RegionIndices, PolygonInOriginalFrameAtUtmScale) {
   bad.outer = {{0, 0}, {1, 1}};
   EXPECT_THROW(pointsInPolygon(m, allIndices(m), bad), Error);
 }
+
+namespace cc {
+namespace {
+
+// Type 7 from a full sort: the definition the selection must reproduce to the last bit.
+std::vector<double> sortedReference(std::vector<float> v, const std::vector<double>& p) {
+  std::sort(v.begin(), v.end());
+  std::vector<double> out;
+  for (double q : p) {
+    const double h = double(v.size() - 1) * q / 100.0;
+    const size_t k = size_t(std::floor(h));
+    const double a = v[k], b = k + 1 < v.size() ? v[k + 1] : v[k];
+    out.push_back(a + (h - double(k)) * (b - a));
+  }
+  return out;
+}
+
+TEST(PercentilesEquivalence, HistogramSelectionEqualsAFullSort) {
+  std::mt19937 rng(8);
+  std::normal_distribution<float> g(0.8f, 0.2f);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  const std::vector<double> p = {0, 1, 50, 75, 90, 95, 97.5, 99, 99.5, 100, 33.3};
+  for (size_t n : {1u, 2u, 7u, 1000u, 30000u, 200000u}) {
+    std::vector<float> v(n);
+    for (auto& x : v) {
+      const float t = u(rng);
+      // Heavy ties, a far outlier tail and a dense mode: some buckets hold most values, most hold none.
+      x = t < 0.3f ? std::round(g(rng) * 20) / 20 : (t < 0.31f ? 50.f * u(rng) : g(rng));
+    }
+    std::vector<float> w = v;
+    EXPECT_EQ(percentilesLinear(w, p), sortedReference(v, p)) << "n " << n;
+  }
+  std::vector<float> same(5000, 0.25f);
+  EXPECT_EQ(percentilesLinear(same, p), std::vector<double>(p.size(), 0.25));
+}
+
+}  // namespace
+}  // namespace cc

@@ -5,8 +5,8 @@
 // Percentile definition: linear interpolation between order statistics, Hyndman & Fan type 7 (R's default,
 // numpy's 'linear'): for sorted values x[0..n-1] and p in [0, 100], position h = (n - 1) * p / 100,
 // value = x[floor(h)] + (h - floor(h)) * (x[floor(h) + 1] - x[floor(h)]). So p = 0 is the minimum, p = 100 the
-// maximum, and n = 1 gives that value for every p. Computed by selection (nth_element on successively shrinking
-// ranges), O(n) per percentile, never a full sort.
+// maximum, and n = 1 gives that value for every p. Computed by selection, never a full sort: one histogram pass
+// over [min, max] finds the buckets holding the needed order statistics, nth_element within those; O(n).
 #pragma once
 #include <string>
 #include <vector>

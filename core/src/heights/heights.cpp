@@ -19,35 +19,70 @@ void checkPercentiles(const std::vector<double>& p) {
 
 }  // namespace
 
+namespace {
+
+// Order statistics ranks[] (ascending ranks into the sorted values) by one histogram pass over a linear bucketing
+// of [min, max] and a selection inside the few buckets that hold them. Bucketing is monotone in the value, so
+// the r-th smallest value lies in the bucket where the running count passes r: exact, O(n), and with no
+// branch-heavy partitioning of the whole range as nth_element does.
+std::vector<double> orderStatistics(const std::vector<float>& values, const std::vector<size_t>& ranks) {
+  float mn = values[0], mx = values[0];
+  for (float v : values) mn = std::min(mn, v), mx = std::max(mx, v);
+  std::vector<double> out(ranks.size(), double(mn));
+  if (!(mx > mn)) return out;
+  constexpr int buckets = 4096;
+  const double scale = buckets / (double(mx) - double(mn));
+  auto bucketOf = [&](float v) { return std::min(buckets - 1, int((double(v) - double(mn)) * scale)); };
+  std::vector<uint32_t> cum(buckets + 1, 0);
+  for (float v : values) ++cum[size_t(bucketOf(v)) + 1];
+  for (int b = 0; b < buckets; ++b) cum[b + 1] += cum[b];
+  std::vector<int> bucketOfRank(ranks.size());
+  std::vector<int> slot(buckets, -1);
+  int slots = 0;
+  for (size_t r = 0; r < ranks.size(); ++r) {
+    const int b = int(std::upper_bound(cum.begin(), cum.end(), uint32_t(ranks[r])) - cum.begin()) - 1;
+    bucketOfRank[r] = b;
+    if (slot[b] < 0) slot[b] = slots++;
+  }
+  std::vector<std::vector<float>> members(static_cast<size_t>(slots));
+  for (int b = 0; b < buckets; ++b)
+    if (slot[b] >= 0) members[size_t(slot[b])].reserve(cum[b + 1] - cum[b]);
+  for (float v : values) {
+    const int s = slot[size_t(bucketOf(v))];
+    if (s >= 0) members[size_t(s)].push_back(v);
+  }
+  for (size_t r = 0; r < ranks.size(); ++r) {
+    std::vector<float>& m = members[size_t(slot[bucketOfRank[r]])];
+    const size_t local = ranks[r] - cum[bucketOfRank[r]];
+    std::nth_element(m.begin(), m.begin() + long(local), m.end());
+    out[r] = m[local];
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<double> percentilesLinear(std::vector<float>& values, const std::vector<double>& p) {
   checkPercentiles(p);
   const size_t n = values.size();
   if (n == 0) throwUsage("selection", "no points to take percentiles of", "the region holds no points");
-  // Visit the percentiles in ascending order so each selection works on the range right of the previous one.
-  std::vector<size_t> order(p.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return p[a] < p[b]; });
+  // Each percentile needs order statistics floor(h) and floor(h) + 1 (type 7).
+  std::vector<size_t> ranks;
+  for (double q : p) {
+    const double h = double(n - 1) * q / 100.0;
+    const size_t k = std::min(size_t(std::floor(h)), n - 1);
+    ranks.push_back(k);
+    ranks.push_back(std::min(k + 1, n - 1));
+  }
+  const std::vector<double> stat = orderStatistics(values, ranks);
   std::vector<double> out(p.size());
-  // Invariant: values[0..lo) are each <= every value of values[lo..n), and values[lo - 1] is order statistic lo-1.
-  size_t lo = 0;
-  auto select = [&](size_t k) -> double {
-    if (k >= lo) {
-      std::nth_element(values.begin() + lo, values.begin() + k, values.end());
-      lo = k + 1;
-    }
-    return values[k];  // k < lo only when k == lo - 1: percentiles come in ascending order
-  };
-  for (size_t oi : order) {
-    const double h = double(n - 1) * p[oi] / 100.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double h = double(n - 1) * p[i] / 100.0;
     const size_t k = std::min(size_t(std::floor(h)), n - 1);
     const double frac = h - double(k);
-    const double a = select(k);
-    double b = a;
-    if (frac > 0 && k + 1 < n) {
-      // The next order statistic is the minimum of the range right of k.
-      b = *std::min_element(values.begin() + k + 1, values.end());
-    }
-    out[oi] = a + frac * (b - a);
+    const double a = stat[2 * i];
+    const double b = frac > 0 && k + 1 < n ? stat[2 * i + 1] : a;
+    out[i] = a + frac * (b - a);
   }
   return out;
 }
