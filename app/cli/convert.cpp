@@ -1,5 +1,6 @@
 // cropcloud-cli convert IN OUT [--recentre] [--crop XMIN YMIN XMAX YMAX] [--voxel S]: change format (by extension),
 // optionally crop (original-frame XY box, all heights) and voxel down-sample, keeping original coordinates.
+// With no option, LAS/LAZ to LAS/LAZ is a record pass-through (copyLasRecords).
 #include <iostream>
 
 #include "cli/common.h"
@@ -10,7 +11,7 @@
 namespace cc::cli {
 
 void addConvert(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("convert", "Convert between LAS, PCD, PLY and CSV/XYZ (format by extension)");
+  auto* cmd = app.add_subcommand("convert", "Convert between LAS, LAZ, PCD, PLY and CSV/XYZ (format by extension; LAS/LAZ to LAS/LAZ keeps the records)");
   struct Opts {
     std::string in, out;
     bool recentre = false;
@@ -19,7 +20,7 @@ void addConvert(CLI::App& app, Runner& run) {
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("IN", o->in, "Input map")->required();
-  cmd->add_option("OUT", o->out, "Output map (.las .pcd .ply .csv .xyz)")->required();
+  cmd->add_option("OUT", o->out, "Output map (.las .laz .pcd .ply .csv .xyz)")->required();
   cmd->add_flag("--recentre", o->recentre,
                 "Write coordinates relative to the cloud's centre; the shift is printed so results map back");
   cmd->add_option("--crop", o->crop, "Keep points inside this XY box (original coordinates, all heights)")
@@ -28,6 +29,14 @@ void addConvert(CLI::App& app, Runner& run) {
   cmd->callback([&run, o] {
     run = [o] {
       StderrProgress progress;
+      // Without processing, LAS/LAZ to LAS/LAZ copies the point records themselves, so nothing a Map does not
+      // hold (user data, scan angle, point source, flags, exact integers, VLRs) is lost.
+      const auto lasFamily = [](const std::string& p) { return fileExtension(p) == "las" || fileExtension(p) == "laz"; };
+      if (o->crop.empty() && o->voxel == 0 && !o->recentre && lasFamily(o->in) && lasFamily(o->out)) {
+        const uint64_t n = copyLasRecords(o->in, o->out, progress);
+        std::cerr << "wrote " << n << " points to " << o->out << " (point records copied unchanged)\n";
+        return kOk;
+      }
       Map m = readMap(o->in, progress);
       if (!o->crop.empty()) {
         if (o->crop[2] < o->crop[0] || o->crop[3] < o->crop[1])

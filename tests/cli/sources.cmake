@@ -6,6 +6,8 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_io.cpp
   cli/test_cli_synth.cpp
   cli/test_cli_laz.cpp
+  cli/test_cli_laz_copy.cpp
+  core/laz_twin_util.cpp
   cli/test_cli_plots.cpp
   cli/test_cli_run.cpp
 )

@@ -76,7 +76,13 @@ TEST(CliLaz, ConvertLazToLasToLazKeepsEveryPoint) {
   EXPECT_EQ(ja["bounds"], jb["bounds"]);
   EXPECT_EQ(ja["classification"], jb["classification"]);
   EXPECT_TRUE(ja["laz"].is_null());
-  EXPECT_EQ(jb["laz"]["compressor"], 2);  // convert writes LAS 1.2 unless 1.4 is needed: point10 codecs
+  EXPECT_EQ(jb["laz"]["compressor"], 3);  // a plain convert keeps point format 7: point14 codecs
+  // With a processing option the map is written anew: LAS 1.2 unless 1.4 is needed, so point10 codecs.
+  const std::string cropped = (dir / "c.laz").string();
+  ASSERT_EQ(cli("convert '" + las + "' '" + cropped + "' --crop -1e9 -1e9 1e9 1e9", dir).code, 0);
+  const auto jc = nlohmann::json::parse(cli("info --json '" + cropped + "'", dir).out);
+  EXPECT_EQ(jc["points"], 110000);
+  EXPECT_EQ(jc["laz"]["compressor"], 2);
 }
 
 TEST(CliLaz, DamagedLazExitsTwoWithOneLine) {

@@ -2,6 +2,7 @@
 // file is recognised by its LASzip VLR and refused with a hint). Every writer writes a temporary file beside the
 // target and renames it, so a failure never leaves a half file under the target name.
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include "cropcloud/map.h"
@@ -18,6 +19,11 @@ struct WriteOptions {
 Map readMap(const std::string& path, Progress& progress = noProgress());
 void writeMap(const Map& map, const std::string& path, const WriteOptions& opt = {},
               Progress& progress = noProgress());
+
+// LAS/LAZ -> LAS/LAZ (by out's extension) without a Map: every point record is kept byte for byte (same point
+// format, record length, scale, offset, extra bytes, VLRs and EVLRs); counts and bounds are recomputed. Returns
+// the number of points written.
+uint64_t copyLasRecords(const std::string& in, const std::string& out, Progress& progress = noProgress());
 
 // Lower-case extension without the dot ("las"), or "" when there is none.
 std::string fileExtension(const std::string& path);

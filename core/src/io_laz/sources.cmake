@@ -10,7 +10,8 @@ list(APPEND CORE_SOURCES
   src/io_laz/laz_vlr.cpp
   src/io_laz/laz_decoder.cpp
   src/io_laz/laz_reader.cpp
-  src/io_laz/laz_writer.cpp)
+  src/io_laz/laz_writer.cpp
+  src/io_laz/record_copy.cpp)
 list(APPEND CORE_SOURCES
   src/io_laz/item_common_enc.cpp
   src/io_laz/items_point10_enc.cpp
