@@ -98,9 +98,15 @@ TEST(CliLaz, DamagedLazExitsTwoWithOneLine) {
   const uint32_t offset = uint32_t(uint8_t(src[96])) | uint32_t(uint8_t(src[97])) << 8 |
                           uint32_t(uint8_t(src[98])) << 16 | uint32_t(uint8_t(src[99])) << 24;
   for (int i = 0; i < 8; ++i) tablePastEnd[offset + i] = char(i == 5 ? 1 : 0);  // 2^40
+  // Without a chunk table the chunks are decoded in turn; cut inside one, that must fail the same way.
+  std::string noTableCut = src.substr(0, src.size() * 2 / 3);
+  for (int i = 0; i < 8; ++i) noTableCut[offset + i] = char(0xFF);
+  const std::string v1 = slurp(laz + "/pf0_pointwise_v1.laz");
   const std::string files[] = {write("truncated.laz", src.substr(0, src.size() / 2)),
                                write("table_past_end.laz", tablePastEnd),
-                               write("chunk_cut.laz", src.substr(0, offset + 3000))};
+                               write("chunk_cut.laz", src.substr(0, offset + 3000)),
+                               write("no_table_cut.laz", noTableCut),
+                               write("pointwise_v1_cut.laz", v1.substr(0, v1.size() / 2))};
   for (const auto& f : files) {
     const CliResult r = cli("info '" + f + "'", dir);
     EXPECT_EQ(r.code, 2) << f << ": " << r.err;

@@ -86,7 +86,7 @@ TEST_P(CliLazCopy, ConvertReproducesTwinRecords) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Oracles, CliLazCopy,
-                         ::testing::Values("pf0_point10", "pf1_1815", "pf1_extrabytes_mixedconifer_c10k",
+                         ::testing::Values("pf0_point10", "pf0_pointwise_v1", "pf1_1815", "pf1_extrabytes_mixedconifer_c10k",
                                            "pf2_point_color", "pf3_point_color_time", "pf3_autzen_trim",
                                            "pf3_extrabytes", "pf3_extrabytes_las14", "pf6_1_4_w_evlr",
                                            "pf6_rand_c20k", "pf7_autzen_trim", "pf7_simple_copc",

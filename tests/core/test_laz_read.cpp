@@ -37,18 +37,18 @@ TEST(LazRead, EveryLazOpensAsTheSameMapAsItsTwin) {
   CC_REQUIRE_SHARED(real, "real");
   std::vector<std::string> bases;
   for (const auto& e : std::filesystem::directory_iterator(laz))
-    if (e.path().extension() == ".laz" && e.path().stem() != "pf0_pointwise_v1")
+    if (e.path().extension() == ".laz")
       bases.push_back((e.path().parent_path() / e.path().stem()).string());
   for (const char* r : {"chablais3-forest-inventory/las_chablais3", "lidr-megaplot/Megaplot",
                         "lidr-mixedconifer/MixedConifer", "lidr-topography/Topography"})
     bases.push_back(real + "/" + r);
-  EXPECT_EQ(bases.size(), 18u);
+  EXPECT_EQ(bases.size(), 19u);
   for (const auto& b : bases) {
     const Map z = readMap(b + ".laz");
     expectSameMap(z, readMap(b + ".las"), b);
     EXPECT_EQ(z.format, "las");
     EXPECT_NE(z.lasCompression.find("LASzip"), std::string::npos) << z.lasCompression;
-    EXPECT_TRUE(z.lazCompressor == 2 || z.lazCompressor == 3);
+    EXPECT_TRUE(z.lazCompressor >= 1 && z.lazCompressor <= 3);
     EXPECT_EQ(z.sourcePath, b + ".laz");
   }
 }
@@ -63,16 +63,12 @@ TEST(LazRead, ReportsCompressorAndChunkSize) {
   EXPECT_EQ(c10k.lazChunkSize, 10000u);
 }
 
-TEST(LazRead, LegacyPointwiseLazIsRefusedWithAHint) {
+TEST(LazRead, LegacyPointwiseLazOpens) {
   CC_REQUIRE_SHARED(laz, "laz");
-  try {
-    readLas(laz + "/pf0_pointwise_v1.laz");
-    FAIL() << "read a compressor-1 file";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Input);
-    EXPECT_NE(e.problem().find("compressor 1"), std::string::npos) << e.problem();
-    EXPECT_FALSE(e.hint().empty());
-  }
+  const Map m = readLas(laz + "/pf0_pointwise_v1.laz");
+  EXPECT_EQ(m.size(), 11781u);
+  EXPECT_EQ(m.lazCompressor, 1);
+  EXPECT_NE(m.lasCompression.find("pointwise (1)"), std::string::npos) << m.lasCompression;
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ TEST_P(LazTwin, DecodesToTwinRecords) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Oracles, LazTwin,
-                         ::testing::Values("pf0_point10", "pf1_1815", "pf1_extrabytes_mixedconifer_c10k",
+                         ::testing::Values("pf0_point10", "pf0_pointwise_v1", "pf1_1815", "pf1_extrabytes_mixedconifer_c10k",
                                            "pf2_point_color", "pf3_point_color_time", "pf3_autzen_trim",
                                            "pf3_extrabytes", "pf3_extrabytes_las14", "pf6_1_4_w_evlr",
                                            "pf6_rand_c20k", "pf7_autzen_trim", "pf7_simple_copc",
@@ -80,17 +80,6 @@ TEST(LazTwinInfo, VlrFieldsMatchTheReadmeTable) {
   EXPECT_EQ(info.items[1].type, LazItemType::Rgb14);
   LazFileSource src(dir + "/pf7_simple_copc.laz");
   EXPECT_EQ(readLazChunkTable(src, info, {h.pointOffset, h.pointCount, h.recordLength}).size(), 65u);
-}
-
-TEST(LazTwinInfo, PointwiseV1IsRefusedWithAClearError) {
-  CC_REQUIRE_SHARED(dir, "laz");
-  try {
-    decodeAll(dir + "/pf0_pointwise_v1.laz", 1);
-    FAIL() << "compressor 1 decoded without support";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Input);
-    EXPECT_NE(e.problem().find("compressor 1"), std::string::npos) << e.problem();
-  }
 }
 
 }  // namespace

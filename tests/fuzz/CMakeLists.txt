@@ -12,8 +12,9 @@ set(SAN -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g -O1)
 
 add_library(fuzz_common STATIC ${CORE}/common/error.cpp ${CORE}/common/progress.cpp ${CORE}/common/map.cpp)
 # The LAZ codec (io_laz): the LAS reader decodes LAZ through it, and fuzz_laz drives it directly.
-set(LAZ_CODEC arith_models arith_encoder int_codec item_common items_point10 items_point14 item_common_enc
-              items_point10_enc items_point14_enc chunk_table laz_source laz_vlr laz_decoder laz_encoder)
+set(LAZ_CODEC arith_models arith_encoder int_codec item_common items_point10 items_point10_v1 items_point14
+              item_common_enc items_point10_enc items_point14_enc chunk_table laz_source laz_vlr laz_decoder
+              laz_sequential laz_encoder)
 list(TRANSFORM LAZ_CODEC PREPEND ${CORE}/io_laz/)
 list(TRANSFORM LAZ_CODEC APPEND .cpp)
 add_library(fuzz_laz_codec STATIC ${LAZ_CODEC})
@@ -57,3 +58,6 @@ endforeach()
 
 add_executable(make_corpus make_corpus.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_corpus.cpp)
 target_include_directories(make_corpus PRIVATE ${ROOT}/tests)
+# LAZ seeds are compressed by our encoder (built instrumented, so the link needs the sanitizer runtime).
+target_link_libraries(make_corpus PRIVATE fuzz_laz_codec)
+target_link_options(make_corpus PRIVATE -fsanitize=address)

@@ -1,6 +1,7 @@
 // libFuzzer target for the LAZ codec: the first byte picks a point format's LASzip items (point10 v2 or
-// point14 v3 family), the next two give a point count, and the rest is taken as the point-data section
-// (chunk-table pointer, chunks, chunk table). The only acceptable failure is a cc::Error.
+// point14 v3 family), the next two give a point count (its top bit switches point10 formats to compressor 1
+// with version 1 items), and the rest is taken as the point-data section (chunk-table pointer, chunks, chunk
+// table; a pointer of -1 without a table takes the sequential path). The only acceptable failure is a cc::Error.
 #include <cstddef>
 #include <cstdint>
 
@@ -17,8 +18,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     cc::LazWriteOptions wo;
     wo.chunkSize = 1u + (data[0] >> 5) * 50u;
-    const cc::LazInfo info = cc::lazInfoForPointFormat(pf, uint16_t(base[pf] + extra), wo);
-    const uint64_t count = uint64_t(data[1]) | uint64_t(data[2]) << 8;
+    cc::LazInfo info = cc::lazInfoForPointFormat(pf, uint16_t(base[pf] + extra), wo);
+    const uint64_t count = uint64_t(data[1]) | uint64_t(data[2] & 0x7F) << 8;
+    if ((data[2] & 0x80) && pf <= 3) {
+      info.compressor = 1;
+      for (auto& it : info.items) it.version = 1;
+    }
     cc::LazMemorySource src(data + 3, size - 3, "fuzz.laz");
     cc::LazDecodeOptions opt;
     opt.threads = 1;

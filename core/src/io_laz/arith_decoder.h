@@ -111,6 +111,14 @@ class ArithDecoder {
   }
   // Bytes read past the span so far (zeros were used for them).
   uint32_t overrun() const { return overrun_; }
+  // The next byte the decoder will read; after a chunk's last symbol this is where the next chunk begins
+  // (the encoder's flush leaves exactly the bytes the decoder reads).
+  const uint8_t* position() const { return p_; }
+  // Continues over a new span whose first byte is the one position() pointed at (a refilled window).
+  void rebase(const uint8_t* begin, const uint8_t* end) {
+    p_ = begin;
+    end_ = end;
+  }
 
   uint64_t readInt64() {
     const uint64_t low = readInt();

@@ -1,6 +1,7 @@
-// The chunk table: an i64 at the point-data offset gives its position (-1: look in the last 8 bytes of the
+// The chunk table: an i64 at the point-data offset gives its position (-1 or 0: look in the last 8 bytes of the
 // file); there a u32 version (0) and u32 chunk count precede the arithmetic-coded per-chunk byte counts
-// (and point counts when chunks are variable), each predicted from the previous chunk's value.
+// (and point counts when chunks are variable), each predicted from the previous chunk's value. An empty result
+// means the chunks must be found by decoding them in turn (compressor 1, or an interrupted writer).
 #include <algorithm>
 
 #include "cropcloud/error.h"
@@ -14,28 +15,36 @@ namespace cc {
 std::vector<LazChunk> readLazChunkTable(const LazSource& src, const LazInfo& info, const LazPointLayout& layout) {
   const std::string& file = src.name();
   const uint64_t size = src.size();
-  if (info.compressor == 1)
-    throwInput(file, "LAZ compressor 1 (legacy pointwise, LASzip 1.x) is not supported",
-               "recompress it with a current LASzip (laszip -i in.laz -o out.laz)");
   const uint64_t chunksStart = layout.pointDataOffset + 8;
   if (layout.pointDataOffset > size || size - layout.pointDataOffset < 8)
     throwInput(file, "LAZ point data offset " + std::to_string(layout.pointDataOffset) + " is past the end of the file");
+  if (info.compressor == 1) return {};  // one stream from the point-data offset, no table
+  // Without a table, fixed-size chunks are found by decoding them in turn; variable ones cannot be.
+  const auto missing = [&](const char* why) {
+    if (info.variableChunks())
+      throwInput(file, std::string("the LAZ file has no chunk table (") + why + ") and variable-size chunks",
+                 "the file is incomplete; recompress it from the original");
+    return std::vector<LazChunk>{};
+  };
   uint8_t b[8];
   src.read(layout.pointDataOffset, b, 8);
   int64_t tablePos = int64_t(laz::loadU64(b));
-  if (tablePos == -1) {
-    // Written by a compressor that could not seek back: the position is at the end of the file.
+  // The writer was interrupted before it could store the table's position.
+  if (uint64_t(tablePos) == layout.pointDataOffset) return missing("the compressor was interrupted");
+  const bool atEnd = tablePos == -1 || tablePos == 0;
+  if (atEnd) {
+    // Written by a compressor that could not seek back: the position is in the last 8 bytes of the file.
     src.read(size - 8, b, 8);
     tablePos = int64_t(laz::loadU64(b));
   }
-  if (uint64_t(tablePos) == layout.pointDataOffset)
-    throwInput(file, "the LAZ file has no chunk table (the compressor was interrupted)",
-               "the file is incomplete; recompress it from the original");
-  if (tablePos < int64_t(chunksStart) || uint64_t(tablePos) > size || size - uint64_t(tablePos) < 8)
+  const bool inside = tablePos >= int64_t(chunksStart) && uint64_t(tablePos) <= size && size - uint64_t(tablePos) >= 8;
+  if (!inside && atEnd) return missing("its position is unknown");
+  if (!inside)
     throwInput(file, "LAZ chunk table position " + std::to_string(tablePos) + " is outside the file (size " +
                          std::to_string(size) + ")", "the file is truncated or damaged");
   src.read(uint64_t(tablePos), b, 8);
   const uint32_t version = laz::loadU32(b), count = laz::loadU32(b + 4);
+  if (version != 0 && atEnd) return missing("the end of the file holds no table");
   if (version != 0) throwInput(file, "unknown LAZ chunk table version " + std::to_string(version));
   // Every chunk holds at least its raw first point, which bounds the count by the compressed bytes.
   const uint64_t compressedBytes = uint64_t(tablePos) - chunksStart;

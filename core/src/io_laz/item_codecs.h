@@ -1,5 +1,5 @@
-// Per-item decoders of LASzip chunks: the point10 family (compressor 2, item version 2: POINT10, GPSTIME11,
-// RGB12, BYTE) sharing one arithmetic stream, and the layered point14 family (compressor 3, version 3:
+// Per-item decoders of LASzip chunks: the point10 family (compressors 1 and 2, item versions 1 and 2: POINT10,
+// GPSTIME11, RGB12, BYTE) sharing one arithmetic stream, and the layered point14 family (compressor 3, version 3:
 // POINT14, RGB14, RGBNIR14, BYTE14) where each attribute layer has its own stream. Predictions and
 // contexts follow the LASzip bitstream (lasreaditemcompressed_v2/_v3, specification.rst).
 #pragma once
@@ -31,6 +31,22 @@ class ItemReader {
 
 // Readers for compressor 2 decode from the chunk's single stream `shared`; layered readers ignore it.
 std::unique_ptr<ItemReader> makeItemReader(const LazItem& item, ArithDecoder& shared);
+
+// Models that exist for each possible previous byte value are made on first use, like the reference coder
+// (an unused model costs nothing then, and a fresh model equals a reset one).
+class LazySymbolModels {
+ public:
+  explicit LazySymbolModels(uint32_t symbols) : symbols_(symbols), models_(256) {}
+  SymbolModel& at(uint32_t i) {
+    SymbolModel& m = models_[i];
+    if (!m.created()) m.create(symbols_, true);
+    return m;
+  }
+
+ private:
+  uint32_t symbols_;
+  std::vector<SymbolModel> models_;
+};
 
 // Running median of the last five values (the XY difference predictor).
 class Median5 {

@@ -8,22 +8,6 @@ namespace cc::laz {
 
 namespace {
 
-// Models that exist for each possible previous byte value are made on first use, like the reference coder
-// (an unused model costs nothing then, and a fresh model equals a reset one).
-class LazyModels {
- public:
-  explicit LazyModels(uint32_t symbols) : symbols_(symbols), models_(256) {}
-  SymbolModel& at(uint32_t i) {
-    SymbolModel& m = models_[i];
-    if (!m.created()) m.create(symbols_, true);
-    return m;
-  }
-
- private:
-  uint32_t symbols_;
-  std::vector<SymbolModel> models_;
-};
-
 class Point10Reader : public ItemReader {
  public:
   explicit Point10Reader(ArithDecoder& dec) : dec_(dec) {}
@@ -87,7 +71,7 @@ class Point10Reader : public ItemReader {
   IntDecoder intensity_{16, 4};
   SymbolModel scanAngle_[2] = {{256, true}, {256, true}};
   IntDecoder pointSource_{16, 1};
-  LazyModels bitByte_{256}, classification_{256}, userData_{256};
+  LazySymbolModels bitByte_{256}, classification_{256}, userData_{256};
   IntDecoder dx_{32, 2}, dy_{32, 22}, z_{32, 20};
   Median5 medX_[16], medY_[16];
   uint16_t lastIntensity_[16];
@@ -146,8 +130,10 @@ class ByteReader : public ItemReader {
 }  // namespace
 
 std::unique_ptr<ItemReader> makePoint14FamilyReader(const LazItem& item);
+std::unique_ptr<ItemReader> makeVersion1Reader(const LazItem& item, ArithDecoder& shared);
 
 std::unique_ptr<ItemReader> makeItemReader(const LazItem& item, ArithDecoder& shared) {
+  if (item.version == 1) return makeVersion1Reader(item, shared);
   switch (item.type) {
     case LazItemType::Point10: return std::make_unique<Point10Reader>(shared);
     case LazItemType::GpsTime11: return std::make_unique<GpsTime11Reader>(shared);

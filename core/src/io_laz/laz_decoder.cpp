@@ -8,18 +8,12 @@
 
 #include "cropcloud/error.h"
 #include "io_laz/byte_order.h"
+#include "io_laz/chunk_decode.h"
 #include "io_laz/item_codecs.h"
 
 namespace cc {
 
-namespace {
-
-struct ChunkJob {
-  LazChunk chunk;
-  size_t index = 0;
-  std::vector<uint8_t> records;
-  std::exception_ptr error;
-};
+namespace laz {
 
 // Grows the output as points are decoded, so a lying point count costs decoding time, not memory up front.
 inline uint8_t* recordSlot(std::vector<uint8_t>& out, uint64_t p, uint64_t points, size_t rl) {
@@ -97,14 +91,25 @@ void decodeLayeredChunk(const LazInfo& info, const uint8_t* data, size_t size, u
   }
 }
 
+}  // namespace laz
+
+namespace {
+
+struct ChunkJob {
+  LazChunk chunk;
+  size_t index = 0;
+  std::vector<uint8_t> records;
+  std::exception_ptr error;
+};
+
 void runJob(const LazSource& src, const LazInfo& info, size_t rl, ChunkJob& job) {
   try {
     std::vector<uint8_t> data(size_t(job.chunk.bytes));
     src.read(job.chunk.offset, data.data(), data.size());
     if (info.compressor == 3)
-      decodeLayeredChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
+      laz::decodeLayeredChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
     else
-      decodePointwiseChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
+      laz::decodePointwiseChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
   } catch (const laz::CorruptStream& e) {
     try {
       throwInput(src.name(), "LAZ chunk " + std::to_string(job.index) + ": " + e.what(),
@@ -127,6 +132,7 @@ void decodeLazPoints(const LazSource& src, const LazInfo& info, const LazPointLa
                                std::to_string(layout.recordLength), "the LASzip VLR does not match the header");
   if (layout.pointCount == 0) return;
   const std::vector<LazChunk> chunks = readLazChunkTable(src, info, layout);
+  if (chunks.empty()) return laz::decodeSequentially(src, info, layout, sink, progress);
   // A chunk's point count is bounded by the fixed chunk size or, for variable chunks, by the header count
   // (already enforced); the decoded buffer only grows as points are really decoded.
   const unsigned threads = std::max(1u, opt.threads);

@@ -107,12 +107,13 @@ LazInfo parseLazVlr(const uint8_t* d, size_t size, const std::string& file) {
     const int fixed = fixedSize(it.type);
     if (fixed ? it.size != fixed : it.size == 0)
       throwInput(file, "LASzip item " + what + " has size " + std::to_string(it.size), hint);
-    // Compressor 1 uses the version-1 item codecs, 2 the version-2 ones, 3 the layered version 3.
+    // Compressors 1 and 2 take the point10 family's version-1 or version-2 codecs (LASzip 1.x wrote version 1
+    // items, chunked or not); compressor 3 the layered version 3.
     const bool family = info.compressor == 3 ? !pointwiseFamily(it.type) : pointwiseFamily(it.type);
-    const uint16_t wanted = info.compressor == 3 ? 3 : info.compressor;
+    const bool versionOk = info.compressor == 3 ? it.version == 3 : it.version == 1 || it.version == 2;
     if (!family) throwInput(file, "LASzip item " + what + " does not belong to compressor " +
                                       std::to_string(info.compressor), hint);
-    if (it.version != wanted)
+    if (!versionOk)
       throwInput(file, "unsupported LASzip item version: " + what + " with compressor " +
                            std::to_string(info.compressor), hint);
     if (it.type == LazItemType::Wavepacket13 || it.type == LazItemType::Wavepacket14)
