@@ -59,6 +59,18 @@ TEST(CliLaz, InfoReportsCompressorAndChunkSize) {
   const CliResult copc = cli("info --json '" + laz + "/pf7_simple_copc.laz'", dir);
   ASSERT_EQ(copc.code, 0) << copc.err;
   EXPECT_EQ(nlohmann::json::parse(copc.out)["laz"]["chunk_size"], "variable");
+  const CliResult v1 = cli("info --json '" + laz + "/pf0_pointwise_v1.laz'", dir);
+  ASSERT_EQ(v1.code, 0) << v1.err;
+  const auto j1 = nlohmann::json::parse(v1.out);
+  EXPECT_EQ(j1["laz"]["compressor"].get<int>(), 1);
+  EXPECT_EQ(j1["points"].get<uint64_t>(), 11781u);
+  EXPECT_EQ(j1["version"], "1.0");
+  // The text form names the LAS version and point format like a LAS file's, then the LASzip layout.
+  const CliResult text = cli("info '" + laz + "/pf8_terrascan_c10k.laz'", dir);
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("las 1.4, point format 8 (LASzip layered chunked (3), chunk 10000: POINT14 v3, "
+                          "RGBNIR14 v3, BYTE14(3) v3)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("points:          37805"), std::string::npos) << text.out;
 }
 
 TEST(CliLaz, ConvertLazToLasToLazKeepsEveryPoint) {

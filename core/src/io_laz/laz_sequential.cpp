@@ -169,8 +169,9 @@ void decodeSequentially(const LazSource& src, const LazInfo& info, const LazPoin
     else
       decodePointwiseStream(src, info, layout, out, chunk);
   } catch (const CorruptStream& e) {
-    throwInput(src.name(), "LAZ chunk " + std::to_string(chunk) + " (no chunk table): " + e.what(),
-               "the file is truncated or damaged");
+    const std::string where = info.compressor == 1 ? "LAZ point stream (compressor 1): "
+                                                   : "LAZ chunk " + std::to_string(chunk) + " (no chunk table): ";
+    throwInput(src.name(), where + e.what(), "the file is truncated or damaged");
   }
   out.flush();
   progress.check(1.0, "decoding LAZ");
