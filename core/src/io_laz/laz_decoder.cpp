@@ -3,6 +3,7 @@
 #include "io_laz/laz_decoder.h"
 
 #include <algorithm>
+#include <cstring>
 #include <exception>
 #include <thread>
 
@@ -16,9 +17,15 @@ namespace cc {
 namespace laz {
 
 // Grows the output as points are decoded, so a lying point count costs decoding time, not memory up front.
+// The buffer is reused from chunk to chunk and never shrinks, so after the first chunk nothing is allocated
+// or cleared; only the first points * rl bytes are meaningful.
 inline uint8_t* recordSlot(std::vector<uint8_t>& out, uint64_t p, uint64_t points, size_t rl) {
   if ((p + 1) * rl > out.size()) out.resize(size_t(std::min<uint64_t>(points, std::max<uint64_t>(2 * p, 4096)) * rl));
   return out.data() + p * rl;
+}
+
+inline void storeRawFirst(std::vector<uint8_t>& out, const uint8_t* data, uint64_t points, size_t rl) {
+  std::memcpy(recordSlot(out, 0, points, rl), data, rl);
 }
 
 void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size, uint64_t points, size_t rl,
@@ -33,7 +40,7 @@ void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size,
     readers.back()->start(data + off, context);
     off += it.size;
   }
-  out.assign(data, data + rl);
+  storeRawFirst(out, data, std::max<uint64_t>(points, 1), rl);
   if (points <= 1) return;
   dec.start(data + rl, data + size);
   for (uint64_t p = 1; p < points; ++p) {
@@ -79,7 +86,7 @@ void decodeLayeredChunk(const LazInfo& info, const uint8_t* data, size_t size, u
     readers[i]->start(data + off, context);
     off += info.items[i].size;
   }
-  out.assign(data, data + rl);
+  storeRawFirst(out, data, std::max<uint64_t>(points, 1), rl);
   if (points <= 1) return;
   for (uint64_t p = 1; p < points; ++p) {
     uint8_t* rec = recordSlot(out, p, points, rl);
@@ -98,14 +105,15 @@ namespace {
 struct ChunkJob {
   LazChunk chunk;
   size_t index = 0;
-  std::vector<uint8_t> records;
+  std::vector<uint8_t> records, compressed;  // reused by the next chunk this slot decodes
   std::exception_ptr error;
 };
 
 void runJob(const LazSource& src, const LazInfo& info, size_t rl, ChunkJob& job) {
   try {
-    std::vector<uint8_t> data(size_t(job.chunk.bytes));
-    src.read(job.chunk.offset, data.data(), data.size());
+    std::vector<uint8_t>& data = job.compressed;
+    if (data.size() < job.chunk.bytes) data.resize(size_t(job.chunk.bytes));
+    src.read(job.chunk.offset, data.data(), size_t(job.chunk.bytes));
     if (info.compressor == 3)
       laz::decodeLayeredChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
     else
@@ -136,11 +144,12 @@ void decodeLazPoints(const LazSource& src, const LazInfo& info, const LazPointLa
   // A chunk's point count is bounded by the fixed chunk size or, for variable chunks, by the header count
   // (already enforced); the decoded buffer only grows as points are really decoded.
   const unsigned threads = std::max(1u, opt.threads);
+  std::vector<ChunkJob> jobs(std::min<size_t>(threads, chunks.size()));
   for (size_t first = 0; first < chunks.size(); first += threads) {
     progress.check(double(first) / double(chunks.size()), "decoding LAZ");
     const size_t n = std::min<size_t>(threads, chunks.size() - first);
-    std::vector<ChunkJob> jobs(n);
     for (size_t j = 0; j < n; ++j) {
+      jobs[j].error = nullptr;
       jobs[j].chunk = chunks[first + j];
       jobs[j].index = first + j;
     }
@@ -148,7 +157,8 @@ void decodeLazPoints(const LazSource& src, const LazInfo& info, const LazPointLa
     for (size_t j = 1; j < n; ++j) helpers.emplace_back(runJob, std::cref(src), std::cref(info), rl, std::ref(jobs[j]));
     runJob(src, info, rl, jobs[0]);
     for (auto& t : helpers) t.join();
-    for (auto& job : jobs) {
+    for (size_t j = 0; j < n; ++j) {
+      ChunkJob& job = jobs[j];
       if (job.error) std::rethrow_exception(job.error);
       sink(job.records.data(), size_t(job.chunk.points));
     }
