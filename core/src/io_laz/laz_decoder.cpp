@@ -16,20 +16,20 @@ namespace cc {
 
 namespace laz {
 
-// Grows the output as points are decoded, so a lying point count costs decoding time, not memory up front.
-// The buffer is reused from chunk to chunk and never shrinks, so after the first chunk nothing is allocated
-// or cleared; only the first points * rl bytes are meaningful.
-inline uint8_t* recordSlot(std::vector<uint8_t>& out, uint64_t p, uint64_t points, size_t rl) {
-  if ((p + 1) * rl > out.size()) out.resize(size_t(std::min<uint64_t>(points, std::max<uint64_t>(2 * p, 4096)) * rl));
+// Grows the output as points are decoded, so a lying point count costs decoding time, not memory up front:
+// the first guess is what a chunk of this many bytes plausibly holds, then it doubles.
+inline uint8_t* recordSlot(ChunkBuffer& out, uint64_t p, uint64_t points, size_t rl) {
+  if ((p + 1) * rl > out.size()) out.grow(size_t(std::min<uint64_t>(points, std::max<uint64_t>(2 * p, 4096)) * rl));
   return out.data() + p * rl;
 }
 
-inline void storeRawFirst(std::vector<uint8_t>& out, const uint8_t* data, uint64_t points, size_t rl) {
-  std::memcpy(recordSlot(out, 0, points, rl), data, rl);
+inline void storeRawFirst(ChunkBuffer& out, const uint8_t* data, size_t size, uint64_t points, size_t rl) {
+  out.grow(size_t(std::min<uint64_t>(std::max<uint64_t>(points, 1), std::max<uint64_t>(4096, 16 * uint64_t(size))) * rl));
+  std::memcpy(out.data(), data, rl);
 }
 
 void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size, uint64_t points, size_t rl,
-                          std::vector<uint8_t>& out) {
+                          ChunkBuffer& out) {
   if (size < rl) throw laz::CorruptStream("chunk is shorter than one raw point");
   laz::ArithDecoder dec;
   std::vector<std::unique_ptr<laz::ItemReader>> readers;
@@ -40,7 +40,7 @@ void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size,
     readers.back()->start(data + off, context);
     off += it.size;
   }
-  storeRawFirst(out, data, std::max<uint64_t>(points, 1), rl);
+  storeRawFirst(out, data, size, points, rl);
   if (points <= 1) return;
   dec.start(data + rl, data + size);
   for (uint64_t p = 1; p < points; ++p) {
@@ -54,7 +54,7 @@ void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size,
 }
 
 void decodeLayeredChunk(const LazInfo& info, const uint8_t* data, size_t size, uint64_t points, size_t rl,
-                        std::vector<uint8_t>& out) {
+                        ChunkBuffer& out) {
   if (size < rl + 4) throw laz::CorruptStream("chunk is shorter than one raw point and its count");
   const uint32_t stored = laz::loadU32(data + rl);
   if (stored < points)
@@ -86,7 +86,7 @@ void decodeLayeredChunk(const LazInfo& info, const uint8_t* data, size_t size, u
     readers[i]->start(data + off, context);
     off += info.items[i].size;
   }
-  storeRawFirst(out, data, std::max<uint64_t>(points, 1), rl);
+  storeRawFirst(out, data, size, points, rl);
   if (points <= 1) return;
   for (uint64_t p = 1; p < points; ++p) {
     uint8_t* rec = recordSlot(out, p, points, rl);
@@ -105,19 +105,19 @@ namespace {
 struct ChunkJob {
   LazChunk chunk;
   size_t index = 0;
-  std::vector<uint8_t> records, compressed;  // reused by the next chunk this slot decodes
+  laz::ChunkBuffer records, compressed;  // reused by the next chunk this slot decodes
   std::exception_ptr error;
 };
 
 void runJob(const LazSource& src, const LazInfo& info, size_t rl, ChunkJob& job) {
   try {
-    std::vector<uint8_t>& data = job.compressed;
-    if (data.size() < job.chunk.bytes) data.resize(size_t(job.chunk.bytes));
+    laz::ChunkBuffer& data = job.compressed;
+    data.grow(size_t(job.chunk.bytes));
     src.read(job.chunk.offset, data.data(), size_t(job.chunk.bytes));
     if (info.compressor == 3)
-      laz::decodeLayeredChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
+      laz::decodeLayeredChunk(info, data.data(), size_t(job.chunk.bytes), job.chunk.points, rl, job.records);
     else
-      laz::decodePointwiseChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
+      laz::decodePointwiseChunk(info, data.data(), size_t(job.chunk.bytes), job.chunk.points, rl, job.records);
   } catch (const laz::CorruptStream& e) {
     try {
       throwInput(src.name(), "LAZ chunk " + std::to_string(job.index) + ": " + e.what(),

@@ -130,7 +130,8 @@ void decodeLayeredStream(const LazSource& src, const LazInfo& info, const LazPoi
   size_t layers = 0;
   for (const auto& it : info.items) layers += makeItemReader(it, unused)->layerCount();
   const size_t head = rl + 4 + 4 * layers;
-  std::vector<uint8_t> data, records;
+  std::vector<uint8_t> data;
+  ChunkBuffer records;
   uint64_t at = layout.pointDataOffset + 8;
   for (uint64_t done = 0; done < layout.pointCount; ++chunkIndex) {
     if (src.size() - at < head) throw CorruptStream("the data end inside a chunk header");
