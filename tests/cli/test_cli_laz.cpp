@@ -59,6 +59,18 @@ TEST(CliLaz, InfoReportsCompressorAndChunkSize) {
   const CliResult copc = cli("info --json '" + laz + "/pf7_simple_copc.laz'", dir);
   ASSERT_EQ(copc.code, 0) << copc.err;
   EXPECT_EQ(nlohmann::json::parse(copc.out)["laz"]["chunk_size"], "variable");
+  const CliResult v1 = cli("info --json '" + laz + "/pf0_pointwise_v1.laz'", dir);
+  ASSERT_EQ(v1.code, 0) << v1.err;
+  const auto j1 = nlohmann::json::parse(v1.out);
+  EXPECT_EQ(j1["laz"]["compressor"].get<int>(), 1);
+  EXPECT_EQ(j1["points"].get<uint64_t>(), 11781u);
+  EXPECT_EQ(j1["version"], "1.0");
+  // The text form names the LAS version and point format like a LAS file's, then the LASzip layout.
+  const CliResult text = cli("info '" + laz + "/pf8_terrascan_c10k.laz'", dir);
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("las 1.4, point format 8 (LASzip layered chunked (3), chunk 10000: POINT14 v3, "
+                          "RGBNIR14 v3, BYTE14(3) v3)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("points:          37805"), std::string::npos) << text.out;
 }
 
 TEST(CliLaz, ConvertLazToLasToLazKeepsEveryPoint) {
@@ -76,7 +88,13 @@ TEST(CliLaz, ConvertLazToLasToLazKeepsEveryPoint) {
   EXPECT_EQ(ja["bounds"], jb["bounds"]);
   EXPECT_EQ(ja["classification"], jb["classification"]);
   EXPECT_TRUE(ja["laz"].is_null());
-  EXPECT_EQ(jb["laz"]["compressor"], 2);  // convert writes LAS 1.2 unless 1.4 is needed: point10 codecs
+  EXPECT_EQ(jb["laz"]["compressor"], 3);  // a plain convert keeps point format 7: point14 codecs
+  // With a processing option the map is written anew: LAS 1.2 unless 1.4 is needed, so point10 codecs.
+  const std::string cropped = (dir / "c.laz").string();
+  ASSERT_EQ(cli("convert '" + las + "' '" + cropped + "' --crop -1e9 -1e9 1e9 1e9", dir).code, 0);
+  const auto jc = nlohmann::json::parse(cli("info --json '" + cropped + "'", dir).out);
+  EXPECT_EQ(jc["points"], 110000);
+  EXPECT_EQ(jc["laz"]["compressor"], 2);
 }
 
 TEST(CliLaz, DamagedLazExitsTwoWithOneLine) {
@@ -92,9 +110,15 @@ TEST(CliLaz, DamagedLazExitsTwoWithOneLine) {
   const uint32_t offset = uint32_t(uint8_t(src[96])) | uint32_t(uint8_t(src[97])) << 8 |
                           uint32_t(uint8_t(src[98])) << 16 | uint32_t(uint8_t(src[99])) << 24;
   for (int i = 0; i < 8; ++i) tablePastEnd[offset + i] = char(i == 5 ? 1 : 0);  // 2^40
+  // Without a chunk table the chunks are decoded in turn; cut inside one, that must fail the same way.
+  std::string noTableCut = src.substr(0, src.size() * 2 / 3);
+  for (int i = 0; i < 8; ++i) noTableCut[offset + i] = char(0xFF);
+  const std::string v1 = slurp(laz + "/pf0_pointwise_v1.laz");
   const std::string files[] = {write("truncated.laz", src.substr(0, src.size() / 2)),
                                write("table_past_end.laz", tablePastEnd),
-                               write("chunk_cut.laz", src.substr(0, offset + 3000))};
+                               write("chunk_cut.laz", src.substr(0, offset + 3000)),
+                               write("no_table_cut.laz", noTableCut),
+                               write("pointwise_v1_cut.laz", v1.substr(0, v1.size() / 2))};
   for (const auto& f : files) {
     const CliResult r = cli("info '" + f + "'", dir);
     EXPECT_EQ(r.code, 2) << f << ": " << r.err;
