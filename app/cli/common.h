@@ -38,5 +38,7 @@ void addPlants(CLI::App& app, Runner& run);
 void addTrees(CLI::App& app, Runner& run);
 void addEvaluate(CLI::App& app, Runner& run);
 void addRun(CLI::App& app, Runner& run);
+void addAlign(CLI::App& app, Runner& run);
+void addAssemble(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

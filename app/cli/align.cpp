@@ -1,0 +1,134 @@
+// cropcloud-cli align REF MAP --out ALIGNED.las: ICP (point-to-plane) of MAP onto REF from a coarse start, prints
+// the original-frame transform and the residual (JSON with --json) and writes MAP moved by it (issue 6).
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/common.h"
+#include "cropcloud/error.h"
+#include "cropcloud/io.h"
+#include "cropcloud/register.h"
+
+namespace cc::cli {
+namespace {
+
+Indices classSelection(const Map& m, const std::vector<int>& classes, const std::string& path) {
+  if (classes.empty()) return allIndices(m);
+  if (!m.hasClassification())
+    throwInput(path, "the map has no classification, so --classes cannot pick its points",
+               "classify the ground first (cropcloud-cli ground) or drop --classes");
+  Indices idx;
+  for (uint32_t i = 0; i < m.size(); ++i)
+    if (std::find(classes.begin(), classes.end(), int(m.classification[i])) != classes.end()) idx.push_back(i);
+  if (idx.empty()) throwInput(path, "no point has one of the --classes");
+  return idx;
+}
+
+nlohmann::json resultJson(const IcpResult& r, const Eigen::Vector3d& pivot) {
+  nlohmann::json j;
+  j["transform"] = nlohmann::json::array();
+  for (int i = 0; i < 4; ++i) j["transform"].push_back({r.transform(i, 0), r.transform(i, 1), r.transform(i, 2), r.transform(i, 3)});
+  const Eigen::Vector3d rpy = rpyDegFromRotation(r.transform.topLeftCorner<3, 3>());
+  const Eigen::Vector3d shift = r.transform.topLeftCorner<3, 3>() * pivot + r.transform.topRightCorner<3, 1>() - pivot;
+  j["rotation_deg"] = {{"roll", rpy.x()}, {"pitch", rpy.y()}, {"yaw", rpy.z()}, {"angle", rotationAngleDeg(r.transform)}};
+  j["pivot"] = {pivot.x(), pivot.y(), pivot.z()};
+  j["shift_at_pivot_m"] = {shift.x(), shift.y(), shift.z()};
+  j["rms_m"] = r.rmsM;
+  j["initial_rms_m"] = r.initialRmsM;
+  j["inlier_fraction"] = r.inlierFraction;
+  j["samples"] = r.samples;
+  j["inliers"] = r.inliers;
+  j["iterations"] = r.iterations;
+  j["converged"] = r.converged;
+  j["constraint"] = r.constraint;
+  return j;
+}
+
+}  // namespace
+
+void addAlign(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand(
+      "align",
+      "Align MAP to REF with point-to-plane ICP on ground and stable structures, write the aligned map\n"
+      "(original coordinates) and print the transform (original frame, x' = R x + t) and the residual");
+  struct Opts {
+    std::string ref, map, out;
+    double maxDistance = IcpParams{}.maxCorrespondenceM;
+    bool json = false;
+    std::vector<double> shift;
+    std::string coarse = "none";
+    std::vector<int> classes;
+    double maxSurfaceVariation = IcpParams{}.maxSurfaceVariation;
+    int iterations = IcpParams{}.maxIterations;
+    double sampleSpacing = IcpParams{}.sampleSpacingM;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("REF", o->ref, "Reference map (stays where it is)")->required();
+  cmd->add_option("MAP", o->map, "Map to move onto the reference")->required();
+  cmd->add_option("--out", o->out, "Aligned map (.las .pcd .ply .csv), written atomically")->required();
+  cmd->add_option("--max-distance", o->maxDistance,
+                  "Largest distance (m) at which a point is paired with the reference (default 0.5)");
+  cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->add_option("--initial-shift", o->shift, "Known shift DX DY DZ (m) applied before ICP")->expected(3);
+  cmd->add_option("--coarse", o->coarse,
+                  "Coarse start before ICP: none (maps already within --max-distance), centroid (move the map's "
+                  "centroid onto the reference's), ground (match the ground level, z only)")
+      ->check(CLI::IsMember({"none", "centroid", "ground"}));
+  cmd->add_option("--classes", o->classes,
+                  "Use only points of these classes in both maps, e.g. 2 (ground) 6 (buildings); default all")
+      ->delimiter(',');
+  cmd->add_option("--max-surface-variation", o->maxSurfaceVariation,
+                  "Skip reference points whose neighbourhood is rougher than this PCA surface variation "
+                  "(0.33 keeps all; ~0.05 keeps ground and smooth structures, drops canopy)");
+  cmd->add_option("--iterations", o->iterations, "Maximum ICP iterations (default 60)");
+  cmd->add_option("--sample-spacing", o->sampleSpacing,
+                  "Thin the map to one point per voxel of this size (m) for ICP; 0 = every point (default 0.05)");
+  cmd->callback([&run, o] {
+    run = [o] {
+      StderrProgress progress;
+      const Map ref = readMap(o->ref, progress);
+      const Map mov = readMap(o->map, progress);
+      if (ref.empty()) throwInput(o->ref, "the reference map holds no points");
+      if (mov.empty()) throwInput(o->map, "the map to align holds no points");
+      IcpParams p;
+      p.maxCorrespondenceM = o->maxDistance;
+      p.maxSurfaceVariation = o->maxSurfaceVariation;
+      p.maxIterations = o->iterations;
+      p.sampleSpacingM = o->sampleSpacing;
+      p.coarse = o->coarse == "centroid" ? CoarseAlignment::Centroid
+                 : o->coarse == "ground" ? CoarseAlignment::GroundLevel
+                                         : CoarseAlignment::None;
+      if (!o->shift.empty()) p.initial.topRightCorner<3, 1>() = Eigen::Vector3d(o->shift[0], o->shift[1], o->shift[2]);
+      const Indices refSel = classSelection(ref, o->classes, o->ref);
+      const Indices movSel = classSelection(mov, o->classes, o->map);
+      const IcpResult r = alignIcp(ref, refSel, mov, movSel, p, progress);
+      const Bounds b = originalBounds(ref);
+      const Eigen::Vector3d pivot = 0.5 * (b.min + b.max);
+      writeMap(transformMap(mov, r.transform), o->out, {}, progress);
+      const nlohmann::json j = resultJson(r, pivot);
+      if (o->json) {
+        std::cout << std::setprecision(12) << j.dump(2) << "\n";
+      } else {
+        std::cout << std::fixed << std::setprecision(10) << "transform (original frame, x' = R x + t):\n";
+        for (int i = 0; i < 4; ++i)
+          std::cout << "  " << r.transform(i, 0) << " " << r.transform(i, 1) << " " << r.transform(i, 2) << " "
+                    << r.transform(i, 3) << "\n";
+        std::cout << std::setprecision(4) << "rotation: roll " << double(j["rotation_deg"]["roll"]) << " pitch "
+                  << double(j["rotation_deg"]["pitch"]) << " yaw " << double(j["rotation_deg"]["yaw"]) << " deg\n"
+                  << "shift at the reference's centre: " << double(j["shift_at_pivot_m"][0]) << " "
+                  << double(j["shift_at_pivot_m"][1]) << " " << double(j["shift_at_pivot_m"][2]) << " m\n"
+                  << "residual RMS " << r.rmsM << " m (before " << r.initialRmsM << " m), inliers "
+                  << r.inlierFraction * 100 << " % of " << r.samples << " samples, " << r.iterations
+                  << " iterations" << (r.converged ? "" : " (not converged)") << "\n";
+      }
+      if (r.constraint < 1e-3)
+        std::cerr << "warning: the data do not constrain every direction (constraint " << r.constraint
+                  << "): a flat field cannot fix x, y or the heading, which were left as they started\n";
+      std::cerr << "wrote " << mov.size() << " points to " << o->out << "\n";
+      return kOk;
+    };
+  });
+}
+
+}  // namespace cc::cli
