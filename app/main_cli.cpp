@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cc::cli::addEvaluate(app, run);
   cc::cli::addRun(app, run);
   cc::cli::addAlign(app, run);
+  cc::cli::addAssemble(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -12,4 +12,5 @@ list(APPEND CLI_SOURCES
   cli/plots.cpp
   cli/run.cpp
   cli/align.cpp
+  cli/assemble.cpp
 )

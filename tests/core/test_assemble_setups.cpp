@@ -133,7 +133,7 @@ TEST(AssembleSetups, PushBroomAtTwoKilometresPerHourWithASecondSensor) {
     platform.topRightCorner<3, 1>() = pm.startM + pm.velocityMps * (k / rate);
     std::vector<Eigen::Vector3d> a, b;
     for (size_t i = k; i < world.size(); i += frames) {
-      if (i % 2) a.push_back(apply((platform * mount1).inverse(), world[i])), truth1.push_back(world[i]);
+      if ((i / frames) % 2) a.push_back(apply((platform * mount1).inverse(), world[i])), truth1.push_back(world[i]);
       else b.push_back(apply((platform * mount1 * second).inverse(), world[i])), truth2.push_back(world[i]);
     }
     s1.frames.push_back({sensorMap(a), k / rate, "lidar1"});

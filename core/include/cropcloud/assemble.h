@@ -84,8 +84,8 @@ std::vector<Frame> loadFrames(const std::string& path, const FrameTiming& timing
 
 // 2D range/angle scans (seed 002): one CSV row per scan, "time, r_0, r_1, ..., r_{N-1}" (ranges in metres; a
 // header row and '#' lines are skipped). Beam i is at angle H = angleStartDeg + i angleIncrementDeg and gives the
-// point (r sin H, r cos H, 0) of seed 002's eq. 32. With timing.frameRateHz > 0 the first column is not a time but
-// every column is a range and scan k is at startTimeS + k / rate.
+// point (r sin H, r cos H, 0) of seed 002's eq. 32. When timing gives a frame rate or frame times, the first column
+// is only the scan's number and scan k (0-based row) is timed by them instead.
 struct Scan2dParams {
   double angleStartDeg = -120;     // seed 002: H0 = -120 degrees (240 degrees field of view)
   double angleIncrementDeg = 0.25;  // seed 002: Hokuyo UTM-30LX, 0.25 degrees

@@ -129,9 +129,9 @@ std::vector<Frame> readScans2dCsv(const std::string& path, const Scan2dParams& p
   if (!rows.empty() && detail::csvIsHeader(rows[0])) rows.erase(rows.begin());
   if (rows.empty()) throwInput(path, "the file holds no scans");
   const bool timed = timing.frameRateHz <= 0 && timing.frameTimesS.empty();
-  const size_t first = timed ? 1 : 0;
-  const size_t beams = rows[0].fields.size() - first;
+  const size_t first = 1;
   if (rows[0].fields.size() <= first) throwInput(path, "line " + std::to_string(rows[0].line) + " holds no ranges");
+  const size_t beams = rows[0].fields.size() - first;
   std::vector<Frame> frames;
   constexpr double kDeg = M_PI / 180;
   for (size_t k = 0; k < rows.size(); ++k) {
