@@ -10,4 +10,6 @@ list(APPEND CLI_TEST_SOURCES
   core/laz_twin_util.cpp
   cli/test_cli_plots.cpp
   cli/test_cli_run.cpp
+  cli/test_cli_align.cpp
+  cli/test_cli_assemble.cpp
 )
