@@ -45,6 +45,10 @@ struct Annotation {
 struct Project {
   static constexpr int kSchemaVersion = 1;
   std::vector<std::string> mapPaths;  // absolute paths of the maps; the first one is shown
+  // Growth over time (issue 6): each map's ISO date (parallel to mapPaths, "" = not set; empty = none set) and the
+  // pasture region whose perimeter band gives each date's ground (seed 000), original frame; empty = none.
+  std::vector<std::string> mapDates;
+  std::vector<Eigen::Vector2d> growthRegion;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // the map's offset when the project was saved (informative)
   ZRef zref;
   std::vector<TreeMark> trees;  // in creation order; numbering within a furrow follows this order

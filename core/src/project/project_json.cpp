@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cropcloud/error.h"
+#include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/project.h"
 
@@ -91,6 +92,25 @@ ZRef readZRef(const Reader& r, const json& j) {
   return z;
 }
 
+// Added after schema 1 shipped: both keys are optional, so older files load unchanged.
+void readGrowth(const Reader& r, const json& j, Project& p) {
+  for (const auto& d : r.array(j, "map_dates")) {
+    if (!d.is_string()) r.fail("'map_dates' holds something that is not text");
+    const std::string text = d.get<std::string>();
+    try {
+      p.mapDates.push_back(text.empty() ? text : parseIsoDate(text, "map_dates"));
+    } catch (const Error& e) {
+      r.fail("'map_dates': " + e.problem());
+    }
+  }
+  if (p.mapDates.size() > p.mapPaths.size())
+    r.fail("'map_dates' has " + std::to_string(p.mapDates.size()) + " dates for " +
+           std::to_string(p.mapPaths.size()) + " maps");
+  if (!p.mapDates.empty()) p.mapDates.resize(p.mapPaths.size());
+  if (j.contains("growth_region")) p.growthRegion = r.vec2s(j["growth_region"], "growth_region");
+  if (!p.growthRegion.empty() && p.growthRegion.size() < 3) r.fail("'growth_region' has fewer than 3 vertices");
+}
+
 }  // namespace
 
 std::string projectToJson(const Project& p) {
@@ -118,6 +138,8 @@ std::string projectToJson(const Project& p) {
     j["annotations"].push_back(
         {{"kind", a.kind}, {"label", a.label}, {"note", a.note}, {"vertices", vec2List(a.vertices)}});
   j["parameters"] = p.parameters;
+  if (!p.mapDates.empty()) j["map_dates"] = p.mapDates;
+  if (!p.growthRegion.empty()) j["growth_region"] = vec2List(p.growthRegion);
   // Dumped with full double precision by nlohmann (round-trip), so UTM coordinates keep their millimetres.
   return j.dump(2) + "\n";
 }
@@ -170,6 +192,7 @@ Project projectFromJson(const std::string& text, const std::string& source) {
     if (!j["parameters"].is_object()) r.fail("'parameters' is not an object");
     for (const auto& [k, v] : j["parameters"].items()) p.parameters[k] = r.num(v, "parameters." + k);
   }
+  readGrowth(r, j, p);
   return p;
 }
 

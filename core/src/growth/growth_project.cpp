@@ -1,0 +1,55 @@
+// The growth requests a project implies; shared by `cropcloud-cli run` and the desktop app so both give one table.
+#include "cropcloud/error.h"
+#include "cropcloud/growth.h"
+
+namespace cc {
+
+std::vector<GrowthSubject> projectGrowthSubjects(const Project& p) {
+  if (p.mapPaths.size() < 2 || p.mapDates.size() != p.mapPaths.size()) return {};
+  for (const std::string& d : p.mapDates)
+    if (d.empty()) return {};
+  std::vector<GrowthSubject> out;
+  if (p.growthRegion.size() >= 3) out.push_back(GrowthSubject::Region);
+  if (!p.plotGridJson.empty()) out.push_back(GrowthSubject::Plots);
+  if (!p.trees.empty()) out.push_back(GrowthSubject::Trees);
+  return out;
+}
+
+GrowthRequest projectGrowthRequest(const Project& p, GrowthSubject subject, const std::vector<std::string>& mapPaths) {
+  if (mapPaths.size() != p.mapPaths.size()) throwUsage("growth", "one readable path per project map is needed");
+  GrowthRequest r;
+  r.mapPaths = mapPaths;
+  r.mapNames = p.mapPaths;
+  r.dates = p.mapDates;
+  r.groundMethod = p.zref.mode == ZRef::Mode::Ground && !p.zref.groundMethod.empty() ? p.zref.groundMethod : "auto";
+  switch (subject) {
+    case GrowthSubject::Region: {
+      Region region;
+      region.id = "region";
+      region.polygons.push_back({p.growthRegion, {}});
+      r.regions.push_back(std::move(region));
+      const auto it = p.parameters.find("growth_perimeter_width_m");
+      if (it != p.parameters.end()) r.pasture.perimeterWidthM = it->second;
+      break;
+    }
+    case GrowthSubject::Plots:
+      r.gridJson = p.plotGridJson;
+      break;
+    case GrowthSubject::Trees:
+      r.trees = p.trees;
+      r.zref = p.zref;
+      break;
+  }
+  return r;
+}
+
+std::string growthSubjectName(GrowthSubject subject) {
+  switch (subject) {
+    case GrowthSubject::Region: return "growth";
+    case GrowthSubject::Plots: return "growth_plots";
+    case GrowthSubject::Trees: return "growth_trees";
+  }
+  return "growth";
+}
+
+}  // namespace cc
