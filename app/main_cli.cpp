@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cc::cli::addTrees(app, run);
   cc::cli::addEvaluate(app, run);
   cc::cli::addRun(app, run);
+  cc::cli::addGrowth(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

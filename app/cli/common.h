@@ -38,5 +38,6 @@ void addPlants(CLI::App& app, Runner& run);
 void addTrees(CLI::App& app, Runner& run);
 void addEvaluate(CLI::App& app, Runner& run);
 void addRun(CLI::App& app, Runner& run);
+void addGrowth(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

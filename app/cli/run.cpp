@@ -2,7 +2,9 @@
 // Recomputes headless every table a desktop project holds (issue 5): the trees and furrows tables of seed 002
 // through the same core routine the GUI's trees panel uses (measureOrchard), and, when the project has a plot
 // grid, the plots table through the code of `heights --grid`. Map paths relative to the project file are taken
-// from the project file's folder. Tables are computed on the first map (the one the GUI shows).
+// from the project file's folder. Tables are computed on the first map (the one the GUI shows), except the growth
+// tables (issue 6), written when every one of two or more maps has a date: growth.csv (growth region),
+// growth_plots.csv and growth_trees.csv, through the request the GUI's growth panel computes.
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include "cli/plot_table.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/ground.h"
+#include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plot_grid.h"
 #include "cropcloud/project.h"
@@ -60,8 +63,10 @@ void addRun(CLI::App& app, Runner& run) {
       StderrProgress progress;
       const Project p = loadProject(o->project);
       if (p.mapPaths.empty()) throwInput(o->project, "the project names no map");
-      if (p.trees.empty() && p.plotGridJson.empty())
-        throwInput(o->project, "the project holds no trees and no plot grid: there is no table to compute");
+      const std::vector<GrowthSubject> growth = projectGrowthSubjects(p);
+      if (p.trees.empty() && p.plotGridJson.empty() && growth.empty())
+        throwInput(o->project, "the project holds no trees, no plot grid and no dated maps with a growth region: "
+                               "there is no table to compute");
       const std::string mapPath = resolveMapPath(p.mapPaths.front(), o->project);
       const Map m = readMap(mapPath, progress);
       if (m.empty()) throwInput(mapPath, "the map holds no points");
@@ -121,6 +126,15 @@ void addRun(CLI::App& app, Runner& run) {
         PlotTable table = measurePlots(m, grid, field, measureParams(t), progress);
         writePlotTables(table, t);
         report("plots", t.table, table.plots.size());
+      }
+      // Growth over time (several dated maps): the same request the desktop app's growth panel computes.
+      std::vector<std::string> paths;
+      for (const std::string& mp : p.mapPaths) paths.push_back(resolveMapPath(mp, o->project));
+      for (const GrowthSubject subject : growth) {
+        const GrowthTable table = computeGrowth(projectGrowthRequest(p, subject, paths), progress);
+        const std::string path = (fs::path(o->out) / (growthSubjectName(subject) + ".csv")).string();
+        writeTextFile(path, growthTableCsv(table));
+        report(growthSubjectName(subject), path, table.regionIds.size() * table.maps.size() * table.statistics.size());
       }
       if (o->json) std::cout << nlohmann::json{{"project", o->project}, {"map", mapPath}, {"written", written}}.dump(2)
                              << "\n";

@@ -11,4 +11,5 @@ list(APPEND CLI_SOURCES
   cli/evaluate.cpp
   cli/plots.cpp
   cli/run.cpp
+  cli/growth.cpp
 )
