@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cc::cli::addRun(app, run);
   cc::cli::addAlign(app, run);
   cc::cli::addAssemble(app, run);
+  cc::cli::addGrowth(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

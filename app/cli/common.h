@@ -40,5 +40,6 @@ void addEvaluate(CLI::App& app, Runner& run);
 void addRun(CLI::App& app, Runner& run);
 void addAlign(CLI::App& app, Runner& run);
 void addAssemble(CLI::App& app, Runner& run);
+void addGrowth(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

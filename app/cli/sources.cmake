@@ -13,4 +13,5 @@ list(APPEND CLI_SOURCES
   cli/run.cpp
   cli/align.cpp
   cli/assemble.cpp
+  cli/growth.cpp
 )

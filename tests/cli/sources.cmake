@@ -12,4 +12,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_run.cpp
   cli/test_cli_align.cpp
   cli/test_cli_assemble.cpp
+  cli/test_cli_growth.cpp
 )
