@@ -2,8 +2,11 @@
 // Recomputes headless every table a desktop project holds (issue 5): the trees and furrows tables of seed 002
 // through the same core routine the GUI's trees panel uses (measureOrchard), and, when the project has a plot
 // grid, the plots table through the code of `heights --grid`. Map paths relative to the project file are taken
-// from the project file's folder. Tables are computed on the first map (the one the GUI shows).
+// from the project file's folder. Tables are computed on the first map (the one the GUI shows). Selections with a
+// routine give selection_stats.csv and selection_plants.csv through analyseSelection, as the GUI's Selection dock.
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -14,7 +17,9 @@
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plot_grid.h"
+#include "cropcloud/plots.h"
 #include "cropcloud/project.h"
+#include "cropcloud/selection.h"
 #include "cropcloud/trees.h"
 
 namespace cc::cli {
@@ -60,8 +65,11 @@ void addRun(CLI::App& app, Runner& run) {
       StderrProgress progress;
       const Project p = loadProject(o->project);
       if (p.mapPaths.empty()) throwInput(o->project, "the project names no map");
-      if (p.trees.empty() && p.plotGridJson.empty())
-        throwInput(o->project, "the project holds no trees and no plot grid: there is no table to compute");
+      const bool selectionRoutines =
+          std::any_of(p.selections.begin(), p.selections.end(), [](const SelectionShape& s) { return s.routine.any(); });
+      if (p.trees.empty() && p.plotGridJson.empty() && !selectionRoutines)
+        throwInput(o->project, "the project holds no trees, no plot grid and no analysed selection: there is no "
+                               "table to compute");
       const std::string mapPath = resolveMapPath(p.mapPaths.front(), o->project);
       const Map m = readMap(mapPath, progress);
       if (m.empty()) throwInput(mapPath, "the map holds no points");
@@ -121,6 +129,27 @@ void addRun(CLI::App& app, Runner& run) {
         PlotTable table = measurePlots(m, grid, field, measureParams(t), progress);
         writePlotTables(table, t);
         report("plots", t.table, table.plots.size());
+      }
+      if (selectionRoutines) {
+        // The z-ref as the GUI holds it; a selection that needs it while the project has none fails with a message.
+        std::optional<GroundModel> zref;
+        if (p.zref.mode != ZRef::Mode::None) zref = projectZRef(p, m, o->project, progress);
+        std::vector<SelectionResult> results;
+        results.reserve(p.selections.size());
+        std::vector<NamedSelectionResult> named;
+        for (const SelectionShape& s : p.selections) {
+          if (!s.routine.any()) continue;
+          results.push_back(analyseSelection(m, s.polygon, s.routine, zref ? &*zref : nullptr, progress));
+          named.push_back({s.name, &results.back()});
+        }
+        const std::string statsPath = (fs::path(o->out) / "selection_stats.csv").string();
+        const std::string plantsPath = (fs::path(o->out) / "selection_plants.csv").string();
+        writeTextFile(statsPath, selectionStatsCsv(named));
+        writeTextFile(plantsPath, selectionPlantsCsv(named));
+        size_t statsRows = 0, plantRows = 0;
+        for (const SelectionResult& r : results) statsRows += r.hasStats, plantRows += r.traits.size();
+        report("selection statistics", statsPath, statsRows);
+        report("selection plants", plantsPath, plantRows);
       }
       if (o->json) std::cout << nlohmann::json{{"project", o->project}, {"map", mapPath}, {"written", written}}.dump(2)
                              << "\n";

@@ -10,6 +10,7 @@
 
 #include "cropcloud/ground.h"
 #include "cropcloud/map.h"
+#include "cropcloud/selection.h"
 
 namespace cc {
 
@@ -33,6 +34,7 @@ struct TreeMark {
 struct SelectionShape {
   std::string name;
   std::vector<Eigen::Vector2d> polygon;
+  SelectionRoutine routine;  // what the user ran on it (nothing by default); `cropcloud-cli run` recomputes it
 };
 
 // A marker (one vertex) or polygon with a label ("lodging") and a free note.

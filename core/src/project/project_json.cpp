@@ -112,7 +112,11 @@ std::string projectToJson(const Project& p) {
   j["active_furrow"] = p.activeFurrow;
   if (!p.plotGridJson.empty()) j["plot_grid"] = json::parse(p.plotGridJson);
   j["selections"] = json::array();
-  for (const auto& s : p.selections) j["selections"].push_back({{"name", s.name}, {"polygon", vec2List(s.polygon)}});
+  for (const auto& s : p.selections) {
+    json sel = {{"name", s.name}, {"polygon", vec2List(s.polygon)}};
+    if (s.routine.any()) sel["routine"] = json::parse(selectionRoutineToJson(s.routine));
+    j["selections"].push_back(sel);
+  }
   j["annotations"] = json::array();
   for (const auto& a : p.annotations)
     j["annotations"].push_back(
@@ -156,8 +160,11 @@ Project projectFromJson(const std::string& text, const std::string& source) {
   if (j.contains("active_furrow")) p.activeFurrow = static_cast<int>(r.num(j["active_furrow"], "active_furrow"));
   if (p.activeFurrow < 1) r.fail("'active_furrow' is not positive");
   if (j.contains("plot_grid") && !j["plot_grid"].is_null()) p.plotGridJson = j["plot_grid"].dump();
-  for (const auto& s : r.array(j, "selections"))
-    p.selections.push_back({r.str(s, "name"), r.vec2s(r.at(s, "polygon"), "selections.polygon")});
+  for (const auto& s : r.array(j, "selections")) {
+    p.selections.push_back({r.str(s, "name"), r.vec2s(r.at(s, "polygon"), "selections.polygon"), {}});
+    // Files written before selections carried a routine have none: the default (nothing run) applies.
+    if (s.contains("routine")) p.selections.back().routine = selectionRoutineFromJson(s["routine"].dump(), source);
+  }
   for (const auto& a : r.array(j, "annotations")) {
     Annotation an;
     an.kind = r.str(a, "kind", "marker");

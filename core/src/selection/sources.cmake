@@ -1,0 +1,1 @@
+list(APPEND CORE_SOURCES src/selection/selection.cpp src/selection/selection_io.cpp)
