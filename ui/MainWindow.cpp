@@ -21,6 +21,7 @@
 #include "jobs/JobRunner.h"
 #include "panels/LayersPanel.h"
 #include "panels/PlotsPanel.h"
+#include "panels/SelectionDocks.h"
 #include "panels/TreesPanel.h"
 #include "panels/ZRefPanel.h"
 #include "tools/TreeTool.h"
@@ -122,6 +123,8 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(treesDock, plotsDock);
   treesDock->raise();
   connect(plots_, &PlotsPanel::failed, this, [this](const QString& t, const QString& m) { dialogs_.error(t, m); });
+  selection_ = new SelectionDocks(this, model_, jobs_, view_, scene_, layers_, &dialogs_, plotsDock);
+  treesDock->raise();
 }
 
 void MainWindow::wireStatusBar() {

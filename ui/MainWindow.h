@@ -18,6 +18,7 @@ class LayersPanel;
 class PlotsPanel;
 class ProjectModel;
 class ScenePresenter;
+class SelectionDocks;
 class ToolActions;
 class TreesPanel;
 class ViewActions;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   ZRefPanel* zrefPanel() const { return zref_; }
   LayersPanel* layersPanel() const { return layers_; }
   FileActions* fileActions() const { return fileActions_; }
+  SelectionDocks* selection() const { return selection_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -68,6 +70,7 @@ class MainWindow : public QMainWindow {
   PlotsPanel* plots_ = nullptr;
   ZRefPanel* zref_ = nullptr;
   LayersPanel* layers_ = nullptr;
+  SelectionDocks* selection_ = nullptr;
   QLabel *coords_, *count_;
   QProgressBar* progress_;
   QPushButton* cancel_;

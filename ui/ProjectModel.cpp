@@ -54,10 +54,13 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   grid_.reset();
   plotTable_ = {};
   selectedPlot_ = -1;
+  selectedSelection_ = -1;
   if (!project_.plotGridJson.empty()) grid_ = plotGridFromJson(project_.plotGridJson, path.toStdString());
   recomputePlotLabels();
   emit projectReset();
   emit plotGridChanged();
+  emit selectionsChanged();
+  emit selectedSelectionChanged(-1);
   recomputeGround();
   recomputeTrees();
   emit activeFurrowChanged(project_.activeFurrow);
@@ -200,6 +203,33 @@ void ProjectModel::selectPlot(int index) {
   if (index == selectedPlot_) return;
   selectedPlot_ = index;
   emit selectedPlotChanged(index);
+}
+
+}  // namespace cc::ui
+
+namespace cc::ui {
+
+void ProjectModel::insertSelection(int index, const SelectionShape& s) {
+  project_.selections.insert(project_.selections.begin() + index, s);
+  emit selectionsChanged();
+}
+
+void ProjectModel::removeSelection(int index) {
+  project_.selections.erase(project_.selections.begin() + index);
+  if (selectedSelection_ == index) selectSelection(-1);
+  else if (selectedSelection_ > index) selectSelection(selectedSelection_ - 1);
+  emit selectionsChanged();
+}
+
+void ProjectModel::setSelection(int index, const SelectionShape& s) {
+  project_.selections.at(static_cast<size_t>(index)) = s;
+  emit selectionsChanged();
+}
+
+void ProjectModel::selectSelection(int index) {
+  if (index == selectedSelection_) return;
+  selectedSelection_ = index;
+  emit selectedSelectionChanged(index);
 }
 
 }  // namespace cc::ui

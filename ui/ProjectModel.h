@@ -70,9 +70,16 @@ class ProjectModel : public QObject {
   // The measurement of a grid that arrived without one (an opened project); ignored when the grid has changed since.
   void setPlotTableFor(const std::string& gridJson, const PlotTable& table);
 
+  void insertSelection(int index, const SelectionShape& s);
+  void removeSelection(int index);
+  void setSelection(int index, const SelectionShape& s);
+
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
   void selectTree(int index);
+  // The selection the Selection dock, the histogram and the select tool work on; -1 = none.
+  int selectedSelection() const { return selectedSelection_; }
+  void selectSelection(int index);
 
  signals:
   void mapChanged();
@@ -86,6 +93,8 @@ class ProjectModel : public QObject {
   void parametersChanged();
   void plotGridChanged();
   void selectedPlotChanged(int index);
+  void selectionsChanged();
+  void selectedSelectionChanged(int index);
 
  private:
   void recomputeGround();
@@ -104,6 +113,7 @@ class ProjectModel : public QObject {
   PlotTable plotTable_;
   std::vector<int> plotLabels_;
   int selectedPlot_ = -1;
+  int selectedSelection_ = -1;
 };
 
 }  // namespace cc::ui

@@ -7,14 +7,21 @@ list(APPEND UI_SOURCES
   actions/ToolActions.cpp actions/ToolActions.h
   actions/ViewActions.cpp actions/ViewActions.h
   commands/ProjectCommands.cpp commands/ProjectCommands.h
+  commands/SelectionCommands.cpp commands/SelectionCommands.h
   jobs/JobRunner.cpp jobs/JobRunner.h
+  jobs/SelectionResults.cpp jobs/SelectionResults.h
   jobs/TreeMetrics.cpp jobs/TreeMetrics.h
   panels/LayersPanel.cpp panels/LayersPanel.h
   panels/PlotsPanel.cpp panels/PlotsPanel.h
+  panels/HistogramPanel.cpp panels/HistogramPanel.h
   panels/ResultTableModel.cpp panels/ResultTableModel.h
+  panels/SelectionDocks.cpp panels/SelectionDocks.h
+  panels/SelectionPanel.cpp panels/SelectionPanel.h
+  panels/SelectionTables.cpp panels/SelectionTables.h
   panels/TableExport.cpp panels/TableExport.h
   panels/TreesPanel.cpp panels/TreesPanel.h
   panels/ZRefPanel.cpp panels/ZRefPanel.h
+  tools/SelectTool.cpp tools/SelectTool.h
   tools/Tool.h
   tools/TreeTool.cpp tools/TreeTool.h
   tools/ZRefTool.cpp tools/ZRefTool.h
@@ -25,4 +32,5 @@ list(APPEND UI_SOURCES
   view/PointLayer.cpp view/PointLayer.h
   view/ScaleBar.cpp view/ScaleBar.h
   view/SceneLayers.cpp view/SceneLayers.h
-  view/ScenePresenter.cpp view/ScenePresenter.h)
+  view/ScenePresenter.cpp view/ScenePresenter.h
+  view/SelectionLayer.cpp view/SelectionLayer.h)

@@ -6,6 +6,7 @@
 #include <QMenuBar>
 #include <QToolBar>
 
+#include "tools/SelectTool.h"
 #include "tools/TreeTool.h"
 #include "tools/ZRefTool.h"
 #include "view/CloudView.h"
@@ -25,6 +26,10 @@ ToolActions::ToolActions(QMainWindow* w, ProjectModel* model, CloudView* view, S
   zrefAction_ = add(tr("&Z-ref"), Qt::Key_Z, zrefTool_, tr("Click ground points to set the reference plane (Z)"));
   treesAction_ = add(tr("T&rees"), Qt::Key_C, treeTool_,
                      tr("Top view: click a tree centre and drag its canopy radius; Space = new furrow (C)"));
+  selectTool_ = new SelectTool(model, this);
+  selectAction_ = add(tr("&Select"), Qt::Key_S, selectTool_,
+                      tr("Top view: drag a box, or click a lasso and double-click (Enter) to close it (S)"));
+  connect(selectTool_, &Tool::message, this, &ToolActions::message);
   navigate_->setChecked(true);
   for (Tool* t : {static_cast<Tool*>(zrefTool_), static_cast<Tool*>(treeTool_)})
     connect(t, &Tool::message, this, &ToolActions::message);

@@ -13,6 +13,7 @@ namespace cc::ui {
 class CloudView;
 class ProjectModel;
 class ScenePresenter;
+class SelectTool;
 class Tool;
 class TreeTool;
 class ZRefTool;
@@ -25,6 +26,8 @@ class ToolActions : public QObject {
   QAction* zref() const { return zrefAction_; }
   QAction* trees() const { return treesAction_; }
   TreeTool* treeTool() const { return treeTool_; }
+  QAction* select() const { return selectAction_; }
+  SelectTool* selectTool() const { return selectTool_; }
 
  signals:
   void message(const QString& text);
@@ -40,6 +43,8 @@ class ToolActions : public QObject {
   ZRefTool* zrefTool_;
   TreeTool* treeTool_;
   QAction *navigate_, *zrefAction_, *treesAction_;
+  SelectTool* selectTool_;
+  QAction* selectAction_;
 };
 
 }  // namespace cc::ui

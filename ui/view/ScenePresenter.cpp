@@ -66,6 +66,7 @@ void ScenePresenter::recolour() {
   for (uint32_t i : model_->treeMetrics().canopyPointIds) {
     rgb[3 * i] = colours::green[0], rgb[3 * i + 1] = colours::green[1], rgb[3 * i + 2] = colours::green[2];
   }
+  for (const PaintPass& pass : paintPasses_) pass(map, rgb);
   legendTitle_ = c.title;
   view_->setColouring(c);
 }

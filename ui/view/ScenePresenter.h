@@ -3,6 +3,7 @@
 #pragma once
 #include <QObject>
 #include <QTimer>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -26,6 +27,10 @@ class ScenePresenter : public QObject {
   // Applies pending recolouring now (tests and screenshots want the final picture).
   void flush();
   const QString& legendTitle() const { return legendTitle_; }
+  // Layers that tint map points (selections, clusters) paint over the colour mode after the trees' canopy.
+  using PaintPass = std::function<void(const Map& map, unsigned char* rgb)>;
+  void addPaintPass(PaintPass pass) { paintPasses_.push_back(std::move(pass)); }
+  void requestRecolour() { recolourTimer_.start(); }
 
  signals:
   void pointCountChanged(size_t drawn, size_t total);
@@ -45,6 +50,7 @@ class ScenePresenter : public QObject {
   double marginM_ = 0.15;
   QTimer recolourTimer_;
   QString legendTitle_;
+  std::vector<PaintPass> paintPasses_;
 };
 
 }  // namespace cc::ui
