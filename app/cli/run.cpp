@@ -4,8 +4,11 @@
 // grid, the plots table through the code of `heights --grid`. Map paths relative to the project file are taken
 // from the project file's folder. Tables are computed on the first map (the one the GUI shows), except the growth
 // tables (issue 6), written when every one of two or more maps has a date: growth.csv (growth region),
-// growth_plots.csv and growth_trees.csv, through the request the GUI's growth panel computes.
+// growth_plots.csv and growth_trees.csv, through the request the GUI's growth panel computes. Selections with a
+// routine give selection_stats.csv and selection_plants.csv through analyseSelection, as the GUI's Selection dock.
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -17,7 +20,9 @@
 #include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plot_grid.h"
+#include "cropcloud/plots.h"
 #include "cropcloud/project.h"
+#include "cropcloud/selection.h"
 #include "cropcloud/trees.h"
 
 namespace cc::cli {
@@ -64,9 +69,11 @@ void addRun(CLI::App& app, Runner& run) {
       const Project p = loadProject(o->project);
       if (p.mapPaths.empty()) throwInput(o->project, "the project names no map");
       const std::vector<GrowthSubject> growth = projectGrowthSubjects(p);
-      if (p.trees.empty() && p.plotGridJson.empty() && growth.empty())
-        throwInput(o->project, "the project holds no trees, no plot grid and no dated maps with a growth region: "
-                               "there is no table to compute");
+      const bool selectionRoutines =
+          std::any_of(p.selections.begin(), p.selections.end(), [](const SelectionShape& s) { return s.routine.any(); });
+      if (p.trees.empty() && p.plotGridJson.empty() && growth.empty() && !selectionRoutines)
+        throwInput(o->project, "the project holds no trees, no plot grid, no analysed selection and no dated maps "
+                               "with a growth region: there is no table to compute");
       const std::string mapPath = resolveMapPath(p.mapPaths.front(), o->project);
       const Map m = readMap(mapPath, progress);
       if (m.empty()) throwInput(mapPath, "the map holds no points");
@@ -135,6 +142,27 @@ void addRun(CLI::App& app, Runner& run) {
         const std::string path = (fs::path(o->out) / (growthSubjectName(subject) + ".csv")).string();
         writeTextFile(path, growthTableCsv(table));
         report(growthSubjectName(subject), path, table.regionIds.size() * table.maps.size() * table.statistics.size());
+      }
+      if (selectionRoutines) {
+        // The z-ref as the GUI holds it; a selection that needs it while the project has none fails with a message.
+        std::optional<GroundModel> zref;
+        if (p.zref.mode != ZRef::Mode::None) zref = projectZRef(p, m, o->project, progress);
+        std::vector<SelectionResult> results;
+        results.reserve(p.selections.size());
+        std::vector<NamedSelectionResult> named;
+        for (const SelectionShape& s : p.selections) {
+          if (!s.routine.any()) continue;
+          results.push_back(analyseSelection(m, s.polygon, s.routine, zref ? &*zref : nullptr, progress));
+          named.push_back({s.name, &results.back()});
+        }
+        const std::string statsPath = (fs::path(o->out) / "selection_stats.csv").string();
+        const std::string plantsPath = (fs::path(o->out) / "selection_plants.csv").string();
+        writeTextFile(statsPath, selectionStatsCsv(named));
+        writeTextFile(plantsPath, selectionPlantsCsv(named));
+        size_t statsRows = 0, plantRows = 0;
+        for (const SelectionResult& r : results) statsRows += r.hasStats, plantRows += r.traits.size();
+        report("selection statistics", statsPath, statsRows);
+        report("selection plants", plantsPath, plantRows);
       }
       if (o->json) std::cout << nlohmann::json{{"project", o->project}, {"map", mapPath}, {"written", written}}.dump(2)
                              << "\n";
