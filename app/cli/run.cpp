@@ -1,15 +1,18 @@
 // cropcloud-cli run PROJECT.cropcloud --out DIR [--json]
 // Recomputes headless every table a desktop project holds (issue 5): the trees and furrows tables of seed 002
 // through the same core routine the GUI's trees panel uses (measureOrchard), and, when the project has a plot
-// grid, the plots table through the code of `heights --grid`. Map paths relative to the project file are taken
+// grid, the plots table through the code of `heights --grid`; both carry the annotation columns (labels of the
+// annotations on each tree or plot, its note and flag), and the annotations go to annotations.geojson. Map paths relative to the project file are taken
 // from the project file's folder. Tables are computed on the first map (the one the GUI shows).
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli/common.h"
 #include "cli/csv_out.h"
 #include "cli/plot_table.h"
+#include "cropcloud/annotations.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
@@ -60,8 +63,8 @@ void addRun(CLI::App& app, Runner& run) {
       StderrProgress progress;
       const Project p = loadProject(o->project);
       if (p.mapPaths.empty()) throwInput(o->project, "the project names no map");
-      if (p.trees.empty() && p.plotGridJson.empty())
-        throwInput(o->project, "the project holds no trees and no plot grid: there is no table to compute");
+      if (p.trees.empty() && p.plotGridJson.empty() && p.annotations.empty())
+        throwInput(o->project, "the project holds no trees, no plot grid and no annotation: there is nothing to compute");
       const std::string mapPath = resolveMapPath(p.mapPaths.front(), o->project);
       const Map m = readMap(mapPath, progress);
       if (m.empty()) throwInput(mapPath, "the map holds no points");
@@ -90,10 +93,16 @@ void addRun(CLI::App& app, Runner& run) {
         const XYGridIndex index(m);
         const OrchardResult res = measureOrchard(m, index, in, zref, tp, progress);
         std::vector<std::vector<std::string>> rows, frows;
-        for (const TreeResult& t : res.trees)
+        // Core sorts the trees by (furrow, tree); the annotation columns follow the project's order.
+        const std::vector<AnnotationColumns> byTree = treeAnnotationColumns(p);
+        std::map<std::pair<int, int>, const AnnotationColumns*> notesOf;
+        for (size_t k = 0; k < in.size(); ++k) notesOf[{in[k].furrow, in[k].tree}] = &byTree[k];
+        for (const TreeResult& t : res.trees) {
+          const AnnotationColumns& n = *notesOf.at({t.furrow, t.tree});
           rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), 3),
                           num(t.centre.y(), 3), num(t.radiusM), num(t.canopyHeightM), num(t.crownDiameterM),
-                          num(t.crownDiameterPointsM), num(t.treeToTreeM)});
+                          num(t.crownDiameterPointsM), num(t.treeToTreeM), n.labels, n.note, n.flag});
+        }
         for (const FurrowResult& f : res.furrows)
           frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM),
                            num(f.meanCrownDiameterM), num(f.meanTreeToTreeM), num(f.furrowToNextM)});
@@ -101,7 +110,7 @@ void addRun(CLI::App& app, Runner& run) {
         const std::string furrowsPath = (fs::path(o->out) / "furrows.csv").string();
         writeCsvRows(treesPath,
                      {"furrow", "tree", "x", "y", "radius", "canopy_height", "crown_diameter", "crown_diameter_points",
-                      "tree_to_tree"},
+                      "tree_to_tree", kAnnotationColumnNames[0], kAnnotationColumnNames[1], kAnnotationColumnNames[2]},
                      rows);
         writeCsvRows(furrowsPath,
                      {"furrow", "n_trees", "mean_canopy_height", "mean_crown_diameter", "mean_tree_to_tree",
@@ -119,9 +128,14 @@ void addRun(CLI::App& app, Runner& run) {
         t.table = (fs::path(o->out) / "plots.csv").string();
         const GroundModel field = fitGroundByName(m, allIndices(m), t.ground, progress);
         PlotTable table = measurePlots(m, grid, field, measureParams(t), progress);
+        joinAnnotations(table, p);
         writePlotTables(table, t);
         report("plots", t.table, table.plots.size());
       }
+      // Always written (an empty collection when there is none), so a script can rely on the file.
+      const std::string annotationsPath = (fs::path(o->out) / "annotations.geojson").string();
+      writeAnnotationsGeoJson(p.annotations, annotationsPath, m.crs);
+      report("annotations", annotationsPath, p.annotations.size());
       if (o->json) std::cout << nlohmann::json{{"project", o->project}, {"map", mapPath}, {"written", written}}.dump(2)
                              << "\n";
       return kOk;

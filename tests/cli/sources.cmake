@@ -8,4 +8,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_laz.cpp
   cli/test_cli_plots.cpp
   cli/test_cli_run.cpp
+  cli/test_cli_annotations.cpp
 )

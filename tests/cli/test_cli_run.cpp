@@ -75,14 +75,15 @@ TEST(CliRun, TreesTableMatchesTruthAndInProcessMeasurement) {
   ASSERT_EQ(runCli(dir, "run " + dir + "/orchard.cropcloud --out " + dir + "/tables --json", out), 0)
       << slurpFile(dir + "/err.txt");
   const auto j = nlohmann::json::parse(out);
-  ASSERT_EQ(j["written"].size(), 2u);
+  ASSERT_EQ(j["written"].size(), 3u);  // trees, furrows, annotations
   EXPECT_EQ(j["written"][0]["table"], "trees");
   EXPECT_EQ(j["written"][0]["rows"], scene.trees.size());
 
   const auto rows = readCsv(dir + "/tables/trees.csv");
   ASSERT_EQ(rows.size(), scene.trees.size() + 1);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"furrow", "tree", "x", "y", "radius", "canopy_height",
-                                               "crown_diameter", "crown_diameter_points", "tree_to_tree"}));
+                                               "crown_diameter", "crown_diameter_points", "tree_to_tree",
+                                               "annotations", "note", "flag"}));
   const auto frows = readCsv(dir + "/tables/furrows.csv");
   ASSERT_EQ(frows.size(), size_t(op.furrows) + 1);
   EXPECT_EQ(frows[0], (std::vector<std::string>{"furrow", "n_trees", "mean_canopy_height", "mean_crown_diameter",
@@ -123,7 +124,8 @@ TEST(CliRun, TreesTableMatchesTruthAndInProcessMeasurement) {
     EXPECT_EQ(rows[k + 1], (std::vector<std::string>{std::to_string(t.furrow), std::to_string(t.tree),
                                                      fmt(t.centre.x(), 3), fmt(t.centre.y(), 3), fmt(t.radiusM),
                                                      fmt(t.canopyHeightM), fmt(t.crownDiameterM),
-                                                     fmt(t.crownDiameterPointsM), fmt(t.treeToTreeM)}));
+                                                     fmt(t.crownDiameterPointsM), fmt(t.treeToTreeM), "", "",
+                                                     "0"}));
   }
   for (size_t k = 0; k < res.furrows.size(); ++k) {
     const cc::FurrowResult& f = res.furrows[k];
@@ -159,7 +161,16 @@ TEST(CliRun, PlotsTableEqualsHeightsGrid) {
   const std::string plots = slurpFile(dir + "/tables/plots.csv");
   EXPECT_EQ(size_t(std::count(plots.begin(), plots.end(), '\n')),
             cc::enabledPlots(cc::readPlotGrid(dir + "/grid.json")).size() + 1);
-  EXPECT_EQ(plots, slurpFile(dir + "/heights.csv"));
+  // The project's table is heights' table plus the (here empty) annotation columns.
+  std::istringstream runLines(plots), heightLines(slurpFile(dir + "/heights.csv"));
+  std::string a, b;
+  bool header = true;
+  while (std::getline(heightLines, b)) {
+    ASSERT_TRUE(std::getline(runLines, a));
+    EXPECT_EQ(a, b + (header ? ",annotations,note,flag" : ",,,0"));
+    header = false;
+  }
+  EXPECT_FALSE(std::getline(runLines, a));
 }
 
 TEST(CliRun, CorruptedProjectIsExitTwoAndOneLine) {

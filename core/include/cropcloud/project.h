@@ -27,6 +27,8 @@ struct TreeMark {
   int furrow = 1;             // 1-based furrow number (Space starts the next one)
   Eigen::Vector2d centre{0, 0};  // original frame
   double radiusM = 1.0;       // canopy radius dragged by the user
+  std::string note;           // the user's free note on this tree (Annotate tool, issue 5 tool 5)
+  bool flagged = false;       // the user's flag on this tree
 };
 
 // A user's region (box or lasso) as a closed polygon in the original frame.
@@ -42,6 +44,13 @@ struct Annotation {
   std::vector<Eigen::Vector2d> vertices;  // original frame
 };
 
+// A note and a flag a user sets on one plot (keyed by its plot id, "R03C07") or tree from its table row.
+struct ItemNote {
+  std::string note;
+  bool flagged = false;
+  bool empty() const { return note.empty() && !flagged; }
+};
+
 struct Project {
   static constexpr int kSchemaVersion = 1;
   std::vector<std::string> mapPaths;  // absolute paths of the maps; the first one is shown
@@ -52,6 +61,7 @@ struct Project {
   std::string plotGridJson;     // the PlotGrid as JSON text ("" = none), owned by core/plots
   std::vector<SelectionShape> selections;
   std::vector<Annotation> annotations;
+  std::map<std::string, ItemNote> plotNotes;  // by plot id; only non-empty notes are kept
   std::map<std::string, double> parameters;  // named numeric parameters of the routines
 };
 

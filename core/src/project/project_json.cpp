@@ -51,6 +51,11 @@ struct Reader {
     if (!j.at(key).is_string()) fail(std::string("'") + key + "' is not text");
     return j.at(key).get<std::string>();
   }
+  bool flag(const json& j, const char* key) const {
+    if (!j.contains(key)) return false;
+    if (!j.at(key).is_boolean()) fail(std::string("'") + key + "' is not true or false");
+    return j.at(key).get<bool>();
+  }
   const json& array(const json& j, const char* key) const {
     static const json empty = json::array();
     if (!j.contains(key)) return empty;
@@ -108,7 +113,13 @@ std::string projectToJson(const Project& p) {
   j["zref"] = z;
   j["trees"] = json::array();
   for (const auto& t : p.trees)
-    j["trees"].push_back({{"furrow", t.furrow}, {"centre", vec2(t.centre)}, {"radius_m", t.radiusM}});
+  {
+    json tj = {{"furrow", t.furrow}, {"centre", vec2(t.centre)}, {"radius_m", t.radiusM}};
+    // Written only when set, so projects without notes stay as they were.
+    if (!t.note.empty()) tj["note"] = t.note;
+    if (t.flagged) tj["flagged"] = true;
+    j["trees"].push_back(tj);
+  }
   j["active_furrow"] = p.activeFurrow;
   if (!p.plotGridJson.empty()) j["plot_grid"] = json::parse(p.plotGridJson);
   j["selections"] = json::array();
@@ -117,6 +128,9 @@ std::string projectToJson(const Project& p) {
   for (const auto& a : p.annotations)
     j["annotations"].push_back(
         {{"kind", a.kind}, {"label", a.label}, {"note", a.note}, {"vertices", vec2List(a.vertices)}});
+  j["plot_notes"] = json::object();
+  for (const auto& [id, n] : p.plotNotes)
+    if (!n.empty()) j["plot_notes"][id] = {{"note", n.note}, {"flagged", n.flagged}};
   j["parameters"] = p.parameters;
   // Dumped with full double precision by nlohmann (round-trip), so UTM coordinates keep their millimetres.
   return j.dump(2) + "\n";
@@ -151,6 +165,8 @@ Project projectFromJson(const std::string& text, const std::string& source) {
     m.centre = r.vec<2>(r.at(t, "centre"), "trees.centre");
     m.radiusM = r.num(r.at(t, "radius_m"), "trees.radius_m");
     if (m.radiusM <= 0) r.fail("a tree's radius_m is not positive");
+    m.note = r.str(t, "note");
+    m.flagged = r.flag(t, "flagged");
     p.trees.push_back(m);
   }
   if (j.contains("active_furrow")) p.activeFurrow = static_cast<int>(r.num(j["active_furrow"], "active_furrow"));
@@ -164,7 +180,17 @@ Project projectFromJson(const std::string& text, const std::string& source) {
     an.label = r.str(a, "label");
     an.note = r.str(a, "note");
     an.vertices = r.vec2s(r.at(a, "vertices"), "annotations.vertices");
+    if (an.kind != "marker" && an.kind != "polygon") r.fail("unknown annotation kind '" + an.kind + "'");
+    if (an.kind == "marker" ? an.vertices.size() != 1 : an.vertices.size() < 3)
+      r.fail("an annotation " + an.kind + " has " + std::to_string(an.vertices.size()) + " vertices");
     p.annotations.push_back(an);
+  }
+  if (j.contains("plot_notes")) {
+    if (!j["plot_notes"].is_object()) r.fail("'plot_notes' is not an object");
+    for (const auto& [id, n] : j["plot_notes"].items()) {
+      ItemNote note{r.str(n, "note"), r.flag(n, "flagged")};
+      if (!note.empty()) p.plotNotes[id] = note;
+    }
   }
   if (j.contains("parameters")) {
     if (!j["parameters"].is_object()) r.fail("'parameters' is not an object");
