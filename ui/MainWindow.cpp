@@ -19,10 +19,12 @@
 #include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
 #include "jobs/JobRunner.h"
+#include "panels/AnnotationsPanel.h"
 #include "panels/LayersPanel.h"
 #include "panels/PlotsPanel.h"
 #include "panels/TreesPanel.h"
 #include "panels/ZRefPanel.h"
+#include "tools/PlotGridTool.h"
 #include "tools/TreeTool.h"
 #include "view/CloudView.h"
 #include "view/ScenePresenter.h"
@@ -103,6 +105,7 @@ void MainWindow::buildDocks() {
   layers_->addLayer("zref", tr("Z-ref (picked points, plane)"));
   layers_->addLayer("trees", tr("Trees and furrows"));
   layers_->addLayer("plots", tr("Plot grid"));
+  layers_->addLayer("annotations", tr("Annotations"));
   connect(layers_, &LayersPanel::layerToggled, scene_, &ScenePresenter::setLayerVisible);
   dock(tr("Layers"), "layersDock", layers_, Qt::LeftDockWidgetArea);
   zref_ = new ZRefPanel(model_, this);
@@ -120,8 +123,25 @@ void MainWindow::buildDocks() {
   plots_ = new PlotsPanel(model_, jobs_, this);
   QDockWidget* plotsDock = dock(tr("Plots"), "plotsDock", plots_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(treesDock, plotsDock);
+  buildAnnotationDocks(plotsDock);
   treesDock->raise();
   connect(plots_, &PlotsPanel::failed, this, [this](const QString& t, const QString& m) { dialogs_.error(t, m); });
+}
+
+void MainWindow::buildAnnotationDocks(QDockWidget* tabWith) {
+  // The plot grid tool's edits are measured and stored by the Plots panel, like its spin boxes' edits.
+  connect(tools_->plotGridTool(), &PlotGridTool::gridEdited, plots_, &PlotsPanel::commitGrid);
+  connect(jobs_, &JobRunner::jobFinished, tools_->plotGridTool(), &PlotGridTool::clearPending);
+  annotations_ = new AnnotationsPanel(model_, tools_->annotateTool(), this);
+  auto* d = new QDockWidget(tr("Annotations"), this);
+  d->setObjectName("annotationsDock");
+  d->setWidget(annotations_);
+  addDockWidget(Qt::BottomDockWidgetArea, d);
+  tabifyDockWidget(tabWith, d);
+  connect(annotations_, &AnnotationsPanel::failed, this, [this](const QString& t, const QString& m) { dialogs_.error(t, m); });
+  auto* exportAction = new QAction(tr("Export &annotations..."), this);
+  connect(exportAction, &QAction::triggered, annotations_, &AnnotationsPanel::exportGeoJsonDialog);
+  fileActions_->addExportAction(exportAction);
 }
 
 void MainWindow::wireStatusBar() {

@@ -10,6 +10,7 @@ class QProgressBar;
 class QPushButton;
 
 namespace cc::ui {
+class AnnotationsPanel;
 class CloudView;
 class DocumentController;
 class FileActions;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   ZRefPanel* zrefPanel() const { return zref_; }
   LayersPanel* layersPanel() const { return layers_; }
   FileActions* fileActions() const { return fileActions_; }
+  AnnotationsPanel* annotationsPanel() const { return annotations_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -51,6 +53,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  void buildAnnotationDocks(class QDockWidget* tabWith);
   void buildEditMenu();
   void wireStatusBar();
   void updateTitle();
@@ -68,6 +71,7 @@ class MainWindow : public QMainWindow {
   PlotsPanel* plots_ = nullptr;
   ZRefPanel* zref_ = nullptr;
   LayersPanel* layers_ = nullptr;
+  AnnotationsPanel* annotations_ = nullptr;
   QLabel *coords_, *count_;
   QProgressBar* progress_;
   QPushButton* cancel_;

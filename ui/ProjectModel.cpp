@@ -56,8 +56,10 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   selectedPlot_ = -1;
   if (!project_.plotGridJson.empty()) grid_ = plotGridFromJson(project_.plotGridJson, path.toStdString());
   recomputePlotLabels();
+  selectedAnnotation_ = -1;
   emit projectReset();
   emit plotGridChanged();
+  emit annotationsChanged();
   recomputeGround();
   recomputeTrees();
   emit activeFurrowChanged(project_.activeFurrow);
@@ -152,10 +154,18 @@ void ProjectModel::setPlotGrid(const std::string& gridJson, const PlotTable& tab
   project_.plotGridJson = gridJson;
   grid_.reset();
   if (!gridJson.empty()) grid_ = plotGridFromJson(gridJson);
+  // The selection follows the plot (by id) through edits of the grid, so a nudged plot stays selected.
+  std::string selectedId;
+  if (selectedPlot_ >= 0 && selectedPlot_ < static_cast<int>(plotTable_.plots.size()))
+    selectedId = plotTable_.plots[selectedPlot_].cell.id;
   plotTable_ = grid_ ? table : PlotTable{};
+  const int before = selectedPlot_;
   selectedPlot_ = -1;
+  for (size_t k = 0; k < plotTable_.plots.size() && !selectedId.empty(); ++k)
+    if (plotTable_.plots[k].cell.id == selectedId) selectedPlot_ = static_cast<int>(k);
   recomputePlotLabels();
   emit plotGridChanged();
+  if (selectedPlot_ != before) emit selectedPlotChanged(selectedPlot_);
 }
 
 void ProjectModel::recomputePlotLabels() {
@@ -200,6 +210,41 @@ void ProjectModel::selectPlot(int index) {
   if (index == selectedPlot_) return;
   selectedPlot_ = index;
   emit selectedPlotChanged(index);
+}
+
+}  // namespace cc::ui
+
+namespace cc::ui {
+
+void ProjectModel::insertAnnotation(int index, const Annotation& a) {
+  project_.annotations.insert(project_.annotations.begin() + index, a);
+  if (selectedAnnotation_ >= index) ++selectedAnnotation_;
+  emit annotationsChanged();
+}
+
+void ProjectModel::removeAnnotation(int index) {
+  project_.annotations.erase(project_.annotations.begin() + index);
+  if (selectedAnnotation_ == index) selectedAnnotation_ = -1;
+  else if (selectedAnnotation_ > index) --selectedAnnotation_;
+  emit annotationsChanged();
+  emit selectedAnnotationChanged(selectedAnnotation_);
+}
+
+void ProjectModel::setAnnotation(int index, const Annotation& a) {
+  project_.annotations.at(static_cast<size_t>(index)) = a;
+  emit annotationsChanged();
+}
+
+void ProjectModel::setPlotNote(const std::string& plotId, const ItemNote& note) {
+  if (note.empty()) project_.plotNotes.erase(plotId);
+  else project_.plotNotes[plotId] = note;
+  emit annotationsChanged();
+}
+
+void ProjectModel::selectAnnotation(int index) {
+  if (index == selectedAnnotation_) return;
+  selectedAnnotation_ = index;
+  emit selectedAnnotationChanged(index);
 }
 
 }  // namespace cc::ui

@@ -69,10 +69,16 @@ class ProjectModel : public QObject {
   void setPlotGrid(const std::string& gridJson, const PlotTable& table);
   // The measurement of a grid that arrived without one (an opened project); ignored when the grid has changed since.
   void setPlotTableFor(const std::string& gridJson, const PlotTable& table);
+  void insertAnnotation(int index, const Annotation& a);
+  void removeAnnotation(int index);
+  void setAnnotation(int index, const Annotation& a);
+  void setPlotNote(const std::string& plotId, const ItemNote& note);  // an empty note removes it
 
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
   void selectTree(int index);
+  int selectedAnnotation() const { return selectedAnnotation_; }
+  void selectAnnotation(int index);  // index into project().annotations, -1 = none
 
  signals:
   void mapChanged();
@@ -86,6 +92,9 @@ class ProjectModel : public QObject {
   void parametersChanged();
   void plotGridChanged();
   void selectedPlotChanged(int index);
+  // Annotations or the notes of plots changed (trees' notes come with treesChanged).
+  void annotationsChanged();
+  void selectedAnnotationChanged(int index);
 
  private:
   void recomputeGround();
@@ -104,6 +113,7 @@ class ProjectModel : public QObject {
   PlotTable plotTable_;
   std::vector<int> plotLabels_;
   int selectedPlot_ = -1;
+  int selectedAnnotation_ = -1;
 };
 
 }  // namespace cc::ui

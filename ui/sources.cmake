@@ -26,3 +26,10 @@ list(APPEND UI_SOURCES
   view/ScaleBar.cpp view/ScaleBar.h
   view/SceneLayers.cpp view/SceneLayers.h
   view/ScenePresenter.cpp view/ScenePresenter.h)
+# Plot grid editing in the view and the Annotate tool (issue 5 tools 3 and 5).
+list(APPEND UI_SOURCES
+  commands/AnnotationCommands.cpp commands/AnnotationCommands.h
+  panels/AnnotationsPanel.cpp panels/AnnotationsPanel.h
+  tools/AnnotateTool.cpp tools/AnnotateTool.h
+  tools/PlotGridTool.cpp tools/PlotGridTool.h
+  view/AnnotationLayer.cpp view/AnnotationLayer.h)

@@ -3,11 +3,15 @@
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(ui_tests ui/ui_main.cpp ui/ui_fixture.cpp ui/ui_fixture.h ui/test_orchard_workflow.cpp
                         ui/test_orchard_workflow.h ui/test_documents.cpp ui/test_documents.h
-                        ui/test_plots.cpp ui/test_plots.h)
+                        ui/test_plots.cpp ui/test_plots.h
+                        ui/edit_fixture.cpp ui/edit_fixture.h ui/test_plot_edit.cpp ui/test_plot_edit.h
+                        ui/test_annotate.cpp ui/test_annotate.h)
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 target_link_libraries(ui_tests PRIVATE cropcloud_ui Qt5::Test)
 target_compile_options(ui_tests PRIVATE -Wall -Wextra)
+# AnnotateTest runs `cropcloud-cli run` on the project it saved.
+add_dependencies(ui_tests cropcloud-cli)
 vtk_module_autoinit(TARGETS ui_tests MODULES ${CROPCLOUD_VTK_MODULES})
 add_test(NAME ui_tests COMMAND ui_tests)
 set_tests_properties(ui_tests PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

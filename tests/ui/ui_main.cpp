@@ -9,6 +9,8 @@
 
 #include "test_documents.h"
 #include "test_orchard_workflow.h"
+#include "test_annotate.h"
+#include "test_plot_edit.h"
 #include "test_plots.h"
 
 int main(int argc, char** argv) {
@@ -33,6 +35,14 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::PlotsTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::PlotEditTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::AnnotateTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   return failed == 0 ? 0 : 1;

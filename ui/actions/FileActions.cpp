@@ -34,7 +34,8 @@ FileActions::FileActions(QMainWindow* w, DocumentController* docs, CloudView* vi
     if (!p.isEmpty()) docs_->saveAs(p);
   }, QKeySequence::SaveAs);
   file->addSeparator();
-  file->addAction(tr("Save s&creenshot..."), this, [this] {
+  file_ = file;
+  screenshot_ = file->addAction(tr("Save s&creenshot..."), this, [this] {
     const QString p = QFileDialog::getSaveFileName(window_, tr("Save screenshot"), "cropcloud.png", tr("PNG (*.png)"));
     if (!p.isEmpty() && !view_->saveScreenshot(p)) dialogs_->error(tr("Screenshot"), tr("Could not write %1").arg(p));
   });
@@ -50,6 +51,8 @@ void FileActions::openAny(const QString& path) {
   else
     docs_->openMap(path);
 }
+
+void FileActions::addExportAction(QAction* action) { file_->insertAction(screenshot_, action); }
 
 void FileActions::rebuildRecent() {
   recent_->clear();

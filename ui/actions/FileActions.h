@@ -3,6 +3,7 @@
 #include <QObject>
 
 class QMainWindow;
+class QAction;
 class QMenu;
 
 namespace cc::ui {
@@ -15,6 +16,8 @@ class FileActions : public QObject {
  public:
   FileActions(QMainWindow* window, DocumentController* docs, CloudView* view, Dialogs* dialogs);
   void openAny(const QString& path);  // .cropcloud -> project, anything else -> map
+  // Puts a panel's export action (annotations, tables) into the File menu, next to the screenshot.
+  void addExportAction(QAction* action);
 
  private:
   void rebuildRecent();
@@ -23,6 +26,8 @@ class FileActions : public QObject {
   CloudView* view_;
   Dialogs* dialogs_;
   QMenu* recent_;
+  QMenu* file_ = nullptr;
+  QAction* screenshot_ = nullptr;
 };
 
 }  // namespace cc::ui

@@ -6,6 +6,8 @@
 #include <QMenuBar>
 #include <QToolBar>
 
+#include "tools/AnnotateTool.h"
+#include "tools/PlotGridTool.h"
 #include "tools/TreeTool.h"
 #include "tools/ZRefTool.h"
 #include "view/CloudView.h"
@@ -25,6 +27,16 @@ ToolActions::ToolActions(QMainWindow* w, ProjectModel* model, CloudView* view, S
   zrefAction_ = add(tr("&Z-ref"), Qt::Key_Z, zrefTool_, tr("Click ground points to set the reference plane (Z)"));
   treesAction_ = add(tr("T&rees"), Qt::Key_C, treeTool_,
                      tr("Top view: click a tree centre and drag its canopy radius; Space = new furrow (C)"));
+  plotGridTool_ = new PlotGridTool(model, this);
+  plotGridAction_ = add(tr("&Plot grid"), Qt::Key_G, plotGridTool_,
+                        tr("Top view: drag the grid to move it, its handle to rotate it; click a plot to select it, "
+                           "Ctrl+click to disable or enable it, Shift+drag or arrow keys to nudge it (G)"));
+  annotateTool_ = new AnnotateTool(model, this);
+  annotateAction_ = add(tr("&Annotate"), Qt::Key_A, annotateTool_,
+                        tr("Top view: click to place a marker, or the vertices of a polygon (double-click or Enter "
+                           "closes); drag to move, Delete removes (A)"));
+  for (Tool* t : {static_cast<Tool*>(plotGridTool_), static_cast<Tool*>(annotateTool_)})
+    connect(t, &Tool::message, this, &ToolActions::message);
   navigate_->setChecked(true);
   for (Tool* t : {static_cast<Tool*>(zrefTool_), static_cast<Tool*>(treeTool_)})
     connect(t, &Tool::message, this, &ToolActions::message);

@@ -13,6 +13,8 @@ namespace cc::ui {
 class CloudView;
 class ProjectModel;
 class ScenePresenter;
+class AnnotateTool;
+class PlotGridTool;
 class Tool;
 class TreeTool;
 class ZRefTool;
@@ -25,6 +27,10 @@ class ToolActions : public QObject {
   QAction* zref() const { return zrefAction_; }
   QAction* trees() const { return treesAction_; }
   TreeTool* treeTool() const { return treeTool_; }
+  QAction* plotGrid() const { return plotGridAction_; }
+  QAction* annotate() const { return annotateAction_; }
+  PlotGridTool* plotGridTool() const { return plotGridTool_; }
+  AnnotateTool* annotateTool() const { return annotateTool_; }
 
  signals:
   void message(const QString& text);
@@ -40,6 +46,9 @@ class ToolActions : public QObject {
   ZRefTool* zrefTool_;
   TreeTool* treeTool_;
   QAction *navigate_, *zrefAction_, *treesAction_;
+  PlotGridTool* plotGridTool_;
+  AnnotateTool* annotateTool_;
+  QAction *plotGridAction_, *annotateAction_;
 };
 
 }  // namespace cc::ui

@@ -20,7 +20,9 @@
 #include <limits>
 
 #include "ProjectModel.h"
+#include "commands/AnnotationCommands.h"
 #include "commands/ProjectCommands.h"
+#include "cropcloud/annotations.h"
 #include "jobs/JobRunner.h"
 #include "panels/ResultTableModel.h"
 #include "panels/TableExport.h"
@@ -54,14 +56,21 @@ QDoubleSpinBox* metres(QWidget* parent, double lo, double hi, const QString& suf
 
 PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
     : QWidget(parent), model_(model), jobs_(jobs) {
-  std::vector<ResultColumn> cols{{tr("Plot"), "plot_number", 0}, {tr("Row"), "row", 0}, {tr("Col"), "col", 0},
+  std::vector<ResultColumn> cols{{tr("Plot id"), "plot_id", 0, ResultColumn::Kind::Text},
+                                 {tr("Plot"), "plot_number", 0}, {tr("Row"), "row", 0}, {tr("Col"), "col", 0},
                                  {tr("Points"), "n_points", 0},  {tr("h max (m)"), "h_max", 3},
                                  {tr("h mean (m)"), "h_mean", 3}};
   for (double p : kShown)
     cols.push_back({tr("h p%1 (m)").arg(p), QString("h_p%1").arg(p), 3});
   cols.push_back({tr("Ground z"), "ground_z", 3});
   cols.push_back({tr("Cover"), "canopy_cover", 2});
+  // The annotation columns (issue 5 tool 5): labels of the annotations on the plot, and its own note and flag,
+  // edited in place (one undo step each).
+  cols.push_back({tr("Annotations"), kAnnotationColumnNames[0], 0, ResultColumn::Kind::Text});
+  cols.push_back({tr("Note"), kAnnotationColumnNames[1], 0, ResultColumn::Kind::Text, true});
+  cols.push_back({tr("Flag"), kAnnotationColumnNames[2], 0, ResultColumn::Kind::Check, true});
   table_ = new ResultTableModel(cols, this);
+  connect(table_, &ResultTableModel::cellEdited, this, &PlotsPanel::editCell);
   sorted_ = new QSortFilterProxyModel(this);
   sorted_->setSourceModel(table_);
   sorted_->setSortRole(Qt::EditRole);
@@ -153,6 +162,8 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   connect(view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& cur) {
     model_->selectPlot(cur.isValid() ? sorted_->mapToSource(cur).row() : -1);
   });
+  connect(model_, &ProjectModel::annotationsChanged, this, &PlotsPanel::refresh);
+  connect(model_, &ProjectModel::selectedPlotChanged, this, &PlotsPanel::showSelectedPlot);
   connect(jobs_, &JobRunner::busyChanged, detect_, [this](bool busy) {
     detect_->setEnabled(!busy);
     if (!busy) measuring_ = false;  // a cancelled job reports neither success nor failure
@@ -195,16 +206,28 @@ void PlotsPanel::detect() {
 
 void PlotsPanel::refresh() {
   const PlotTable& t = model_->plotTable();
+  const std::vector<AnnotationColumns> notes = plotAnnotationColumns(model_->project(), t);
+  const double none = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::vector<double>> rows;
-  for (const PlotMeasurement& m : t.plots) {
-    std::vector<double> r{double(m.cell.plotNumber), double(m.cell.row), double(m.cell.col), double(m.nPoints),
+  std::vector<std::vector<QString>> text;
+  for (size_t k = 0; k < t.plots.size(); ++k) {
+    const PlotMeasurement& m = t.plots[k];
+    std::vector<double> r{none, double(m.cell.plotNumber), double(m.cell.row), double(m.cell.col), double(m.nPoints),
                           m.hMax, m.hMean};
     for (double p : kShown) r.push_back(percentileOf(t, m, p));
     r.push_back(m.groundZ);
     r.push_back(m.canopyCover);
+    std::vector<QString> s(r.size());
+    s[0] = QString::fromStdString(m.cell.id);
+    s.push_back(QString::fromStdString(notes[k].labels));
+    s.push_back(QString::fromStdString(notes[k].note));
+    s.push_back(QString::fromStdString(notes[k].flag));
+    r.insert(r.end(), 3, none);
     rows.push_back(std::move(r));
+    text.push_back(std::move(s));
   }
-  table_->setRows(std::move(rows));
+  table_->setRows(std::move(rows), std::move(text));
+  showSelectedPlot();
   const auto& g = model_->plotGrid();
   if (!g) {
     summary_->setText(model_->hasMap() ? tr("No plot grid. Detect plots to lay one over the canopy.")
@@ -278,6 +301,11 @@ void PlotsPanel::applyEdits() {
   g.plotLengthM = length_->value();
   g.plotWidthM = width_->value();
   g.angleRad = angle_->value() * M_PI / 180.0;
+  commitGrid(g, tr("Edit plot grid"));
+}
+
+void PlotsPanel::commitGrid(const PlotGrid& g, const QString& text) {
+  if (!model_->hasMap()) return;
   const std::string json = plotGridToJson(g);
   if (json == model_->project().plotGridJson) return;
   std::shared_ptr<const Map> map = model_->map();
@@ -300,12 +328,12 @@ void PlotsPanel::applyEdits() {
         e.table = measurePlots(*map, g, *e.ground, mp, progress);
         return e;
       },
-      [this, json](Edit& e) {
+      [this, json, text](Edit& e) {
         fieldGround_ = e.ground;
-        model_->undoStack()->push(new SetPlotGridCommand(model_, json, std::move(e.table), tr("Edit plot grid")));
+        model_->undoStack()->push(new SetPlotGridCommand(model_, json, std::move(e.table), text));
       },
-      [this](const QString& message) {
-        emit failed(tr("Edit plot grid"), message);
+      [this, text](const QString& message) {
+        emit failed(text, message);
         refresh();
       });
 }
@@ -314,10 +342,50 @@ void PlotsPanel::exportCsv() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export plots CSV"), "plots.csv", tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
   try {
-    writeTextFile(path.toStdString(), plotTableWideCsv(model_->plotTable()));
+    writeCsv(path);
   } catch (const std::exception& e) {
     emit failed(tr("Export"), QString::fromStdString(e.what()));
   }
+}
+
+}  // namespace cc::ui
+
+namespace cc::ui {
+
+void PlotsPanel::writeCsv(const QString& path) const {
+  PlotTable t = model_->plotTable();
+  joinAnnotations(t, model_->project());
+  writeTextFile(path.toStdString(), plotTableWideCsv(t));
+}
+
+void PlotsPanel::editCell(int row, int col, const QString& value) {
+  const auto& plots = model_->plotTable().plots;
+  if (row < 0 || row >= static_cast<int>(plots.size())) return;
+  const std::string id = plots[row].cell.id;
+  ItemNote n;
+  const auto it = model_->project().plotNotes.find(id);
+  if (it != model_->project().plotNotes.end()) n = it->second;
+  const QString csvName = table_->headerData(col, Qt::Horizontal, Qt::UserRole).toString();
+  if (csvName == kAnnotationColumnNames[1]) n.note = value.trimmed().toStdString();
+  else if (csvName == kAnnotationColumnNames[2]) n.flagged = value == "1";
+  else return;
+  if (it != model_->project().plotNotes.end() ? it->second.note == n.note && it->second.flagged == n.flagged
+                                               : n.empty())
+    return;
+  model_->undoStack()->push(new SetPlotNoteCommand(model_, id, n));
+}
+
+void PlotsPanel::showSelectedPlot() {
+  const int sel = model_->selectedPlot();
+  if (sel < 0 || sel >= table_->rowCount()) {
+    if (view_->selectionModel()->hasSelection()) view_->clearSelection();
+    return;
+  }
+  const QModelIndex at = sorted_->mapFromSource(table_->index(sel, 0));
+  if (view_->selectionModel()->currentIndex().row() == at.row() && view_->selectionModel()->isRowSelected(at.row(), {}))
+    return;
+  view_->selectRow(at.row());
+  view_->scrollTo(at);
 }
 
 }  // namespace cc::ui

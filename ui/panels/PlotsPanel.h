@@ -17,6 +17,7 @@ class QTableView;
 
 namespace cc {
 struct GroundModel;
+struct PlotGrid;
 }
 namespace cc::ui {
 class JobRunner;
@@ -37,6 +38,11 @@ class PlotsPanel : public QWidget {
   QSpinBox* rowsEdit() const { return rows_; }
   QSpinBox* colsEdit() const { return cols_; }
   QDoubleSpinBox* angleEdit() const { return angle_; }
+  // Measures grid as a job and stores it with its table through one undo command (text names the step): the path
+  // of the spin boxes, and of the plot grid tool's drags, clicks and nudges.
+  void commitGrid(const PlotGrid& grid, const QString& text);
+  // The wide CSV of the table with the annotation columns (what Export CSV writes); throws cc::Error.
+  void writeCsv(const QString& path) const;
 
  signals:
   void failed(const QString& title, const QString& message);
@@ -46,6 +52,8 @@ class PlotsPanel : public QWidget {
   void exportCsv();
   void applyEdits();
   void measureIfUnmeasured();
+  void editCell(int row, int col, const QString& value);
+  void showSelectedPlot();
   ProjectModel* model_;
   JobRunner* jobs_;
   ResultTableModel* table_;

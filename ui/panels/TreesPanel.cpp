@@ -12,8 +12,11 @@
 #include <QTableView>
 #include <QVBoxLayout>
 #include <cmath>
+#include <limits>
 
 #include "ProjectModel.h"
+#include "commands/ProjectCommands.h"
+#include "cropcloud/annotations.h"
 #include "panels/ResultTableModel.h"
 #include "panels/TableExport.h"
 
@@ -42,8 +45,12 @@ TreesPanel::TreesPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), 
                                  {tr("Y"), "y", 3}, {tr("Radius (m)"), "radius", 2},
                                  {tr("Canopy height (m)"), "canopy_height", 2},
                                  {tr("Crown diameter (m)"), "crown_diameter", 2},
-                                 {tr("Tree-to-tree (m)"), "tree_to_tree", 2}},
+                                 {tr("Tree-to-tree (m)"), "tree_to_tree", 2},
+                                 {tr("Annotations"), kAnnotationColumnNames[0], 0, ResultColumn::Kind::Text},
+                                 {tr("Note"), kAnnotationColumnNames[1], 0, ResultColumn::Kind::Text, true},
+                                 {tr("Flag"), kAnnotationColumnNames[2], 0, ResultColumn::Kind::Check, true}},
                                 this);
+  connect(trees_, &ResultTableModel::cellEdited, this, &TreesPanel::editCell);
   furrows_ = new ResultTableModel({{tr("Furrow"), "furrow", 0}, {tr("Trees"), "n_trees", 0},
                                    {tr("Mean canopy height (m)"), "mean_canopy_height", 2},
                                    {tr("Mean crown diameter (m)"), "mean_crown_diameter", 2},
@@ -76,6 +83,7 @@ TreesPanel::TreesPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), 
   layout->addLayout(buttons);
 
   connect(model_, &ProjectModel::treesChanged, this, &TreesPanel::refresh);
+  connect(model_, &ProjectModel::annotationsChanged, this, &TreesPanel::refresh);
   connect(model_, &ProjectModel::activeFurrowChanged, this, &TreesPanel::refresh);
   connect(treesView_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& cur) {
@@ -91,10 +99,20 @@ TreesPanel::TreesPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), 
 void TreesPanel::refresh() {
   const TreeMetrics& m = model_->treeMetrics();
   std::vector<std::vector<double>> rows;
-  for (const TreeRow& t : m.trees)
+  std::vector<std::vector<QString>> text;
+  const std::vector<AnnotationColumns> notes = treeAnnotationColumns(model_->project());
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  for (size_t k = 0; k < m.trees.size(); ++k) {
+    const TreeRow& t = m.trees[k];
     rows.push_back({double(t.furrow), double(t.tree), t.centre.x(), t.centre.y(), t.radiusM, t.canopyHeightM,
-                    t.crownDiameterM, t.treeToTreeM});
-  trees_->setRows(std::move(rows));
+                    t.crownDiameterM, t.treeToTreeM, none, none, none});
+    std::vector<QString> s(8);
+    if (k < notes.size())
+      s.insert(s.end(), {QString::fromStdString(notes[k].labels), QString::fromStdString(notes[k].note),
+                         QString::fromStdString(notes[k].flag)});
+    text.push_back(std::move(s));
+  }
+  trees_->setRows(std::move(rows), std::move(text));
   std::vector<std::vector<double>> frows;
   for (const FurrowRow& f : m.furrows)
     frows.push_back({double(f.furrow), double(f.trees), f.meanCanopyHeightM, f.meanCrownDiameterM, f.meanTreeToTreeM,
@@ -105,6 +123,24 @@ void TreesPanel::refresh() {
   summary_->setText(s);
   const int sel = model_->selectedTree();
   if (sel >= 0 && sel < trees_->rowCount()) treesView_->selectRow(treesSorted_->mapFromSource(trees_->index(sel, 0)).row());
+}
+
+void TreesPanel::editCell(int row, int col, const QString& value) {
+  if (row < 0 || row >= static_cast<int>(model_->project().trees.size())) return;
+  TreeMark t = model_->project().trees[static_cast<size_t>(row)];
+  const QString csvName = trees_->headerData(col, Qt::Horizontal, Qt::UserRole).toString();
+  if (csvName == kAnnotationColumnNames[1]) {
+    if (t.note == value.trimmed().toStdString()) return;
+    t.note = value.trimmed().toStdString();
+  } else if (csvName == kAnnotationColumnNames[2]) {
+    if (t.flagged == (value == "1")) return;
+    t.flagged = value == "1";
+  } else {
+    return;
+  }
+  // A negative drag id never matches the tree tool's, so a note is its own undo step.
+  static int noteEdits = 0;
+  model_->undoStack()->push(new EditTreeCommand(model_, row, t, --noteEdits, tr("Tree note")));
 }
 
 void TreesPanel::exportCsv(ResultTableModel* table, const QString& name) {

@@ -26,6 +26,7 @@ class TreesPanel : public QWidget {
 
  private:
   void refresh();
+  void editCell(int row, int col, const QString& value);
   void exportCsv(ResultTableModel* table, const QString& name);
   ProjectModel* model_;
   ResultTableModel *trees_, *furrows_;

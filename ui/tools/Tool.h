@@ -36,6 +36,8 @@ class Tool : public QObject {
   virtual bool press(const ViewEvent&) { return false; }
   virtual bool move(const ViewEvent&) { return false; }
   virtual bool release(const ViewEvent&) { return false; }
+  // The second press of a double click arrives here instead of press().
+  virtual bool doubleClick(const ViewEvent&) { return false; }
   virtual bool key(int qtKey) { (void)qtKey; return false; }
   // Draws the tool's transient state (rubber bands, the circle being dragged).
   virtual void drawPreview(Overlay& overlay, double overlayZ) const { (void)overlay, (void)overlayZ; }

@@ -302,6 +302,10 @@ bool CloudView::routeToTool(QEvent* e) {
     toolOwnsMouse_ = tool_->press(ev);
     return toolOwnsMouse_;
   }
+  if (e->type() == QEvent::MouseButtonDblClick) {
+    toolOwnsMouse_ = tool_->doubleClick(ev);
+    return toolOwnsMouse_;
+  }
   if (e->type() == QEvent::MouseButtonRelease && toolOwnsMouse_) {
     toolOwnsMouse_ = false;
     tool_->release(ev);
@@ -314,6 +318,7 @@ bool CloudView::event(QEvent* e) {
   switch (e->type()) {
     case QEvent::MouseButtonPress:
     case QEvent::MouseButtonRelease:
+    case QEvent::MouseButtonDblClick:
     case QEvent::MouseMove:
     case QEvent::KeyPress:
       if (routeToTool(e)) return true;

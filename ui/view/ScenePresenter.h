@@ -40,6 +40,7 @@ class ScenePresenter : public QObject {
   CloudView* view_;
   Tool* tool_ = nullptr;
   Overlay zref_, trees_, plots_, preview_;
+  Overlay annotations_{2.5};
   ColourBy colourBy_ = ColourBy::Elevation;
   bool hideBelow_ = false;
   double marginM_ = 0.15;
