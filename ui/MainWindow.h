@@ -10,6 +10,7 @@ class QProgressBar;
 class QPushButton;
 
 namespace cc::ui {
+class AnnotationsPanel;
 class CloudView;
 class DocumentController;
 class FileActions;
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   LayersPanel* layersPanel() const { return layers_; }
   FileActions* fileActions() const { return fileActions_; }
   SelectionDocks* selection() const { return selection_; }
+  AnnotationsPanel* annotationsPanel() const { return annotations_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -53,6 +55,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  void buildAnnotationDocks(class QDockWidget* tabWith);
   void buildEditMenu();
   void wireStatusBar();
   void updateTitle();
@@ -71,6 +74,7 @@ class MainWindow : public QMainWindow {
   ZRefPanel* zref_ = nullptr;
   LayersPanel* layers_ = nullptr;
   SelectionDocks* selection_ = nullptr;
+  AnnotationsPanel* annotations_ = nullptr;
   QLabel *coords_, *count_;
   QProgressBar* progress_;
   QPushButton* cancel_;

@@ -69,6 +69,10 @@ class ProjectModel : public QObject {
   void setPlotGrid(const std::string& gridJson, const PlotTable& table);
   // The measurement of a grid that arrived without one (an opened project); ignored when the grid has changed since.
   void setPlotTableFor(const std::string& gridJson, const PlotTable& table);
+  void insertAnnotation(int index, const Annotation& a);
+  void removeAnnotation(int index);
+  void setAnnotation(int index, const Annotation& a);
+  void setPlotNote(const std::string& plotId, const ItemNote& note);  // an empty note removes it
 
   void insertSelection(int index, const SelectionShape& s);
   void removeSelection(int index);
@@ -80,6 +84,8 @@ class ProjectModel : public QObject {
   // The selection the Selection dock, the histogram and the select tool work on; -1 = none.
   int selectedSelection() const { return selectedSelection_; }
   void selectSelection(int index);
+  int selectedAnnotation() const { return selectedAnnotation_; }
+  void selectAnnotation(int index);  // index into project().annotations, -1 = none
 
  signals:
   void mapChanged();
@@ -95,6 +101,9 @@ class ProjectModel : public QObject {
   void selectedPlotChanged(int index);
   void selectionsChanged();
   void selectedSelectionChanged(int index);
+  // Annotations or the notes of plots changed (trees' notes come with treesChanged).
+  void annotationsChanged();
+  void selectedAnnotationChanged(int index);
 
  private:
   void recomputeGround();
@@ -114,6 +123,7 @@ class ProjectModel : public QObject {
   std::vector<int> plotLabels_;
   int selectedPlot_ = -1;
   int selectedSelection_ = -1;
+  int selectedAnnotation_ = -1;
 };
 
 }  // namespace cc::ui

@@ -14,4 +14,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_assemble.cpp
   cli/test_cli_growth.cpp
   cli/test_cli_run_selection.cpp
+  cli/test_cli_annotations.cpp
 )

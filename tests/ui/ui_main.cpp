@@ -9,6 +9,8 @@
 
 #include "test_documents.h"
 #include "test_orchard_workflow.h"
+#include "test_annotate.h"
+#include "test_plot_edit.h"
 #include "test_plots.h"
 #include "test_selection.h"
 
@@ -38,6 +40,14 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::SelectionTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::PlotEditTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::AnnotateTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   return failed == 0 ? 0 : 1;

@@ -14,6 +14,8 @@ class CloudView;
 class ProjectModel;
 class ScenePresenter;
 class SelectTool;
+class AnnotateTool;
+class PlotGridTool;
 class Tool;
 class TreeTool;
 class ZRefTool;
@@ -28,6 +30,10 @@ class ToolActions : public QObject {
   TreeTool* treeTool() const { return treeTool_; }
   QAction* select() const { return selectAction_; }
   SelectTool* selectTool() const { return selectTool_; }
+  QAction* plotGrid() const { return plotGridAction_; }
+  QAction* annotate() const { return annotateAction_; }
+  PlotGridTool* plotGridTool() const { return plotGridTool_; }
+  AnnotateTool* annotateTool() const { return annotateTool_; }
 
  signals:
   void message(const QString& text);
@@ -45,6 +51,9 @@ class ToolActions : public QObject {
   QAction *navigate_, *zrefAction_, *treesAction_;
   SelectTool* selectTool_;
   QAction* selectAction_;
+  PlotGridTool* plotGridTool_;
+  AnnotateTool* annotateTool_;
+  QAction *plotGridAction_, *annotateAction_;
 };
 
 }  // namespace cc::ui
