@@ -44,3 +44,5 @@ endif()
 if(CROPCLOUD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# Installation rules and the Debian package (CPack); last, so every target it installs exists.
+add_subdirectory(packaging)

@@ -1,15 +1,21 @@
-// cropcloud: the desktop application. `cropcloud [MAP|PROJECT]`, or `cropcloud --screenshot PATH MAP [PROJECT]`
-// to render and exit (errors go to stderr with a non-zero exit code; no dialog ever blocks).
+// cropcloud: the desktop application. `cropcloud [MAP|PROJECT]`, or `cropcloud --screenshot PATH [--top]
+// [--colour MODE] MAP [PROJECT]` to render and exit (errors go to stderr with a non-zero exit code; no dialog ever
+// blocks). scripts/make_screenshots.sh makes the user guide's pictures this way.
+#include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
+#include <memory>
 
 #include "DocumentController.h"
 #include "MainWindow.h"
 #include "actions/FileActions.h"
+#include "actions/ViewActions.h"
+#include "jobs/JobRunner.h"
 #include "view/CloudView.h"
 #include "view/ScenePresenter.h"
 
@@ -24,8 +30,7 @@ int screenshot(cc::ui::MainWindow& w, const QString& out, const QStringList& arg
   };
   d.ask = [](const QString&, const QString&, bool) { return cc::ui::Dialogs::Answer::No; };
   w.setDialogs(d);
-  auto finish = [&w, out, &failed] {
-    if (failed) return QApplication::exit(2);
+  auto grab = [&w, out] {
     w.scene()->flush();
     // Give the window one event-loop turn to lay out and paint before grabbing the frame.
     QTimer::singleShot(200, &w, [&w, out] {
@@ -33,6 +38,20 @@ int screenshot(cc::ui::MainWindow& w, const QString& out, const QStringList& arg
       std::fprintf(stderr, "cropcloud: could not write %s\n", qPrintable(out));
       QApplication::exit(3);
     });
+  };
+  // A project starts jobs of its own (refitting its ground, measuring its plots) whose results change the picture:
+  // grab once no job has run for a few polls, since one job's result may start the next.
+  auto finish = [&w, &failed, grab] {
+    auto* poll = new QTimer(&w);
+    auto idleTicks = std::make_shared<int>(0);
+    QObject::connect(poll, &QTimer::timeout, &w, [&w, &failed, grab, poll, idleTicks] {
+      if (failed) return poll->stop(), QApplication::exit(2);
+      *idleTicks = w.jobs()->busy() ? 0 : *idleTicks + 1;
+      if (*idleTicks < 3) return;
+      poll->stop();
+      grab();
+    });
+    poll->start(100);
   };
   w.documents()->openMap(args.at(0), [&w, args, finish](bool ok) {
     if (!ok) return QApplication::exit(2);
@@ -43,6 +62,13 @@ int screenshot(cc::ui::MainWindow& w, const QString& out, const QStringList& arg
     });
   });
   return QApplication::exec();
+}
+
+// --colour takes the View toolbar's modes by a short name; -1 when the name is unknown.
+int colourIndex(const cc::ui::ViewActions& v, const QString& name) {
+  const QStringList names{"elevation", "height", "intensity", "classification", "rgb", "cluster", "plot"};
+  const int mode = names.indexOf(name.toLower());
+  return mode < 0 ? -1 : v.colourBy()->findData(mode);
 }
 
 }  // namespace
@@ -58,6 +84,11 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("file", "Map (.las .pcd .ply .xyz ...) or project (.cropcloud) to open");
   QCommandLineOption shot("screenshot", "Render MAP [PROJECT] to PATH (PNG) and exit", "PATH");
   parser.addOption(shot);
+  QCommandLineOption top("top", "With --screenshot: the top (plan) view instead of the 3D view");
+  parser.addOption(top);
+  QCommandLineOption colour("colour", "With --screenshot: colour by elevation, height, intensity, classification, "
+                                      "rgb or plot", "MODE");
+  parser.addOption(colour);
   parser.process(app);
   const QStringList args = parser.positionalArguments();
 
@@ -67,6 +98,16 @@ int main(int argc, char** argv) {
     if (args.isEmpty()) {
       std::fprintf(stderr, "cropcloud: --screenshot needs a map: cropcloud --screenshot PATH MAP [PROJECT]\n");
       return 1;
+    }
+    if (parser.isSet(top)) window.viewActions()->topView()->setChecked(true);
+    if (parser.isSet(colour)) {
+      const int index = colourIndex(*window.viewActions(), parser.value(colour));
+      if (index < 0) {
+        std::fprintf(stderr, "cropcloud: --colour %s: not a colour mode (elevation, height, intensity, "
+                             "classification, rgb, plot)\n", qPrintable(parser.value(colour)));
+        return 1;
+      }
+      window.viewActions()->colourBy()->setCurrentIndex(index);
     }
     return screenshot(window, parser.value(shot), args);
   }

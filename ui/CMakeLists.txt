@@ -21,3 +21,6 @@ target_link_libraries(cropcloud_ui PUBLIC cropcloud_core Qt5::Widgets Qt5::Concu
                                    PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(cropcloud_ui PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS cropcloud_ui MODULES ${CROPCLOUD_VTK_MODULES})
+# Help > About and Help > User guide: the version and where the guide lies, set for the one file that needs them.
+set_source_files_properties(actions/HelpActions.cpp PROPERTIES COMPILE_DEFINITIONS
+    "CROPCLOUD_VERSION=\"${PROJECT_VERSION}\";CROPCLOUD_PCL_VERSION=\"${PCL_VERSION}\";CROPCLOUD_DOCS_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}/docs\";CROPCLOUD_DOCS_HTML_DIR=\"${CMAKE_BINARY_DIR}/packaging/doc-html\"")

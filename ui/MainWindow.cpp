@@ -15,6 +15,7 @@
 #include "DocumentController.h"
 #include "ProjectModel.h"
 #include "actions/FileActions.h"
+#include "actions/HelpActions.h"
 #include "actions/ToolActions.h"
 #include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
@@ -46,6 +47,7 @@ MainWindow::MainWindow(QWidget* parent)
   tools_ = new ToolActions(this, model_, view_, scene_);
   connect(tools_, &ToolActions::message, this, [this](const QString& t) { statusBar()->showMessage(t, 10000); });
   buildDocks();
+  new HelpActions(this, &dialogs_);  // last, so Help is the menu bar's last menu
   wireStatusBar();
   connect(model_, &ProjectModel::modifiedChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::pathChanged, this, &MainWindow::updateTitle);

@@ -4,6 +4,7 @@ list(APPEND UI_SOURCES
   MainWindow.cpp MainWindow.h
   ProjectModel.cpp ProjectModel.h
   actions/FileActions.cpp actions/FileActions.h
+  actions/HelpActions.cpp actions/HelpActions.h
   actions/ToolActions.cpp actions/ToolActions.h
   actions/ViewActions.cpp actions/ViewActions.h
   commands/ProjectCommands.cpp commands/ProjectCommands.h

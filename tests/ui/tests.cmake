@@ -4,6 +4,9 @@ find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(ui_tests ui/ui_main.cpp ui/ui_fixture.cpp ui/ui_fixture.h ui/test_orchard_workflow.cpp
                         ui/test_orchard_workflow.h ui/test_documents.cpp ui/test_documents.h
                         ui/test_plots.cpp ui/test_plots.h)
+target_sources(ui_tests PRIVATE ui/test_help.cpp ui/test_help.h)
+set_source_files_properties(ui/test_help.cpp PROPERTIES COMPILE_DEFINITIONS
+    "CROPCLOUD_TEST_PROJECT_VERSION=\"${PROJECT_VERSION}\";CROPCLOUD_TEST_PCL_VERSION=\"${PCL_VERSION}\"")
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 target_link_libraries(ui_tests PRIVATE cropcloud_ui Qt5::Test)
@@ -11,3 +14,12 @@ target_compile_options(ui_tests PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS ui_tests MODULES ${CROPCLOUD_VTK_MODULES})
 add_test(NAME ui_tests COMMAND ui_tests)
 set_tests_properties(ui_tests PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# The user guide's screenshots: scripts/make_screenshots.sh writes every one into a scratch folder and png_check
+# rejects blank renders; the same script regenerates docs/screenshots.
+add_executable(png_check ui/png_check.cpp)
+target_link_libraries(png_check PRIVATE Qt5::Gui)
+add_test(NAME docs_screenshots
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/make_screenshots.sh --bin ${CMAKE_BINARY_DIR}/bin
+                 --check $<TARGET_FILE:png_check> ${CMAKE_CURRENT_BINARY_DIR}/screenshots-test)
+set_tests_properties(docs_screenshots PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS docs)

@@ -68,7 +68,7 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   legend_ = vtkSmartPointer<vtkScalarBarActor>::New();
   legend_->SetNumberOfLabels(6);
   legend_->SetMaximumWidthInPixels(110);
-  legend_->SetPosition(0.90, 0.12);
+  legend_->SetPosition(0.88, 0.12);  // room for the longest title, "Height above z-ref (m)"
   legend_->SetWidth(0.09);
   legend_->SetHeight(0.6);
   legend_->SetLabelFormat("%.2f");
