@@ -35,6 +35,12 @@ foreach(page cropcloud-cli.1 cropcloud.1)
 endforeach()
 
 configure_file(org.cropcloud.cropcloud.metainfo.xml ${PKG_OUT}/org.cropcloud.cropcloud.metainfo.xml @ONLY)
+# Debian wants a native package's changelog as usr/share/doc/<package>/changelog.gz.
+configure_file(changelog.in ${PKG_OUT}/changelog @ONLY)
+add_custom_command(OUTPUT ${PKG_OUT}/changelog.gz
+                   COMMAND sh -c "gzip -9n < '${PKG_OUT}/changelog' > '${PKG_OUT}/changelog.gz'"
+                   DEPENDS ${PKG_OUT}/changelog VERBATIM)
+list(APPEND PKG_GENERATED ${PKG_OUT}/changelog.gz)
 
 # PNG icons rendered from the SVG; without rsvg-convert the scalable icon alone still satisfies the icon theme.
 find_program(RSVG_CONVERT rsvg-convert)
@@ -56,7 +62,7 @@ else()
 endif()
 
 # The user guide as HTML for Help > User guide; the Markdown pages are installed next to it either way.
-set(PKG_DOC_SOURCES)
+# The guide's pages and pictures are content, not sources: globbed, so a new page needs no edit here.
 file(GLOB PKG_DOC_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/*.md ${CMAKE_SOURCE_DIR}/docs/screenshots/*.png)
 find_program(CMARK_GFM cmark-gfm)
 if(CMARK_GFM AND PKG_DOC_SOURCES)
@@ -80,7 +86,7 @@ install(FILES cropcloud.mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packa
 install(FILES icons/cropcloud.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES ${PKG_OUT}/cropcloud.1.gz ${PKG_OUT}/cropcloud-cli.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
-install(FILES copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES copyright ${PKG_OUT}/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # ---- CPack: the Debian package ---------------------------------------------------------------------------------
 set(CPACK_GENERATOR DEB)

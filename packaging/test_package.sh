@@ -40,11 +40,13 @@ dpkg -x "$deb" "$root"
 for f in usr/bin/cropcloud-cli usr/bin/cropcloud usr/share/applications/org.cropcloud.cropcloud.desktop \
          usr/share/metainfo/org.cropcloud.cropcloud.metainfo.xml usr/share/mime/packages/cropcloud.xml \
          usr/share/icons/hicolor/scalable/apps/cropcloud.svg usr/share/man/man1/cropcloud-cli.1.gz \
-         usr/share/man/man1/cropcloud.1.gz usr/share/doc/cropcloud/copyright usr/share/doc/cropcloud/index.md; do
+         usr/share/man/man1/cropcloud.1.gz usr/share/doc/cropcloud/copyright usr/share/doc/cropcloud/changelog.gz \
+         usr/share/doc/cropcloud/index.md; do
   [ -s "$root/$f" ] || fail "the package does not install /$f"
 done
 for f in "$root"/usr/bin/*; do
   readelf -d "$f" | grep -q -E 'RPATH|RUNPATH' && fail "$f carries an RPATH"
+  readelf -S "$f" | grep -q '\.symtab' && fail "$f is not stripped"
 done
 
 # The installed CLI on a small synthetic trial: 3 x 4 plots.
@@ -57,6 +59,12 @@ grep -q '"points": [1-9]' "$scratch/info.json" || fail "info --json: $(cat "$scr
 [ "$(wc -l < "$scratch/plots.csv")" -eq 13 ] || fail "plots: expected 12 rows, got $(cat "$scratch/plots.csv")"
 QT_QPA_PLATFORM=offscreen "$root/usr/bin/cropcloud" --help > "$scratch/gui-help.txt" 2>&1 \
   || { cat "$scratch/gui-help.txt"; fail "cropcloud --help"; }
+
+if [ -n "${DISPLAY:-}" ]; then
+  XDG_CONFIG_HOME="$scratch/config" "$root/usr/bin/cropcloud" --screenshot "$scratch/shot.png" --top \
+    "$scratch/trial.las" 2> "$scratch/shot.log" || { cat "$scratch/shot.log"; fail "cropcloud --screenshot"; }
+  [ "$(wc -c < "$scratch/shot.png")" -gt 20000 ] || fail "the installed cropcloud rendered an empty picture"
+fi
 
 # The man page holds a section for every subcommand the installed CLI has.
 gzip -dc "$root/usr/share/man/man1/cropcloud-cli.1.gz" > "$scratch/cropcloud-cli.1"
