@@ -262,6 +262,31 @@ void SelectionTest::euclideanPlantsMatchThePots() {
   QCOMPARE(w.selection()->statistics()->table()->rowCount(), 1);
   w.model()->undoStack()->redo();
   QCOMPARE(plants->rowCount(), potsFile().params.potsPerStrip);
+
+  // Ground fitted on the selection's points alone: where the generator put floor, the fitted ground must be the
+  // floor, so the floor points' mean height is minus the pot height (heights are above ground minus the pot).
+  // The local model (the grid DTM of METHODS.md): a single RANSAC plane through floor and pot rims tilts here.
+  const QString method = "local";
+  panel->groundMethod()->setCurrentIndex(panel->groundMethod()->findData(method));
+  QTest::mouseClick(panel->fitGroundButton(), Qt::LeftButton);
+  QVERIFY2(waitUntil(*w_, [&] { return results->result(0) && results->result(0)->groundName == "local"; }),
+           qPrintable(w_->errors.join("\n")));
+  const auto fitted = results->result(0);
+  QVERIFY(fitted->groundPoints > fitted->points.size() / 5);
+  double floorMean = 0;
+  size_t floorN = 0;
+  for (size_t k = 0; k < fitted->points.size(); ++k)
+    if (potsFile().scene.isGround[fitted->points[k]]) floorMean += fitted->heightsM[k], ++floorN;
+  QVERIFY(floorN > 1000);
+  floorMean = floorMean / double(floorN) + potsFile().scene.potHeightM;
+  QVERIFY2(std::abs(floorMean) < 0.005, qPrintable(QString("floor at %1 m above the fitted ground").arg(floorMean)));
+  const ui::LabelledTableModel* stats = w.selection()->statistics()->table();
+  QCOMPARE(stats->data(stats->index(0, 1), Qt::DisplayRole).toString(), method);
+  QCOMPARE(plants->rowCount(), potsFile().params.potsPerStrip);
+  w.model()->undoStack()->undo();
+  QCOMPARE(plants->rowCount(), potsFile().params.potsPerStrip);
+  QCOMPARE(results->result(0)->groundName, std::string("z-ref"));
+  panel->groundMethod()->setCurrentIndex(0);
   renderNow(w);
 }
 
@@ -308,6 +333,35 @@ void SelectionTest::histogramShowsTheTablePercentiles() {
   QTest::qWait(200);
   QVERIFY(w.grab().save(scratchPath("selection_window.png")));
   QVERIFY(hist->grab().save(scratchPath("selection_histogram.png")));
+
+  // A tree picked in the Trees table: the canopy points of its cylinder (above the canopy threshold), counted here
+  // by hand, over the tallest pot.
+  const PotsFile& f = potsFile();
+  const LettuceTruth* tall = &f.scene.plants[0];
+  for (const LettuceTruth& t : f.scene.plants)
+    if (t.heightM > tall->heightM) tall = &t;
+  TreeMark tree;
+  tree.centre = tall->centre;
+  tree.radiusM = 0.2;
+  w.model()->undoStack()->push(new ui::AddTreeCommand(w.model(), tree));
+  QCOMPARE(hist->subject(), ui::HistogramPanel::Subject::Tree);
+  const Map& m = *w.model()->map();
+  size_t inCylinder = 0;
+  for (const auto& q : m.points) {
+    const Eigen::Vector2d xy(q.x() + m.offset.x(), q.y() + m.offset.y());
+    if ((xy - tree.centre).norm() <= tree.radiusM && q.z() + m.offset.z() - f.scene.floorZ > w.model()->canopyMinHeightM())
+      ++inCylinder;
+  }
+  QVERIFY(inCylinder > 50);
+  total = 0;
+  for (int c : hist->counts()) total += c;
+  QCOMPARE(size_t(total), inCylinder);
+  QCOMPARE(int(hist->lines().size()), 7);
+  QVERIFY(hist->lines().back().second <= tall->heightM + f.scene.potHeightM + 0.02);
+  w.model()->undoStack()->undo();
+  w.model()->selectSelection(-1);
+  w.model()->selectSelection(0);
+  QCOMPARE(hist->subject(), ui::HistogramPanel::Subject::Selection);
   QVERIFY(w.selection()->panel()->grab().save(scratchPath("selection_dock.png")));
 }
 

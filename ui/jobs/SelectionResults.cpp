@@ -92,6 +92,7 @@ void SelectionResults::run(int index, const SelectionRoutine& routine, const QSt
         if (generation == generation_ && index < static_cast<int>(now.size()) && now[index].polygon == after.polygon) {
           cache_[k] = r;
           model_->undoStack()->push(new EditSelectionCommand(model_, index, after, undoText));
+          emit routineDone(after.routine);
         }
         scheduleRefresh();
       },

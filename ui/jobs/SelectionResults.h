@@ -30,6 +30,8 @@ class SelectionResults : public QObject {
  signals:
   void resultsChanged();
   void failed(const QString& title, const QString& message);
+  // A routine the user ran finished and its undo step was pushed (the docks bring its table forward).
+  void routineDone(const SelectionRoutine& routine);
 
  private:
   static std::string key(const SelectionShape& s);

@@ -5,7 +5,6 @@
 #include <QtCharts/QAreaSeries>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
-#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
@@ -30,7 +29,8 @@ const QColor kLineColours[] = {QColor(31, 119, 180), QColor(44, 160, 44),  QColo
 HistogramPanel::HistogramPanel(ProjectModel* model, SelectionResults* results, QWidget* parent)
     : QWidget(parent), model_(model), results_(results) {
   chart_ = new QChart;
-  chart_->legend()->setAlignment(Qt::AlignRight);
+  // A chart legend elides its entries at dock width: the percentiles are listed, colour-keyed, above the chart.
+  chart_->legend()->hide();
   chart_->setMargins(QMargins(4, 4, 4, 4));
   chart_->setBackgroundRoundness(0);
   view_ = new QChartView(chart_, this);
@@ -121,9 +121,18 @@ void HistogramPanel::draw(std::vector<float> heights, std::vector<std::pair<doub
   counts_.clear();
   lines_ = std::move(lines);
   title_ = title;
+  note_->setTextFormat(Qt::PlainText);
   note_->setText(title);
   heights.erase(std::remove_if(heights.begin(), heights.end(), [](float v) { return !std::isfinite(v); }), heights.end());
   if (heights.empty()) return;
+  QStringList keys;
+  for (size_t k = 0; k < lines_.size(); ++k)
+    keys << QString("<span style='color:%1'><b>p%2</b></span>&nbsp;%3")
+                .arg(kLineColours[k % (sizeof kLineColours / sizeof kLineColours[0])].name())
+                .arg(lines_[k].first)
+                .arg(lines_[k].second, 0, 'f', 3);
+  note_->setTextFormat(Qt::RichText);
+  note_->setText(tr("%1, %L2 points<br>%3 m").arg(title.toHtmlEscaped()).arg(heights.size()).arg(keys.join("&nbsp; ")));
   const auto [lo, hi] = std::minmax_element(heights.begin(), heights.end());
   const int bins = binCount(heights.size());
   binStart_ = *lo;
@@ -150,17 +159,19 @@ void HistogramPanel::draw(std::vector<float> heights, std::vector<std::pair<doub
   x->setLabelFormat("%.2f");
   x->setRange(binStart_, binStart_ + bins * binWidth_);
   x->applyNiceNumbers();
+  x->setTickCount(6);
   auto* y = new QValueAxis;
   y->setTitleText(tr("Points"));
   y->setLabelFormat("%d");
   y->setRange(0, peak * 1.08);
+  y->applyNiceNumbers();
   chart_->addAxis(x, Qt::AlignBottom);
   chart_->addAxis(y, Qt::AlignLeft);
   area->attachAxis(x);
   area->attachAxis(y);
   for (size_t k = 0; k < lines_.size(); ++k) {
     auto* line = new QLineSeries;
-    line->setName(QString("p%1  %2 m").arg(lines_[k].first).arg(lines_[k].second, 0, 'f', 3));
+    line->setName(QString("p%1 %2").arg(lines_[k].first).arg(lines_[k].second, 0, 'f', 3));
     line->append(lines_[k].second, 0);
     line->append(lines_[k].second, peak * 1.08);
     QPen pen(kLineColours[k % (sizeof kLineColours / sizeof kLineColours[0])]);

@@ -37,6 +37,7 @@ SelectionDocks::SelectionDocks(QMainWindow* w, ProjectModel* model, JobRunner* j
   QDockWidget* histDock = dock(tr("Height histogram"), "histogramDock", histogram_, Qt::RightDockWidgetArea);
   w->splitDockWidget(panelDock, histDock, Qt::Vertical);
   w->resizeDocks({panelDock}, {340}, Qt::Horizontal);
+  w->resizeDocks({panelDock, histDock}, {420, 400}, Qt::Vertical);
   stats_ = new SelectionTablePanel(SelectionTablePanel::Kind::Statistics, model, results_, w);
   plants_ = new SelectionTablePanel(SelectionTablePanel::Kind::Plants, model, results_, w);
   QDockWidget* statsDock = dock(tr("Selection statistics"), "selectionStatsDock", stats_, Qt::BottomDockWidgetArea);
@@ -47,6 +48,10 @@ SelectionDocks::SelectionDocks(QMainWindow* w, ProjectModel* model, JobRunner* j
     tabWith->raise();
   }
   for (SelectionTablePanel* p : {stats_, plants_}) connect(p, &SelectionTablePanel::failed, this, error);
+  connect(results_, &SelectionResults::routineDone, this, [statsDock, plantsDock](const SelectionRoutine& r) {
+    if (r.clustering != SelectionClustering::None) plantsDock->raise();
+    else if (r.heights) statsDock->raise();
+  });
 }
 
 }  // namespace cc::ui
