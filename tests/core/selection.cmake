@@ -1,0 +1,1 @@
+list(APPEND CORE_TEST_SOURCES core/test_selection.cpp)
