@@ -22,6 +22,7 @@
 #include "actions/ToolActions.h"
 #include "commands/ProjectCommands.h"
 #include "cropcloud/io.h"
+#include "cropcloud/plots.h"
 #include "cropcloud/synth.h"
 #include "jobs/JobRunner.h"
 #include "jobs/SelectionResults.h"
@@ -359,6 +360,24 @@ void SelectionTest::histogramShowsTheTablePercentiles() {
   QCOMPARE(int(hist->lines().size()), 7);
   QVERIFY(hist->lines().back().second <= tall->heightM + f.scene.potHeightM + 0.02);
   w.model()->undoStack()->undo();
+
+  // A plot picked in the Plots table: a one-plot grid laid by hand over strip 3; every point of its box counts.
+  const auto box3 = f.stripBox(2);
+  PlotGrid g;
+  g.origin = box3[0];
+  g.plotLengthM = g.colPitchM = box3[1].x() - box3[0].x();
+  g.plotWidthM = g.rowPitchM = box3[3].y() - box3[0].y();
+  g.rows = g.cols = 1;
+  w.model()->undoStack()->push(
+      new ui::SetPlotGridCommand(w.model(), plotGridToJson(g), measurePlots(m, g, *w.model()->ground()), "Grid"));
+  w.model()->selectPlot(0);
+  QCOMPARE(hist->subject(), ui::HistogramPanel::Subject::Plot);
+  total = 0;
+  for (int c : hist->counts()) total += c;
+  QCOMPARE(size_t(total), heightsInBox(m, box3, f.scene.floorZ, 0).size());
+  QVERIFY(hist->title().contains("R01C01"));
+  w.model()->undoStack()->undo();
+
   w.model()->selectSelection(-1);
   w.model()->selectSelection(0);
   QCOMPARE(hist->subject(), ui::HistogramPanel::Subject::Selection);

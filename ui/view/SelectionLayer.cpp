@@ -129,7 +129,8 @@ void SelectionLayer::redraw() {
         const PlantTraits& t = r->traits[p];
         const double half = std::clamp(0.2 * t.crownWidthM, 0.01, 0.5);
         plants_.cross(at(t.position.head<2>(), 0.02), half, colours::white);
-        plants_.label(at(t.position.head<2>(), 0.02), QString::number(p + 1));
+        // Beside the cross, so the number and the centroid both stay readable.
+        plants_.label(at(t.position.head<2>() + Eigen::Vector2d(half, half), 0.02), QString::number(p + 1));
       }
     }
   }
