@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -201,6 +202,8 @@ void AnnotateTest::placeLabelEditSaveAndRun() {
   QCOMPARE(plotCell(plots, "R03C04", "annotations"), QString("missing plants"));
   renderNow(mw);
   QVERIFY(mw.view()->saveScreenshot(scratchPath("annotate.png")));
+  if (auto* dock = qobject_cast<QDockWidget*>(panel->parentWidget())) dock->raise();
+  QVERIFY(mw.grab().save(scratchPath("annotate_window.png")));
 
   // GeoJSON: points and closed polygons in the original frame.
   const QString geojson = scratchPath("annotations.geojson");

@@ -82,6 +82,16 @@ void PlotEditTest::moveRotateToggleNudge() {
   const Eigen::Vector2d r = handle - pivot;
   const Eigen::Vector2d target = pivot + Eigen::Vector2d(std::cos(turn) * r.x() - std::sin(turn) * r.y(),
                                                          std::sin(turn) * r.x() + std::cos(turn) * r.y());
+  // While dragging, the turned grid is drawn live; Escape drops the drag and leaves the grid as it was.
+  pressAt(mw, lift(mw, handle));
+  moveTo(mw, lift(mw, 0.5 * (handle + target)));
+  moveTo(mw, lift(mw, target));
+  renderNow(mw);
+  QVERIFY(mw.view()->saveScreenshot(scratchPath("plot_edit_rotating.png")));
+  QTest::keyClick(mw.view(), Qt::Key_Escape);
+  releaseAt(mw, lift(mw, target));
+  QVERIFY(waitForJobs(*w));
+  QCOMPARE(model->plotGrid()->angleRad, g0.angleRad);
   steps = undo->index();
   dragFromTo(mw, lift(mw, handle), lift(mw, target));
   QVERIFY(waitForJobs(*w));

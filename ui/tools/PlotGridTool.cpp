@@ -15,8 +15,9 @@ double extentV(const PlotGrid& g) { return (g.rows - 1) * g.rowPitchM + g.plotWi
 Eigen::Vector2d centreOf(const PlotGrid& g) {
   return g.origin + 0.5 * extentU(g) * axisU(g) + 0.5 * extentV(g) * axisV(g);
 }
-// The handle sits beyond the middle of the grid's far edge along the plot length, clear of the plots.
-double handleDistanceM(const PlotGrid& g) { return std::max(1.5, 0.08 * extentU(g)); }
+// The handle sits beyond the middle of the grid's far side across the rows, clear of the plots (and of the colour
+// legend at the view's right edge).
+double handleDistanceM(const PlotGrid& g) { return std::max(1.0, 0.08 * extentV(g)); }
 double handleRadiusM(const PlotGrid& g) { return std::max(0.3, 0.015 * std::max(extentU(g), extentV(g))); }
 Eigen::Vector2d rotate(const Eigen::Vector2d& p, double a) {
   return {std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y()};
@@ -56,7 +57,7 @@ std::optional<Eigen::Vector2d> PlotGridTool::centre() const {
 std::optional<Eigen::Vector2d> PlotGridTool::rotationHandle() const {
   const PlotGrid* g = base();
   if (!g || !model_->hasMap()) return std::nullopt;
-  return toLocal(centreOf(*g) + (0.5 * extentU(*g) + handleDistanceM(*g)) * axisU(*g));
+  return toLocal(centreOf(*g) + (0.5 * extentV(*g) + handleDistanceM(*g)) * axisV(*g));
 }
 
 int PlotGridTool::cellAt(const PlotGrid& g, const Eigen::Vector2d& local) const {
@@ -262,12 +263,12 @@ void PlotGridTool::drawPreview(Overlay& o, double z) const {
       o.polyline(ring, true, c.enabled ? colours::white : Rgb{150, 150, 150});
     }
   }
-  // The rotation handle: a spoke from the far edge's middle to a ring with a cross in it.
-  const Eigen::Vector2d u = axisU(shown), c = centreOf(shown);
-  const Eigen::Vector2d edge = c + 0.5 * extentU(shown) * u;
-  const Eigen::Vector2d handle = edge + handleDistanceM(shown) * u;
+  // The rotation handle: a spoke from the far side's middle to a ring with a cross in it.
+  const Eigen::Vector2d v = axisV(shown), c = centreOf(shown);
+  const Eigen::Vector2d edge = c + 0.5 * extentV(shown) * v;
+  const Eigen::Vector2d handle = edge + handleDistanceM(shown) * v;
   const double r = handleRadiusM(shown);
-  o.segment(at(edge), at(handle - r * u), colours::yellow);
+  o.segment(at(edge), at(handle - r * v), colours::yellow);
   o.circle(at(handle), r, colours::yellow, 36);
   o.cross(at(handle), 0.5 * r, colours::yellow);
   o.cross(at(c), 0.5 * r, colours::yellow);

@@ -1,5 +1,5 @@
 // PlotGridTool (issue 5 tool 3, seed 000's hand-laid grid made editable): in the top view, drag inside the grid to
-// move it, drag the round handle beyond its far edge to rotate it about its centre, click a plot to select it (its
+// move it, drag the round handle beyond its far side to rotate it about its centre, click a plot to select it (its
 // table row follows), Ctrl+click a plot to disable or re-enable it, Shift+drag a plot (or the arrow keys on the
 // selected plot) to nudge it alone, Delete disables the selected plot. The grid follows the mouse live; on release the
 // edit goes out as gridEdited, which the Plots panel measures and stores as one undo step.

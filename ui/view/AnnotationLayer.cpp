@@ -34,7 +34,11 @@ void drawAnnotations(const ProjectModel& model, Overlay& o, double z) {
     o.polyline(ring, true, c);
     if (selected)
       for (const auto& p : ring) o.marker(p, c);
-    o.label(at(ringCentroid(a.vertices)), text);
+    // Above the highest vertex, clear of the plot ids drawn at plot centres.
+    Eigen::Vector2d top = a.vertices.front();
+    for (const auto& v : a.vertices)
+      if (v.y() > top.y()) top = v;
+    o.label(at(top) + Eigen::Vector3d(0, 0.25, 0), text);
   }
   o.commit();
 }

@@ -165,3 +165,12 @@ void Overlay::setVisible(bool on) {
 }
 
 }  // namespace cc::ui
+
+namespace cc::ui {
+
+void Overlay::setLabelColour(Rgb c) {
+  auto* mapper = vtkLabeledDataMapper::SafeDownCast(labelsActor_->GetMapper());
+  if (mapper) mapper->GetLabelTextProperty()->SetColor(c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+}
+
+}  // namespace cc::ui

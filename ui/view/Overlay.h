@@ -35,6 +35,8 @@ class Overlay {
   // Uploads what was added since clear() to VTK.
   void commit();
   void setVisible(bool on);
+  // Colour of this overlay's labels (white by default), so one layer's text stands apart from another's.
+  void setLabelColour(Rgb c);
 
  private:
   std::vector<Eigen::Vector3d> pts_;

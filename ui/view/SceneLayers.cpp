@@ -86,6 +86,9 @@ void drawPlots(const ProjectModel& model, Overlay& o, double z) {
   for (const PlotCell& c : plotCells(*model.plotGrid())) {
     if (!c.enabled) {
       for (int k = 0; k < 4; ++k) o.dashed(at(c.corners[k]), at(c.corners[(k + 1) % 4]), 0.3, 0.3, disabledColour);
+      o.dashed(at(c.corners[0]), at(c.corners[2]), 0.3, 0.3, disabledColour);
+      o.dashed(at(c.corners[1]), at(c.corners[3]), 0.3, 0.3, disabledColour);
+      o.label(at(c.centre), QString::fromStdString(c.id) + " off");
       continue;
     }
     std::vector<Eigen::Vector3d> ring;

@@ -21,6 +21,7 @@ ScenePresenter::ScenePresenter(ProjectModel* model, CloudView* view, QObject* pa
   });
   connect(model_, &ProjectModel::selectedPlotChanged, this, &ScenePresenter::redrawOverlays);
   annotations_.attach(view_->renderer());
+  annotations_.setLabelColour({255, 140, 235});
   connect(model_, &ProjectModel::annotationsChanged, this, &ScenePresenter::redrawOverlays);
   connect(model_, &ProjectModel::selectedAnnotationChanged, this, &ScenePresenter::redrawOverlays);
   preview_.attach(view_->renderer());
