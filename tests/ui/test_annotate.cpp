@@ -204,6 +204,8 @@ void AnnotateTest::placeLabelEditSaveAndRun() {
   QVERIFY(mw.view()->saveScreenshot(scratchPath("annotate.png")));
   if (auto* dock = qobject_cast<QDockWidget*>(panel->parentWidget())) dock->raise();
   QVERIFY(mw.grab().save(scratchPath("annotate_window.png")));
+  if (auto* dock = qobject_cast<QDockWidget*>(mw.plotsPanel()->parentWidget())) dock->raise();
+  QVERIFY(mw.grab().save(scratchPath("annotate_plots_table.png")));
 
   // GeoJSON: points and closed polygons in the original frame.
   const QString geojson = scratchPath("annotations.geojson");

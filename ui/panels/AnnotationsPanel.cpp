@@ -38,7 +38,7 @@ AnnotationsPanel::AnnotationsPanel(ProjectModel* model, AnnotateTool* tool, QWid
                                  {tr("Note"), "note", 0, K::Text, true},
                                  {tr("X"), "x", 3},
                                  {tr("Y"), "y", 3},
-                                 {tr("Area (m2)"), "area_m2", 2},
+                                 {tr("Area (m\u00b2)"), "area_m2", 2},
                                  {tr("Plots"), "plots", 0, K::Text},
                                  {tr("Trees"), "trees", 0, K::Text}},
                                 this);

@@ -77,6 +77,7 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   view_ = new QTableView(this);
   view_->setModel(sorted_);
   view_->setSortingEnabled(true);
+  view_->sortByColumn(1, Qt::AscendingOrder);  // by plot number, as the CSV lists them
   view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   view_->setSelectionMode(QAbstractItemView::SingleSelection);
   view_->setAlternatingRowColors(true);

@@ -30,7 +30,11 @@ QString tableAsTsv(const QTableView* view) {
   lines << header.join('\t');
   for (int r : rows) {
     QStringList f;
-    for (int c : cols) f << m->index(r, c).data(Qt::DisplayRole).toString();
+    for (int c : cols) {
+      // Check columns (flags) show a box, not text: copy their 1/0.
+      const QVariant shown = m->index(r, c).data(Qt::DisplayRole);
+      f << (shown.isValid() ? shown : m->index(r, c).data(Qt::EditRole)).toString();
+    }
     lines << f.join('\t');
   }
   return lines.join('\n') + '\n';
