@@ -186,6 +186,11 @@ void PlotGridTool::selectCell(int cell) {
 }
 
 void PlotGridTool::send(PlotGrid g, const QString& text) {
+  // A drag that ends where it began changes nothing: no edit would land to clear the preview.
+  if (plotGridToJson(g) == model_->project().plotGridJson) {
+    preview_.reset();
+    return;
+  }
   preview_ = g;
   emit gridEdited(g, text);
 }
