@@ -1,6 +1,8 @@
 // ui_tests: runs every GUI test class; exits 77 (CTest: skipped) when there is no display to open windows on.
 #include <QApplication>
+#include <QDir>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
@@ -20,6 +22,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ui_tests: no display (run under xvfb-run, as ./test.sh does); skipping\n");
     return 77;
   }
+  // Test mode keeps settings and recovery files under $HOME/.qttest; a HOME of its own per run stops parallel runs
+  // (other build folders, CI next to a developer) from deleting each other's recovery files mid-test.
+  QTemporaryDir home(QDir::tempPath() + "/cropcloud-ui-tests-XXXXXX");
+  if (home.isValid()) qputenv("HOME", home.path().toLocal8Bit());
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setApplicationName("cropcloud-ui-tests");
