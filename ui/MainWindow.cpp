@@ -19,6 +19,8 @@
 #include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
 #include "jobs/JobRunner.h"
+#include "panels/DatedMapsPanel.h"
+#include "panels/GrowthChartPanel.h"
 #include "panels/LayersPanel.h"
 #include "panels/PlotsPanel.h"
 #include "panels/TreesPanel.h"
@@ -122,6 +124,29 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(treesDock, plotsDock);
   treesDock->raise();
   connect(plots_, &PlotsPanel::failed, this, [this](const QString& t, const QString& m) { dialogs_.error(t, m); });
+  buildGrowthDocks(zrefDock, plotsDock);
+  treesDock->raise();
+}
+
+// Growth over time (issue 6): the dated maps beside the z-ref, the chart beside the plots table.
+void MainWindow::buildGrowthDocks(QDockWidget* besideMaps, QDockWidget* besideChart) {
+  datedMaps_ = new DatedMapsPanel(model_, this);
+  auto* mapsDock = new QDockWidget(tr("Dated maps"), this);
+  mapsDock->setObjectName("datedMapsDock");
+  mapsDock->setWidget(datedMaps_);
+  tabifyDockWidget(besideMaps, mapsDock);
+  besideMaps->raise();
+  growth_ = new GrowthChartPanel(model_, jobs_, this);
+  auto* growthDock = new QDockWidget(tr("Growth"), this);
+  growthDock->setObjectName("growthDock");
+  growthDock->setWidget(growth_);
+  tabifyDockWidget(besideChart, growthDock);
+  auto error = [this](const QString& t, const QString& m) { dialogs_.error(t, m); };
+  connect(datedMaps_, &DatedMapsPanel::failed, this, error);
+  connect(growth_, &GrowthChartPanel::failed, this, error);
+  connect(fileActions_, &FileActions::addDatedMapRequested, datedMaps_, &DatedMapsPanel::requestAddDatedMap);
+  connect(fileActions_, &FileActions::addDatedMapRequested, mapsDock, &QDockWidget::raise);
+  connect(growth_, &GrowthChartPanel::computed, growthDock, &QDockWidget::raise);
 }
 
 void MainWindow::wireStatusBar() {

@@ -5,6 +5,7 @@
 
 #include "Dialogs.h"
 
+class QDockWidget;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -14,6 +15,8 @@ class CloudView;
 class DocumentController;
 class FileActions;
 class JobRunner;
+class DatedMapsPanel;
+class GrowthChartPanel;
 class LayersPanel;
 class PlotsPanel;
 class ProjectModel;
@@ -43,6 +46,8 @@ class MainWindow : public QMainWindow {
   ZRefPanel* zrefPanel() const { return zref_; }
   LayersPanel* layersPanel() const { return layers_; }
   FileActions* fileActions() const { return fileActions_; }
+  DatedMapsPanel* datedMapsPanel() const { return datedMaps_; }
+  GrowthChartPanel* growthPanel() const { return growth_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -51,6 +56,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  void buildGrowthDocks(QDockWidget* besideMaps, QDockWidget* besideChart);
   void buildEditMenu();
   void wireStatusBar();
   void updateTitle();
@@ -68,6 +74,8 @@ class MainWindow : public QMainWindow {
   PlotsPanel* plots_ = nullptr;
   ZRefPanel* zref_ = nullptr;
   LayersPanel* layers_ = nullptr;
+  DatedMapsPanel* datedMaps_ = nullptr;
+  GrowthChartPanel* growth_ = nullptr;
   QLabel *coords_, *count_;
   QProgressBar* progress_;
   QPushButton* cancel_;

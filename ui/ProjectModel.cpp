@@ -1,6 +1,7 @@
 #include "ProjectModel.h"
 
 #include <QFileInfo>
+#include <algorithm>
 #include <cmath>
 
 #include "cropcloud/error.h"
@@ -36,7 +37,13 @@ double ProjectModel::canopyMinHeightM() const {
 void ProjectModel::setMap(LoadedMap m) {
   loaded_ = std::move(m);
   const std::string path = QFileInfo(QString::fromStdString(loaded_.map->sourcePath)).absoluteFilePath().toStdString();
-  project_.mapPaths = {path.empty() ? loaded_.map->sourcePath : path};
+  const std::string shown = path.empty() ? loaded_.map->sourcePath : path;
+  // Another map replaces the dated series; the same map keeps its date.
+  const bool same = !project_.mapPaths.empty() && project_.mapPaths.front() == shown;
+  const std::string date = same && !project_.mapDates.empty() ? project_.mapDates.front() : std::string();
+  project_.mapPaths = {shown};
+  project_.mapDates = date.empty() ? std::vector<std::string>{} : std::vector<std::string>{date};
+  emit mapsChanged();
   project_.offset = loaded_.map->offset;
   emit mapChanged();
   recomputeGround();
@@ -61,6 +68,35 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   recomputeGround();
   recomputeTrees();
   emit activeFurrowChanged(project_.activeFurrow);
+  emit mapsChanged();
+  emit growthRegionChanged();
+}
+
+void ProjectModel::insertMap(int index, const std::string& path, const std::string& date) {
+  project_.mapDates.resize(project_.mapPaths.size());
+  index = std::clamp(index, 1, int(project_.mapPaths.size()));
+  project_.mapPaths.insert(project_.mapPaths.begin() + index, path);
+  project_.mapDates.insert(project_.mapDates.begin() + index, date);
+  emit mapsChanged();
+}
+
+void ProjectModel::removeMap(int index) {
+  if (index < 1 || index >= int(project_.mapPaths.size())) return;
+  project_.mapPaths.erase(project_.mapPaths.begin() + index);
+  if (index < int(project_.mapDates.size())) project_.mapDates.erase(project_.mapDates.begin() + index);
+  emit mapsChanged();
+}
+
+void ProjectModel::setMapDate(int index, const std::string& date) {
+  if (index < 0 || index >= int(project_.mapPaths.size())) return;
+  project_.mapDates.resize(project_.mapPaths.size());
+  project_.mapDates[size_t(index)] = date;
+  emit mapsChanged();
+}
+
+void ProjectModel::setGrowthRegion(const std::vector<Eigen::Vector2d>& polygon) {
+  project_.growthRegion = polygon;
+  emit growthRegionChanged();
 }
 
 void ProjectModel::setPath(const QString& path) {

@@ -70,6 +70,12 @@ class ProjectModel : public QObject {
   // The measurement of a grid that arrived without one (an opened project); ignored when the grid has changed since.
   void setPlotTableFor(const std::string& gridJson, const PlotTable& table);
 
+  // Dated maps and the growth region (issue 6). index 0 is the shown map; dates are ISO text, "" = not set.
+  void insertMap(int index, const std::string& path, const std::string& date);
+  void removeMap(int index);  // index >= 1: the shown map stays
+  void setMapDate(int index, const std::string& date);
+  void setGrowthRegion(const std::vector<Eigen::Vector2d>& polygon);
+
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
   void selectTree(int index);
@@ -86,6 +92,8 @@ class ProjectModel : public QObject {
   void parametersChanged();
   void plotGridChanged();
   void selectedPlotChanged(int index);
+  void mapsChanged();  // the list of maps or their dates
+  void growthRegionChanged();
 
  private:
   void recomputeGround();

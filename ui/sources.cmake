@@ -7,8 +7,11 @@ list(APPEND UI_SOURCES
   actions/ToolActions.cpp actions/ToolActions.h
   actions/ViewActions.cpp actions/ViewActions.h
   commands/ProjectCommands.cpp commands/ProjectCommands.h
+  commands/GrowthCommands.cpp commands/GrowthCommands.h
   jobs/JobRunner.cpp jobs/JobRunner.h
   jobs/TreeMetrics.cpp jobs/TreeMetrics.h
+  panels/DatedMapsPanel.cpp panels/DatedMapsPanel.h
+  panels/GrowthChartPanel.cpp panels/GrowthChartPanel.h
   panels/LayersPanel.cpp panels/LayersPanel.h
   panels/PlotsPanel.cpp panels/PlotsPanel.h
   panels/ResultTableModel.cpp panels/ResultTableModel.h

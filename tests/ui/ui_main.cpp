@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "test_documents.h"
+#include "test_growth.h"
 #include "test_orchard_workflow.h"
 #include "test_plots.h"
 
@@ -33,6 +34,10 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::PlotsTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::GrowthTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   return failed == 0 ? 0 : 1;

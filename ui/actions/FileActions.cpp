@@ -26,6 +26,7 @@ FileActions::FileActions(QMainWindow* w, DocumentController* docs, CloudView* vi
     if (!p.isEmpty() && docs_->confirmDiscard()) docs_->openProject(p);
   });
   recent_ = file->addMenu(tr("Open &recent"));
+  file->addAction(tr("Add &dated map..."), this, &FileActions::addDatedMapRequested);
   file->addSeparator();
   file->addAction(tr("&Save project"), docs_, &DocumentController::save, QKeySequence::Save);
   file->addAction(tr("Save project &as..."), this, [this] {

@@ -16,6 +16,9 @@ class FileActions : public QObject {
   FileActions(QMainWindow* window, DocumentController* docs, CloudView* view, Dialogs* dialogs);
   void openAny(const QString& path);  // .cropcloud -> project, anything else -> map
 
+ signals:
+  void addDatedMapRequested();  // File > Add dated map... (handled by the dated maps panel)
+
  private:
   void rebuildRecent();
   QMainWindow* window_;

@@ -1,0 +1,71 @@
+// Undoable edits of the dated-map series and the growth region (issue 6): adding or removing a dated map, editing a
+// map's date, setting the pasture region and its perimeter band width.
+#pragma once
+#include <Eigen/Core>
+#include <QUndoCommand>
+#include <string>
+#include <vector>
+
+namespace cc::ui {
+class ProjectModel;
+
+class AddDatedMapCommand : public QUndoCommand {
+ public:
+  AddDatedMapCommand(ProjectModel* m, std::string path, std::string date);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  std::string path_, date_;
+  int index_ = -1;
+};
+
+class RemoveDatedMapCommand : public QUndoCommand {
+ public:
+  RemoveDatedMapCommand(ProjectModel* m, int index);  // index >= 1
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  int index_;
+  std::string path_, date_;
+};
+
+class SetMapDateCommand : public QUndoCommand {
+ public:
+  SetMapDateCommand(ProjectModel* m, int index, std::string date);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  int index_;
+  std::string before_, after_;
+};
+
+class SetGrowthRegionCommand : public QUndoCommand {
+ public:
+  SetGrowthRegionCommand(ProjectModel* m, std::vector<Eigen::Vector2d> polygon, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  std::vector<Eigen::Vector2d> before_, after_;
+};
+
+// The width of the mowed band around the region (project parameter "growth_perimeter_width_m").
+class SetPerimeterWidthCommand : public QUndoCommand {
+ public:
+  SetPerimeterWidthCommand(ProjectModel* m, double widthM);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  double before_, after_;
+};
+
+}  // namespace cc::ui

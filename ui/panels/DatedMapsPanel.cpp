@@ -1,0 +1,207 @@
+#include "panels/DatedMapsPanel.h"
+
+#include <QComboBox>
+#include <QDate>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "ProjectModel.h"
+#include "commands/GrowthCommands.h"
+#include "cropcloud/error.h"
+#include "cropcloud/geo.h"
+#include "cropcloud/growth.h"
+
+namespace cc::ui {
+
+DatedMapsPanel::DatedMapsPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+  table_ = new QTableWidget(0, 2, this);
+  table_->setHorizontalHeaderLabels({tr("Map"), tr("Date")});
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  table_->verticalHeader()->setVisible(false);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                          QAbstractItemView::AnyKeyPressed);
+  auto* add = new QPushButton(tr("Add dated map..."), this);
+  remove_ = new QPushButton(tr("Remove"), this);
+  remove_->setToolTip(tr("Remove the selected map from the series (the shown map stays)"));
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(add);
+  buttons->addWidget(remove_);
+
+  region_ = new QLabel(this);
+  region_->setWordWrap(true);
+  auto* fromFile = new QPushButton(tr("From GeoJSON..."), this);
+  selections_ = new QComboBox(this);
+  fromSelection_ = new QPushButton(tr("Use"), this);
+  auto* regionRow = new QHBoxLayout;
+  regionRow->addWidget(fromFile);
+  regionRow->addWidget(selections_, 1);
+  regionRow->addWidget(fromSelection_);
+  width_ = new QDoubleSpinBox(this);
+  width_->setRange(0.05, 50);
+  width_->setDecimals(2);
+  width_->setSingleStep(0.25);
+  width_->setSuffix(" m");
+  width_->setKeyboardTracking(false);
+  width_->setToolTip(tr("Width of the mowed band outside the region whose least-squares plane is each date's ground "
+                        "(seed 000)"));
+  auto* form = new QFormLayout;
+  form->addRow(tr("Region:"), region_);
+  form->addRow(regionRow);
+  form->addRow(tr("Perimeter band:"), width_);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(table_, 1);
+  layout->addLayout(buttons);
+  layout->addLayout(form);
+
+  connect(add, &QPushButton::clicked, this, &DatedMapsPanel::requestAddDatedMap);
+  connect(remove_, &QPushButton::clicked, this, [this] {
+    const int row = table_->currentRow();
+    if (row >= 1) model_->undoStack()->push(new RemoveDatedMapCommand(model_, row));
+  });
+  connect(fromFile, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Growth region"), {}, tr("GeoJSON (*.geojson *.json)"));
+    if (!p.isEmpty()) setRegionFromGeoJson(p);
+  });
+  connect(fromSelection_, &QPushButton::clicked, this, &DatedMapsPanel::regionFromSelection);
+  connect(width_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
+    if (!refreshing_) model_->undoStack()->push(new SetPerimeterWidthCommand(model_, v));
+  });
+  connect(table_, &QTableWidget::itemChanged, this, &DatedMapsPanel::dateEdited);
+  connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) { remove_->setEnabled(row >= 1); });
+  connect(model_, &ProjectModel::mapsChanged, this, &DatedMapsPanel::refresh);
+  connect(model_, &ProjectModel::growthRegionChanged, this, &DatedMapsPanel::refresh);
+  connect(model_, &ProjectModel::parametersChanged, this, &DatedMapsPanel::refresh);
+  connect(model_, &ProjectModel::projectReset, this, &DatedMapsPanel::refresh);
+  refresh();
+}
+
+void DatedMapsPanel::refresh() {
+  refreshing_ = true;
+  const Project& p = model_->project();
+  {
+    const QSignalBlocker block(table_);
+    table_->setRowCount(int(p.mapPaths.size()));
+    // Items are updated in place: a refresh can run inside the itemChanged signal of the very cell edited.
+    auto cell = [this](int row, int col) {
+      QTableWidgetItem* item = table_->item(row, col);
+      if (!item) {
+        item = new QTableWidgetItem;
+        if (col == 0) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+        else item->setToolTip(tr("ISO date YYYY-MM-DD; double-click to edit"));
+        table_->setItem(row, col, item);
+      }
+      return item;
+    };
+    for (size_t k = 0; k < p.mapPaths.size(); ++k) {
+      const QString path = QString::fromStdString(p.mapPaths[k]);
+      QTableWidgetItem* name = cell(int(k), 0);
+      name->setText(QFileInfo(path).fileName() + (k == 0 ? tr(" (shown)") : QString()));
+      name->setToolTip(path);
+      cell(int(k), 1)->setText(QString::fromStdString(k < p.mapDates.size() ? p.mapDates[k] : std::string()));
+    }
+  }
+  remove_->setEnabled(table_->currentRow() >= 1);
+  const auto it = p.parameters.find("growth_perimeter_width_m");
+  width_->setValue(it != p.parameters.end() ? it->second : PastureGrowthParams{}.perimeterWidthM);
+  if (p.growthRegion.size() >= 3) {
+    const double area = std::abs(ringArea(p.growthRegion));
+    region_->setText(tr("%1 vertices, %2 m²").arg(p.growthRegion.size()).arg(area, 0, 'f', 1));
+  } else {
+    region_->setText(tr("none (needed for the pasture method)"));
+  }
+  selections_->clear();
+  for (const SelectionShape& s : p.selections)
+    if (s.polygon.size() >= 3) selections_->addItem(QString::fromStdString(s.name.empty() ? "selection" : s.name));
+  selections_->setEnabled(selections_->count() > 0);
+  fromSelection_->setEnabled(selections_->count() > 0);
+  refreshing_ = false;
+}
+
+void DatedMapsPanel::dateEdited(QTableWidgetItem* item) {
+  if (refreshing_ || item->column() != 1) return;
+  const int row = item->row();
+  const std::string text = item->text().trimmed().toStdString();
+  try {
+    const std::string date = text.empty() ? text : parseIsoDate(text, "date");
+    const Project& p = model_->project();
+    const std::string before = row < int(p.mapDates.size()) ? p.mapDates[size_t(row)] : std::string();
+    if (date != before) model_->undoStack()->push(new SetMapDateCommand(model_, row, date));
+    else refresh();
+  } catch (const Error& e) {
+    refresh();
+    emit failed(tr("Map date"), QString::fromStdString(e.what()));
+  }
+}
+
+void DatedMapsPanel::requestAddDatedMap() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Add dated map"), {}, tr("Point clouds (*.las *.laz *.pcd *.ply *.xyz *.txt *.csv *.asc *.pts)"));
+  if (path.isEmpty()) return;
+  QString proposed = QDate::currentDate().toString(Qt::ISODate);
+  try {
+    const std::string fromFile = lasCreationDate(path.toStdString());
+    if (!fromFile.empty()) proposed = QString::fromStdString(fromFile);
+  } catch (const Error&) {
+    // An unreadable header date is not fatal here: the user types the date.
+  }
+  bool ok = false;
+  const QString date = QInputDialog::getText(this, tr("Date of %1").arg(QFileInfo(path).fileName()),
+                                             tr("Flight date (YYYY-MM-DD):"), QLineEdit::Normal, proposed, &ok);
+  if (ok) addDatedMap(path, date);
+}
+
+bool DatedMapsPanel::addDatedMap(const QString& path, const QString& date) {
+  if (!model_->hasMap()) {
+    emit failed(tr("Add dated map"), tr("Open the first map of the field before adding more dates."));
+    return false;
+  }
+  try {
+    const std::string d = date.trimmed().isEmpty() ? std::string() : parseIsoDate(date.trimmed().toStdString(), "date");
+    model_->undoStack()->push(new AddDatedMapCommand(model_, QFileInfo(path).absoluteFilePath().toStdString(), d));
+    return true;
+  } catch (const Error& e) {
+    emit failed(tr("Add dated map"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool DatedMapsPanel::setRegionFromGeoJson(const QString& path) {
+  try {
+    const std::vector<Region> regions = readGeoJsonRegions(path.toStdString());
+    if (regions.empty() || regions.front().polygons.empty())
+      throwInput(path.toStdString(), "the file holds no polygon");
+    model_->undoStack()->push(new SetGrowthRegionCommand(model_, regions.front().polygons.front().outer,
+                                                         tr("Growth region from %1").arg(QFileInfo(path).fileName())));
+    return true;
+  } catch (const Error& e) {
+    emit failed(tr("Growth region"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void DatedMapsPanel::regionFromSelection() {
+  const int pick = selections_->currentIndex();
+  int seen = -1;
+  for (const SelectionShape& s : model_->project().selections) {
+    if (s.polygon.size() < 3 || ++seen != pick) continue;
+    model_->undoStack()->push(new SetGrowthRegionCommand(model_, s.polygon, tr("Growth region from selection")));
+    return;
+  }
+}
+
+}  // namespace cc::ui
