@@ -105,6 +105,7 @@ void MainWindow::buildDocks() {
   layers_->addLayer("zref", tr("Z-ref (picked points, plane)"));
   layers_->addLayer("trees", tr("Trees and furrows"));
   layers_->addLayer("plots", tr("Plot grid"));
+  layers_->addLayer("growth", tr("Growth region"));
   connect(layers_, &LayersPanel::layerToggled, scene_, &ScenePresenter::setLayerVisible);
   dock(tr("Layers"), "layersDock", layers_, Qt::LeftDockWidgetArea);
   zref_ = new ZRefPanel(model_, this);

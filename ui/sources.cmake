@@ -23,6 +23,7 @@ list(APPEND UI_SOURCES
   tools/ZRefTool.cpp tools/ZRefTool.h
   view/CloudView.cpp view/CloudView.h
   view/Colouring.cpp view/Colouring.h
+  view/GrowthLayer.cpp view/GrowthLayer.h
   view/Overlay.cpp view/Overlay.h
   view/PickIndex.cpp view/PickIndex.h
   view/PointLayer.cpp view/PointLayer.h

@@ -5,6 +5,7 @@
 #include "ProjectModel.h"
 #include "tools/Tool.h"
 #include "view/CloudView.h"
+#include "view/GrowthLayer.h"
 #include "view/SceneLayers.h"
 
 namespace cc::ui {
@@ -20,6 +21,9 @@ ScenePresenter::ScenePresenter(ProjectModel* model, CloudView* view, QObject* pa
   });
   connect(model_, &ProjectModel::selectedPlotChanged, this, &ScenePresenter::redrawOverlays);
   preview_.attach(view_->renderer());
+  growth_.attach(view_->renderer());
+  connect(model_, &ProjectModel::growthRegionChanged, this, &ScenePresenter::redrawOverlays);
+  connect(model_, &ProjectModel::parametersChanged, this, &ScenePresenter::redrawOverlays);
   // Recolouring touches every point: coalesce bursts (a drag) into one pass.
   recolourTimer_.setSingleShot(true);
   recolourTimer_.setInterval(120);
@@ -97,6 +101,7 @@ void ScenePresenter::redrawOverlays() {
   drawZRef(*model_, zref_);
   drawTrees(*model_, trees_, overlayZ());
   drawPlots(*model_, plots_, overlayZ());
+  drawGrowthRegion(*model_, growth_, overlayZ());
   preview_.clear();
   if (tool_) tool_->drawPreview(preview_, overlayZ() + 0.01);
   preview_.commit();
@@ -108,6 +113,7 @@ void ScenePresenter::setLayerVisible(const QString& id, bool on) {
   if (id == "zref") zref_.setVisible(on);
   if (id == "trees") trees_.setVisible(on);
   if (id == "plots") plots_.setVisible(on);
+  if (id == "growth") growth_.setVisible(on);
   view_->requestRender();
 }
 

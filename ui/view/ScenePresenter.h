@@ -40,6 +40,7 @@ class ScenePresenter : public QObject {
   CloudView* view_;
   Tool* tool_ = nullptr;
   Overlay zref_, trees_, plots_, preview_;
+  Overlay growth_{2.0};  // the growth region and its perimeter band (issue 6)
   ColourBy colourBy_ = ColourBy::Elevation;
   bool hideBelow_ = false;
   double marginM_ = 0.15;
