@@ -4,6 +4,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QListWidget>
 #include <QTableWidget>
 #include <QTest>
 #include <QUndoStack>
@@ -18,6 +19,8 @@
 #include "cropcloud/synth.h"
 #include "jobs/JobRunner.h"
 #include "panels/DatedMapsPanel.h"
+#include "commands/ProjectCommands.h"
+#include "cropcloud/plot_grid.h"
 #include "panels/GrowthChartPanel.h"
 #include "ui_fixture.h"
 
@@ -139,6 +142,62 @@ void GrowthTest::weeklyPastureChartFollowsTruth() {
   if (auto* dock = w->window->findChild<QDockWidget*>("datedMapsDock")) dock->raise();
   renderNow(*w->window);
   w->window->grab().save(scratchPath("growth_window.png"));
+}
+
+void GrowthTest::selectedPlotsGetOneLineEach() {
+  // Two flights of one 4 x 5 trial: the same seed, so the same plots, a month's growth in between.
+  WheatPlotsParams pa, pb;
+  pa.rows = pb.rows = 4, pa.cols = pb.cols = 5;
+  pa.common.points = pb.common.points = 60000;
+  pb.minHeightM = pa.minHeightM + 0.2, pb.maxHeightM = pa.maxHeightM + 0.3;
+  const WheatPlotsScene a = makeWheatPlots(pa), b = makeWheatPlots(pb);
+  const QString pathA = scratchPath("wheat_may.las"), pathB = scratchPath("wheat_june.las");
+  writeMap(a.map, pathA.toStdString());
+  writeMap(b.map, pathB.toStdString());
+  // The generator's layout as the grid (what Detect plots would fit, without its run time).
+  PlotGrid grid;
+  grid.origin = a.plots.front().corners[0];
+  grid.angleRad = a.angleDeg * M_PI / 180;
+  grid.plotLengthM = pa.plotLengthM, grid.plotWidthM = pa.plotWidthM;
+  grid.colPitchM = a.colPitchM, grid.rowPitchM = a.rowPitchM;
+  grid.rows = pa.rows, grid.cols = pa.cols;
+  grid.numbering = PlotNumbering::RowMajor;
+
+  auto w = makeWindow();
+  QVERIFY(openMapAndWait(*w, pathA));
+  ui::ProjectModel* model = w->window->model();
+  model->undoStack()->push(new ui::SetPlotGridCommand(model, plotGridToJson(grid), {}, "grid"));
+  ui::DatedMapsPanel* maps = w->window->datedMapsPanel();
+  QVERIFY(maps->addDatedMap(pathB, "2024-06-12"));
+  maps->table()->item(0, 1)->setText("2024-05-12");
+  ui::GrowthChartPanel* growth = w->window->growthPanel();
+  const int plots = growth->subjectBox()->findData(int(GrowthSubject::Plots));
+  QVERIFY(plots >= 0);
+  growth->subjectBox()->setCurrentIndex(plots);
+  QElapsedTimer t;
+  t.start();
+  while (w->window->jobs()->busy() && t.elapsed() < 60000) QTest::qWait(50);  // the plots table's own job
+  growth->compute();
+  while ((w->window->jobs()->busy() || !growth->hasTable()) && t.elapsed() < 120000 && w->errors.isEmpty())
+    QTest::qWait(50);
+  QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
+  QVERIFY(growth->hasTable());
+  QCOMPARE(growth->regionList()->count(), 20);
+  QCOMPARE(growth->statisticBox()->currentText(), QString("p99"));
+  QCOMPARE(growth->chart()->series().size(), 5);  // nothing selected: the first five plots
+  growth->regionList()->item(0)->setSelected(true);
+  growth->regionList()->item(13)->setSelected(true);
+  QCOMPARE(growth->chart()->series().size(), 2);
+  for (int k : {0, 13}) {
+    const QString id = QString::fromStdString(a.plots[size_t(k)].id);
+    QCOMPARE(growth->regionList()->item(k)->text(), id);
+    QtCharts::QLineSeries* line = seriesNamed(growth->chart(), id);
+    QVERIFY(line);
+    QCOMPARE(line->count(), 2);
+    const double got = line->at(1).y() - line->at(0).y();
+    const double truth = b.plots[size_t(k)].p99PointsHeightM - a.plots[size_t(k)].p99PointsHeightM;
+    QVERIFY2(std::abs(got - truth) < 0.03, qPrintable(QString("%1: %2 m, truth %3 m").arg(id).arg(got).arg(truth)));
+  }
 }
 
 }  // namespace cc::test

@@ -196,8 +196,9 @@ void GrowthChartPanel::redraw() {
     const size_t stat = table_.statisticIndex(statistic_->currentText().toStdString());
     for (int r = 0; r < regions_->count(); ++r)
       if (regions_->item(r)->isSelected()) lines.push_back({regions_->item(r)->text(), size_t(r), stat});
-    for (int r = 0; lines.empty() && r < std::min(regions_->count(), kDefaultLines); ++r)
-      lines.push_back({regions_->item(r)->text(), size_t(r), stat});
+    if (lines.empty())
+      for (int r = 0; r < std::min(regions_->count(), kDefaultLines); ++r)
+        lines.push_back({regions_->item(r)->text(), size_t(r), stat});
   }
   auto* x = new QDateTimeAxis;
   x->setFormat("yyyy-MM-dd");
