@@ -21,6 +21,8 @@
 #include "commands/ProjectCommands.h"
 #include "jobs/JobRunner.h"
 #include "panels/AnnotationsPanel.h"
+#include "panels/DatedMapsPanel.h"
+#include "panels/GrowthChartPanel.h"
 #include "panels/LayersPanel.h"
 #include "panels/PlotsPanel.h"
 #include "panels/SelectionDocks.h"
@@ -109,6 +111,7 @@ void MainWindow::buildDocks() {
   layers_->addLayer("trees", tr("Trees and furrows"));
   layers_->addLayer("plots", tr("Plot grid"));
   layers_->addLayer("annotations", tr("Annotations"));
+  layers_->addLayer("growth", tr("Growth region"));
   connect(layers_, &LayersPanel::layerToggled, scene_, &ScenePresenter::setLayerVisible);
   dock(tr("Layers"), "layersDock", layers_, Qt::LeftDockWidgetArea);
   zref_ = new ZRefPanel(model_, this);
@@ -130,6 +133,7 @@ void MainWindow::buildDocks() {
   treesDock->raise();
   connect(plots_, &PlotsPanel::failed, this, [this](const QString& t, const QString& m) { dialogs_.error(t, m); });
   selection_ = new SelectionDocks(this, model_, jobs_, view_, scene_, layers_, &dialogs_, plotsDock);
+  buildGrowthDocks(zrefDock, plotsDock);
   treesDock->raise();
 }
 
@@ -147,6 +151,27 @@ void MainWindow::buildAnnotationDocks(QDockWidget* tabWith) {
   auto* exportAction = new QAction(tr("Export &annotations..."), this);
   connect(exportAction, &QAction::triggered, annotations_, &AnnotationsPanel::exportGeoJsonDialog);
   fileActions_->addExportAction(exportAction);
+}
+
+// Growth over time (issue 6): the dated maps beside the z-ref, the chart beside the plots table.
+void MainWindow::buildGrowthDocks(QDockWidget* besideMaps, QDockWidget* besideChart) {
+  datedMaps_ = new DatedMapsPanel(model_, this);
+  auto* mapsDock = new QDockWidget(tr("Dated maps"), this);
+  mapsDock->setObjectName("datedMapsDock");
+  mapsDock->setWidget(datedMaps_);
+  tabifyDockWidget(besideMaps, mapsDock);
+  besideMaps->raise();
+  growth_ = new GrowthChartPanel(model_, jobs_, this);
+  auto* growthDock = new QDockWidget(tr("Growth"), this);
+  growthDock->setObjectName("growthDock");
+  growthDock->setWidget(growth_);
+  tabifyDockWidget(besideChart, growthDock);
+  auto error = [this](const QString& t, const QString& m) { dialogs_.error(t, m); };
+  connect(datedMaps_, &DatedMapsPanel::failed, this, error);
+  connect(growth_, &GrowthChartPanel::failed, this, error);
+  connect(fileActions_, &FileActions::addDatedMapRequested, datedMaps_, &DatedMapsPanel::requestAddDatedMap);
+  connect(fileActions_, &FileActions::addDatedMapRequested, mapsDock, &QDockWidget::raise);
+  connect(growth_, &GrowthChartPanel::computed, growthDock, &QDockWidget::raise);
 }
 
 void MainWindow::wireStatusBar() {

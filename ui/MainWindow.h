@@ -5,6 +5,7 @@
 
 #include "Dialogs.h"
 
+class QDockWidget;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -15,6 +16,8 @@ class CloudView;
 class DocumentController;
 class FileActions;
 class JobRunner;
+class DatedMapsPanel;
+class GrowthChartPanel;
 class LayersPanel;
 class PlotsPanel;
 class ProjectModel;
@@ -47,6 +50,8 @@ class MainWindow : public QMainWindow {
   FileActions* fileActions() const { return fileActions_; }
   SelectionDocks* selection() const { return selection_; }
   AnnotationsPanel* annotationsPanel() const { return annotations_; }
+  DatedMapsPanel* datedMapsPanel() const { return datedMaps_; }
+  GrowthChartPanel* growthPanel() const { return growth_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -56,6 +61,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildDocks();
   void buildAnnotationDocks(class QDockWidget* tabWith);
+  void buildGrowthDocks(QDockWidget* besideMaps, QDockWidget* besideChart);
   void buildEditMenu();
   void wireStatusBar();
   void updateTitle();
@@ -75,6 +81,8 @@ class MainWindow : public QMainWindow {
   LayersPanel* layers_ = nullptr;
   SelectionDocks* selection_ = nullptr;
   AnnotationsPanel* annotations_ = nullptr;
+  DatedMapsPanel* datedMaps_ = nullptr;
+  GrowthChartPanel* growth_ = nullptr;
   QLabel *coords_, *count_;
   QProgressBar* progress_;
   QPushButton* cancel_;

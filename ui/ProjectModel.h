@@ -78,6 +78,12 @@ class ProjectModel : public QObject {
   void removeSelection(int index);
   void setSelection(int index, const SelectionShape& s);
 
+  // Dated maps and the growth region (issue 6). index 0 is the shown map; dates are ISO text, "" = not set.
+  void insertMap(int index, const std::string& path, const std::string& date);
+  void removeMap(int index);  // index >= 1: the shown map stays
+  void setMapDate(int index, const std::string& date);
+  void setGrowthRegion(const std::vector<Eigen::Vector2d>& polygon);
+
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
   void selectTree(int index);
@@ -104,6 +110,8 @@ class ProjectModel : public QObject {
   // Annotations or the notes of plots changed (trees' notes come with treesChanged).
   void annotationsChanged();
   void selectedAnnotationChanged(int index);
+  void mapsChanged();  // the list of maps or their dates
+  void growthRegionChanged();
 
  private:
   void recomputeGround();

@@ -9,9 +9,12 @@ list(APPEND UI_SOURCES
   actions/ViewActions.cpp actions/ViewActions.h
   commands/ProjectCommands.cpp commands/ProjectCommands.h
   commands/SelectionCommands.cpp commands/SelectionCommands.h
+  commands/GrowthCommands.cpp commands/GrowthCommands.h
   jobs/JobRunner.cpp jobs/JobRunner.h
   jobs/SelectionResults.cpp jobs/SelectionResults.h
   jobs/TreeMetrics.cpp jobs/TreeMetrics.h
+  panels/DatedMapsPanel.cpp panels/DatedMapsPanel.h
+  panels/GrowthChartPanel.cpp panels/GrowthChartPanel.h
   panels/LayersPanel.cpp panels/LayersPanel.h
   panels/PlotsPanel.cpp panels/PlotsPanel.h
   panels/HistogramPanel.cpp panels/HistogramPanel.h
@@ -28,6 +31,7 @@ list(APPEND UI_SOURCES
   tools/ZRefTool.cpp tools/ZRefTool.h
   view/CloudView.cpp view/CloudView.h
   view/Colouring.cpp view/Colouring.h
+  view/GrowthLayer.cpp view/GrowthLayer.h
   view/Overlay.cpp view/Overlay.h
   view/PickIndex.cpp view/PickIndex.h
   view/PointLayer.cpp view/PointLayer.h

@@ -11,6 +11,7 @@
 
 #include "test_documents.h"
 #include "test_help.h"
+#include "test_growth.h"
 #include "test_orchard_workflow.h"
 #include "test_annotate.h"
 #include "test_plot_edit.h"
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::HelpTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::GrowthTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   return failed == 0 ? 0 : 1;

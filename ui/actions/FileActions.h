@@ -19,6 +19,9 @@ class FileActions : public QObject {
   // Puts a panel's export action (annotations, tables) into the File menu, next to the screenshot.
   void addExportAction(QAction* action);
 
+ signals:
+  void addDatedMapRequested();  // File > Add dated map... (handled by the dated maps panel)
+
  private:
   void rebuildRecent();
   QMainWindow* window_;

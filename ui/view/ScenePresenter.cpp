@@ -6,6 +6,7 @@
 #include "tools/Tool.h"
 #include "view/CloudView.h"
 #include "view/AnnotationLayer.h"
+#include "view/GrowthLayer.h"
 #include "view/SceneLayers.h"
 
 namespace cc::ui {
@@ -25,6 +26,9 @@ ScenePresenter::ScenePresenter(ProjectModel* model, CloudView* view, QObject* pa
   connect(model_, &ProjectModel::annotationsChanged, this, &ScenePresenter::redrawOverlays);
   connect(model_, &ProjectModel::selectedAnnotationChanged, this, &ScenePresenter::redrawOverlays);
   preview_.attach(view_->renderer());
+  growth_.attach(view_->renderer());
+  connect(model_, &ProjectModel::growthRegionChanged, this, &ScenePresenter::redrawOverlays);
+  connect(model_, &ProjectModel::parametersChanged, this, &ScenePresenter::redrawOverlays);
   // Recolouring touches every point: coalesce bursts (a drag) into one pass.
   recolourTimer_.setSingleShot(true);
   recolourTimer_.setInterval(120);
@@ -104,6 +108,7 @@ void ScenePresenter::redrawOverlays() {
   drawTrees(*model_, trees_, overlayZ());
   drawPlots(*model_, plots_, overlayZ());
   drawAnnotations(*model_, annotations_, overlayZ() + 0.02);
+  drawGrowthRegion(*model_, growth_, overlayZ());
   preview_.clear();
   if (tool_) tool_->drawPreview(preview_, overlayZ() + 0.01);
   preview_.commit();
@@ -116,6 +121,7 @@ void ScenePresenter::setLayerVisible(const QString& id, bool on) {
   if (id == "trees") trees_.setVisible(on);
   if (id == "plots") plots_.setVisible(on);
   if (id == "annotations") annotations_.setVisible(on);
+  if (id == "growth") growth_.setVisible(on);
   view_->requestRender();
 }
 
