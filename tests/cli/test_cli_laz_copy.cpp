@@ -128,7 +128,7 @@ TEST(CliLazCopy, RandomRecordsSurviveLasLazLas) {
   struct Case {
     int minor, pf, rl;
   };
-  for (const Case c : {Case{0, 0, 20}, Case{2, 3, 40}, Case{4, 6, 30}, Case{4, 8, 45}}) {
+  for (const Case c : {Case{0, 0, 20}, Case{2, 3, 40}, Case{3, 5, 63}, Case{4, 6, 30}, Case{4, 8, 45}, Case{4, 10, 70}}) {
     const std::string tag = std::to_string(c.minor) + "_" + std::to_string(c.pf);
     const std::string src = dir + "/src" + tag + ".las", laz = dir + "/" + tag + ".laz",
                       back = dir + "/" + tag + ".las", direct = dir + "/direct" + tag + ".las";

@@ -127,9 +127,55 @@ TEST(LazWrite, SyntheticRecordsRoundTripInEveryFormat) {
 }
 
 TEST(LazWrite, RefusesFormatsItCannotWrite) {
-  EXPECT_THROW(lazInfoForPointFormat(4, 57), Error);
-  EXPECT_THROW(lazInfoForPointFormat(9, 59), Error);
+  EXPECT_THROW(lazInfoForPointFormat(11, 80), Error);
+  EXPECT_THROW(lazInfoForPointFormat(9, 58), Error);  // shorter than format 9's 59 bytes
   EXPECT_THROW(lazInfoForPointFormat(3, 30), Error);  // shorter than format 3's 34 bytes
+}
+
+// Wave packet descriptors as a full-waveform scanner writes them: packets back to back (offset + size), a
+// few repeats, jumps and moves past 4 GB, sizes and return points that mostly stay.
+void putWavePackets(std::vector<uint8_t>& recs, uint16_t rl, size_t at, uint32_t seed) {
+  std::mt19937 rng(seed);
+  uint64_t offset = 60;
+  uint32_t size = 256;
+  float ret = 1234.5f;
+  for (size_t i = 0; i * rl < recs.size(); ++i) {
+    uint8_t* w = &recs[i * rl + at];
+    const int kind = int(rng() % 10);
+    if (kind == 0) offset += 0;
+    else if (kind == 1) offset += rng() % 100000;
+    else if (kind == 2) offset += uint64_t(5) << 32;
+    else offset += size;
+    if (rng() % 8 == 0) size = 128 + rng() % 512;
+    if (rng() % 4 == 0) ret = float(rng() % 5000) * 0.25f;
+    w[0] = uint8_t(rng() % 16 ? 1 : 2);
+    laz::storeU64(w + 1, offset);
+    laz::storeU32(w + 9, size);
+    float xyz[4] = {ret, float(rng() % 100) * 1e-4f, -1e-4f, float(rng() % 3) * 0.5f};
+    std::memcpy(w + 13, xyz, 16);
+  }
+}
+
+TEST(LazWrite, WavePacketFormatsRoundTrip) {
+  // Formats 4, 5, 9, 10 are 1, 3, 6, 8 plus a 29-byte wave packet (and here 2 extra bytes after it).
+  for (const Format f : {Format{4, 59}, Format{5, 65}, Format{9, 61}, Format{10, 69}}) {
+    static const uint8_t basePf[] = {0, 0, 0, 0, 1, 3, 0, 0, 0, 6, 8};
+    static const uint16_t baseLen[] = {0, 0, 0, 0, 28, 34, 0, 0, 0, 30, 38};
+    std::vector<uint8_t> recs = synthRecords(basePf[f.pf], f.rl, 12007, 17u + f.pf);
+    putWavePackets(recs, f.rl, baseLen[f.pf], f.pf);
+    for (uint32_t chunk : {5000u, 50000u}) {
+      LazInfo info;
+      const std::vector<uint8_t> back = roundTrip(recs, f.pf, f.rl, chunk, &info);
+      size_t diff = 0;
+      while (diff < back.size() && diff < recs.size() && back[diff] == recs[diff]) ++diff;
+      EXPECT_EQ(diff, recs.size()) << "pf " << int(f.pf) << " chunk " << chunk << ": record " << diff / f.rl
+                                   << " byte " << diff % f.rl;
+      const LazItemType wave = f.pf < 6 ? LazItemType::Wavepacket13 : LazItemType::Wavepacket14;
+      ASSERT_GE(info.items.size(), 2u);
+      EXPECT_EQ(info.items[info.items.size() - 2].type, wave) << int(f.pf);
+      EXPECT_EQ(info.items[info.items.size() - 2].version, f.pf < 6 ? 1 : 3);
+    }
+  }
 }
 
 TEST(LazWrite, OracleRecordsRoundTrip) {

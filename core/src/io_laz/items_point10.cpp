@@ -131,8 +131,11 @@ class ByteReader : public ItemReader {
 
 std::unique_ptr<ItemReader> makePoint14FamilyReader(const LazItem& item);
 std::unique_ptr<ItemReader> makeVersion1Reader(const LazItem& item, ArithDecoder& shared);
+std::unique_ptr<ItemReader> makeWavepacketReader(const LazItem& item, ArithDecoder& shared);
 
 std::unique_ptr<ItemReader> makeItemReader(const LazItem& item, ArithDecoder& shared) {
+  if (item.type == LazItemType::Wavepacket13 || item.type == LazItemType::Wavepacket14)
+    return makeWavepacketReader(item, shared);
   if (item.version == 1) return makeVersion1Reader(item, shared);
   switch (item.type) {
     case LazItemType::Point10: return std::make_unique<Point10Reader>(shared);

@@ -134,8 +134,11 @@ class ByteWriter : public ItemWriter {
 
 std::unique_ptr<ItemWriter> makePoint14FamilyWriter(const LazItem& item);
 
+std::unique_ptr<ItemWriter> makeWavepacketWriter(const LazItem& item, ArithEncoder& shared);
+
 std::unique_ptr<ItemWriter> makeItemWriter(const LazItem& item, ArithEncoder& shared) {
   switch (item.type) {
+    case LazItemType::Wavepacket13: case LazItemType::Wavepacket14: return makeWavepacketWriter(item, shared);
     case LazItemType::Point10: return std::make_unique<Point10Writer>(shared);
     case LazItemType::GpsTime11: return std::make_unique<GpsTime11Writer>(shared);
     case LazItemType::Rgb12: return std::make_unique<Rgb12Writer>(shared);

@@ -199,30 +199,6 @@ void Point14Reader::next(uint8_t* out, unsigned& context) {
   p.gpsChanged = gpsChanged;
 }
 
-// The reference reader switches its working copy only when it enters a channel it has not seen in this
-// chunk; entering a seen channel keeps reading from (and writing to) the previous channel's last values.
-// Files are written with the same behaviour, so it is reproduced here.
-template <class Ctx>
-struct ChannelSwitch {
-  std::unique_ptr<Ctx> ctx[4];
-  unsigned current = 0;
-
-  // Returns the context whose models code this point and sets `owner` to the one whose last values it
-  // predicts from.
-  template <class Make>
-  Ctx& enter(unsigned channel, Make&& make, Ctx*& owner) {
-    owner = ctx[current].get();
-    if (channel != current) {
-      current = channel;
-      if (!ctx[channel]) {
-        ctx[channel] = make(*owner);
-        owner = ctx[channel].get();
-      }
-    }
-    return *ctx[current];
-  }
-};
-
 struct RgbContext {
   RgbModels rgb;
   SymbolModel nirUsed{4, true};

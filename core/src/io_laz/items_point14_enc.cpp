@@ -182,25 +182,9 @@ void Point14Writer::next(const uint8_t* rec, unsigned& context) {
   l.gpsChanged = gpsChanged;
 }
 
+// The reader's channel-switch rule (item_codecs.h), applied to the encoder's contexts.
 template <class Ctx>
-struct ChannelSwitchEnc {
-  std::unique_ptr<Ctx> ctx[4];
-  unsigned current = 0;
-  // Same rule as the reader: entering a channel already seen keeps the previous channel's last values for
-  // this one point.
-  template <class Make>
-  Ctx& enter(unsigned channel, Make&& make, Ctx*& owner) {
-    owner = ctx[current].get();
-    if (channel != current) {
-      current = channel;
-      if (!ctx[channel]) {
-        ctx[channel] = make(*owner);
-        owner = ctx[channel].get();
-      }
-    }
-    return *ctx[current];
-  }
-};
+using ChannelSwitchEnc = ChannelSwitch<Ctx>;
 
 struct RgbEncContext {
   RgbEncModels rgb;

@@ -10,9 +10,9 @@
 namespace cc {
 
 LazInfo lazInfoForPointFormat(uint8_t pf, uint16_t rl, const LazWriteOptions& opt) {
-  static const uint16_t baseSize[] = {20, 28, 26, 34, 0, 0, 30, 36, 38};
-  if (pf > 8 || baseSize[pf] == 0)
-    throwUsage("point format", "LAZ writing supports LAS point formats 0-3 and 6-8, not " + std::to_string(pf));
+  static const uint16_t baseSize[] = {20, 28, 26, 34, 57, 63, 30, 36, 38, 59, 67};
+  if (pf > 10)
+    throwUsage("point format", "LAZ writing supports LAS point formats 0-10, not " + std::to_string(pf));
   if (rl < baseSize[pf])
     throwUsage("record length", "record length " + std::to_string(rl) + " is shorter than point format " +
                                     std::to_string(pf) + " needs (" + std::to_string(baseSize[pf]) + ")");
@@ -23,17 +23,19 @@ LazInfo lazInfoForPointFormat(uint8_t pf, uint16_t rl, const LazWriteOptions& op
   info.versionMinor = 4;
   info.chunkSize = opt.chunkSize;
   const auto add = [&](LazItemType t, uint16_t size, uint16_t version) { info.items.push_back({t, size, version}); };
-  if (pf <= 3) {
+  if (pf <= 5) {
     info.compressor = 2;
     add(LazItemType::Point10, 20, 2);
-    if (pf == 1 || pf == 3) add(LazItemType::GpsTime11, 8, 2);
-    if (pf == 2 || pf == 3) add(LazItemType::Rgb12, 6, 2);
+    if (pf != 0 && pf != 2) add(LazItemType::GpsTime11, 8, 2);
+    if (pf == 2 || pf == 3 || pf == 5) add(LazItemType::Rgb12, 6, 2);
+    if (pf >= 4) add(LazItemType::Wavepacket13, 29, 1);
     if (rl > baseSize[pf]) add(LazItemType::Byte, uint16_t(rl - baseSize[pf]), 2);
   } else {
     info.compressor = 3;
     add(LazItemType::Point14, 30, 3);
     if (pf == 7) add(LazItemType::Rgb14, 6, 3);
-    if (pf == 8) add(LazItemType::RgbNir14, 8, 3);
+    if (pf == 8 || pf == 10) add(LazItemType::RgbNir14, 8, 3);
+    if (pf >= 9) add(LazItemType::Wavepacket14, 29, 3);
     if (rl > baseSize[pf]) add(LazItemType::Byte14, uint16_t(rl - baseSize[pf]), 3);
   }
   return info;

@@ -1,6 +1,6 @@
 // LAZ writing: the LASzip VLR for a LAS point format and the compressed point-data section (chunk table
-// pointer, chunks, chunk table) for records laid out as in an uncompressed LAS file. Point formats 0-3 use
-// compressor 2 (point10 items, version 2), 6-8 compressor 3 (layered point14 items, version 3).
+// pointer, chunks, chunk table) for records laid out as in an uncompressed LAS file. Point formats 0-5 use
+// compressor 2 (point10 items, version 2; wave packets version 1), 6-10 compressor 3 (layered, version 3).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -15,7 +15,7 @@ struct LazWriteOptions {
 };
 
 // Items for a LAS point format with recordLength bytes per point (extra bytes beyond the format become a
-// BYTE / BYTE14 item). Throws cc::Error (Usage) for formats with wave packets or a too-short record.
+// BYTE / BYTE14 item). Throws cc::Error (Usage) for an unknown format or a too-short record.
 LazInfo lazInfoForPointFormat(uint8_t pointFormat, uint16_t recordLength, const LazWriteOptions& opt = {});
 
 // The VLR payload (34 + 6 * items bytes) for user "laszip encoded", record 22204.

@@ -116,8 +116,9 @@ LazInfo parseLazVlr(const uint8_t* d, size_t size, const std::string& file) {
     if (!versionOk)
       throwInput(file, "unsupported LASzip item version: " + what + " with compressor " +
                            std::to_string(info.compressor), hint);
-    if (it.type == LazItemType::Wavepacket13 || it.type == LazItemType::Wavepacket14)
-      throwInput(file, "LASzip wave packet items (point formats 4, 5, 9, 10) are not supported yet", hint);
+    // WAVEPACKET13 has only a version 1 codec, also inside compressor 2 files.
+    if (it.type == LazItemType::Wavepacket13 && it.version != 1)
+      throwInput(file, "unsupported LASzip item version: " + what, hint);
     info.items.push_back(it);
   }
   const LazItemType first = info.items.front().type;

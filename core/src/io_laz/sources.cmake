@@ -6,6 +6,7 @@ list(APPEND CORE_SOURCES
   src/io_laz/items_point10.cpp
   src/io_laz/items_point10_v1.cpp
   src/io_laz/items_point14.cpp
+  src/io_laz/items_wavepacket.cpp
   src/io_laz/chunk_table.cpp
   src/io_laz/laz_source.cpp
   src/io_laz/laz_vlr.cpp
