@@ -1,5 +1,5 @@
 // Reading and writing maps. The format is chosen from the file extension (readers also sniff the content: a LAZ
-// file is recognised by its LASzip VLR and refused with a hint). Every writer writes a temporary file beside the
+// file is recognised by its LASzip VLR and decoded by io_laz). Every writer writes a temporary file beside the
 // target and renames it, so a failure never leaves a half file under the target name.
 #pragma once
 #include <cstdint>
@@ -15,7 +15,7 @@ struct WriteOptions {
   double lasScale = 0.001;    // metres per LAS integer unit (1 mm)
 };
 
-// Reads any supported format: .las, .laz (refused), .pcd, .ply, .xyz/.txt/.csv/.asc/.pts.
+// Reads any supported format: .las, .laz, .pcd, .ply, .xyz/.txt/.csv/.asc/.pts.
 Map readMap(const std::string& path, Progress& progress = noProgress());
 void writeMap(const Map& map, const std::string& path, const WriteOptions& opt = {},
               Progress& progress = noProgress());
