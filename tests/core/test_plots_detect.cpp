@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/plots.h"
 #include "cropcloud/synth.h"
+#include "plots/grid_fit.h"
 #include "plots_test_util.h"
 
 namespace cc {
@@ -227,6 +229,42 @@ TEST(PlotsDetect, FieldWithoutCanopyIsAProcessingError) {
   PlotDetectParams dp;
   dp.minHeightM = 0.5;
   EXPECT_THROW(detectPlots(m, g, dp), Error);
+}
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+// The size note: k-means on 4 m plots splits some of them (and merges others to keep k), which moved the voted
+// box size by more than 25 % on correct runs; a grid whose box really is off must still be reported.
+TEST(PlotsDetectNote, BoxesMissingTheCanopyAreDoubtful) {
+  // Canopy filling 4 x 1.5 m plots at pitches 4.8 x 1.9: the fitted boxes hold it; boxes shrunk to half the
+  // length (a wrong extent) leave about half of it outside.
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<Eigen::Vector2d> pts;
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 6; ++c)
+      for (int i = 0; i < 300; ++i) pts.push_back({c * 4.8 + 4 * U(rng), r * 1.9 + 1.5 * U(rng)});
+  plots_detail::GridFit f = plots_detail::fitGrid(pts, 0.0, 0.05, 0.3, 0, 0);
+  EXPECT_NEAR(f.u.extentM, 4.0, 0.3);
+  EXPECT_FALSE(plots_detail::boxSizeDoubtful(f, pts));
+  f.u.extentM *= 0.5;
+  EXPECT_TRUE(plots_detail::boxSizeDoubtful(f, pts));
+}
+
+TEST(PlotsDetectNote, CorrectDetectionOfLongPlotsCarriesNoSizeNote) {
+  // 4 x 1.5 m plots (the Kentland trial): the detection is right, so no note may say the box size is doubtful.
+  for (uint64_t seed : {1u, 2u}) {
+    WheatPlotsParams wp = scene(seed, 14, 8, 4.0, 120000);
+    const WheatPlotsScene sc = makeWheatPlots(wp);
+    const Eigen::Vector4d& gp = sc.groundPlane;
+    const PlotDetection d = detectPlots(sc.map, planeModel(gp.head<3>(), gp.w(), "truth"), withCount(112));
+    EXPECT_NEAR(d.grid.plotLengthM, 4.0, 0.4);
+    for (const std::string& n : d.notes) EXPECT_EQ(n.find("box size"), std::string::npos) << n;
+  }
 }
 
 }  // namespace

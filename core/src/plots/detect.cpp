@@ -202,9 +202,13 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
   if (p.expectedCount > 0 && d.occupiedCells != p.expectedCount)
     d.notes.push_back("expected " + std::to_string(p.expectedCount) + " plots, the grid holds " +
                       std::to_string(d.occupiedCells));
-  if (std::abs(d.grid.plotLengthM - d.votedLengthM) > 0.25 * d.grid.plotLengthM ||
-      std::abs(d.grid.plotWidthM - d.votedWidthM) > 0.25 * d.grid.plotWidthM)
-    d.notes.push_back("the voted box size differs from the grid's by more than 25 %: check k and the grid");
+  // The voted size alone disagrees on most correct fits of long plots (k-means blobs span rows); the note also
+  // needs the boxes to miss a good share of the canopy.
+  const bool votedOff = std::abs(d.grid.plotLengthM - d.votedLengthM) > 0.25 * d.grid.plotLengthM ||
+                        std::abs(d.grid.plotWidthM - d.votedWidthM) > 0.25 * d.grid.plotWidthM;
+  if (votedOff && plots_detail::boxSizeDoubtful(f, pts))
+    d.notes.push_back("the voted box size differs from the grid's by more than 25 % and over 15 % of the canopy "
+                      "lies outside the boxes: check k and the grid");
   progress.check(1.0, "plot detection");
   return d;
 }

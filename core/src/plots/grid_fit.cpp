@@ -247,4 +247,10 @@ GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double
   return g;
 }
 
+bool boxSizeDoubtful(const GridFit& fit, const std::vector<Eigen::Vector2d>& canopy) {
+  size_t outside = 0;
+  for (const auto& p : canopy) outside += cellOfPoint(fit, p) < 0;
+  return double(outside) > 0.15 * double(canopy.size());
+}
+
 }  // namespace cc::plots_detail

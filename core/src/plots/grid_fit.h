@@ -31,6 +31,11 @@ struct GridFit {
 // The lattice and its occupied cells; rows/cols > 0 fix the window (the one with the most canopy is chosen).
 GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double binM, double occupancyFraction,
                 int rowsFixed, int colsFixed);
+// Whether the grid's box size is doubtful: more than 15 % of the canopy points fall outside every box. k-means
+// clusters cannot judge it: on 4 x 1.5 m plots with 0.4 m alleys their SSE optimum is squarish blobs spanning two
+// rows, so their voted size is off by more than 25 % on correct fits.
+bool boxSizeDoubtful(const GridFit& fit, const std::vector<Eigen::Vector2d>& canopy);
+
 // Lattice cell of a point in the fit's frame, -1 when it lies outside every box.
 int cellOfPoint(const GridFit& g, const Eigen::Vector2d& p);
 
