@@ -8,4 +8,6 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_laz.cpp
   cli/test_cli_plots.cpp
   cli/test_cli_run.cpp
+  cli/test_cli_ground.cpp
+  cli/test_cli_convert.cpp
 )

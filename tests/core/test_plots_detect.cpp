@@ -237,8 +237,8 @@ TEST(PlotsDetect, FieldWithoutCanopyIsAProcessingError) {
 namespace cc {
 namespace {
 
-// The size note: k-means on 4 m plots splits some of them (and merges others to keep k), which moved the voted
-// box size by more than 25 % on correct runs; a grid whose box really is off must still be reported.
+// The size note: k-means on 4 x 1.5 m plots with narrow alleys makes squarish blobs spanning rows, which moved
+// the voted box size by more than 25 % on correct runs; a grid whose box really is off must still be reported.
 TEST(PlotsDetectNote, BoxesMissingTheCanopyAreDoubtful) {
   // Canopy filling 4 x 1.5 m plots at pitches 4.8 x 1.9: the fitted boxes hold it; boxes shrunk to half the
   // length (a wrong extent) leave about half of it outside.
