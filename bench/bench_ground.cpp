@@ -9,6 +9,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -51,14 +52,27 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const cc::Map& m) {
   return c;
 }
 
+double cpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Wall time, and the process CPU time of the same call (all threads): on a shared machine the CPU figure is the
+// steadier one, and it is what a routine costs on one core.
+double lastCpuMs = 0;
 double timeMs(const std::function<void()>& f) {
+  const double c0 = cpuMs();
   const auto t0 = std::chrono::steady_clock::now();
   f();
+  lastCpuMs = cpuMs() - c0;
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void row(const char* what, double ms, size_t n, const std::string& result) {
-  std::printf("%-40s %9.1f ms %12.0f points/s   %s\n", what, ms, n / (ms / 1000), result.c_str());
+  std::printf("%-40s %9.1f ms wall %9.1f ms CPU %12.0f points/s   %s\n", what, ms, lastCpuMs, n / (ms / 1000),
+              result.c_str());
+  std::fflush(stdout);
 }
 
 long statusKb(const char* key) {

@@ -1,6 +1,6 @@
 // Benchmarks of the traits module on a 5-million-point field and a 380,000-point potted plant, next to PCL's
-// own classes on the same data in one run. Prints figures (thread CPU milliseconds); asserts nothing. Run single-threaded figures with
-// `taskset -c 0 bench/bench_traits` (our routines are serial; PCL's are too).
+// own classes on the same data in one run. Prints figures (process CPU milliseconds: every thread's time, so a
+// parallel routine shows what it costs on one core); asserts nothing.
 #include <pcl/ml/kmeans.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -25,13 +25,13 @@ using namespace cc;
 
 namespace {
 
-// CPU time of this thread: the machine is shared, so wall time overstates what a routine costs; every routine
-// timed here runs on the calling thread (ours and PCL's alike), so this is the one-core figure.
+// CPU time of the process: the machine is shared, so wall time overstates what a routine costs; summed over
+// threads it is the one-core figure for the parallel outlier removal too.
 struct CpuClock {
   using time_point = double;
   static double now() {
     timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
   }
 };
