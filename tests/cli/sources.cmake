@@ -15,4 +15,6 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_growth.cpp
   cli/test_cli_run_selection.cpp
   cli/test_cli_annotations.cpp
+  cli/test_cli_ground.cpp
+  cli/test_cli_convert.cpp
 )
