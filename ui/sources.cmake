@@ -20,6 +20,7 @@ list(APPEND UI_SOURCES
   tools/ZRefTool.cpp tools/ZRefTool.h
   view/CloudView.cpp view/CloudView.h
   view/Colouring.cpp view/Colouring.h
+  view/OcclusionCull.cpp view/OcclusionCull.h
   view/Overlay.cpp view/Overlay.h
   view/PickIndex.cpp view/PickIndex.h
   view/PointLayer.cpp view/PointLayer.h

@@ -3,7 +3,8 @@
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(ui_tests ui/ui_main.cpp ui/ui_fixture.cpp ui/ui_fixture.h ui/test_orchard_workflow.cpp
                         ui/test_orchard_workflow.h ui/test_documents.cpp ui/test_documents.h
-                        ui/test_plots.cpp ui/test_plots.h)
+                        ui/test_plots.cpp ui/test_plots.h ui/test_viewer_detail.cpp
+                        ui/test_viewer_detail.h)
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 target_link_libraries(ui_tests PRIVATE cropcloud_ui Qt5::Test)

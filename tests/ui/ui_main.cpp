@@ -10,6 +10,7 @@
 #include "test_documents.h"
 #include "test_orchard_workflow.h"
 #include "test_plots.h"
+#include "test_viewer_detail.h"
 
 int main(int argc, char** argv) {
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
@@ -33,6 +34,10 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::PlotsTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::ViewerDetailTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   return failed == 0 ? 0 : 1;

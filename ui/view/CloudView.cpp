@@ -64,6 +64,7 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   renderer_->GradientBackgroundOn();
   window->AddRenderer(renderer_);
   points_.attach(renderer_);
+  points_.setFullDetailReady([this] { requestRender(); });
 
   legend_ = vtkSmartPointer<vtkScalarBarActor>::New();
   legend_->SetNumberOfLabels(6);
@@ -115,6 +116,7 @@ void CloudView::onFrame(vtkObject*, unsigned long, void*) {
                          ? 2 * cam->GetParallelScale() / h
                          : 2 * std::tan(cam->GetViewAngle() * M_PI / 360.0) * cam->GetDistance() / h;
   scale_.update(mpp, size[0], size[1]);
+  points_.prepareFrame(renderer_);
 }
 
 void CloudView::onStart(vtkObject*, unsigned long, void*) {
@@ -132,8 +134,7 @@ void CloudView::setMapData(std::shared_ptr<const Map> map, const PointGeometry& 
                            std::shared_ptr<const PickIndex> index) {
   map_ = std::move(map);
   index_ = std::move(index);
-  lodIds_ = g.lodSubset;
-  points_.setGeometry(g, map_ ? map_->size() : 0);
+  points_.setGeometry(g, map_);
   resetView();
 }
 
@@ -267,8 +268,10 @@ ViewEvent CloudView::pickAt(const QPoint& px) const {
     const double tol = 4 * pxAtUnit * t;
     if ((q - t * dir).squaredNorm() <= tol * tol) bestT = t, best = i;
   };
-  if (!lodIds_.empty())
-    for (uint32_t i : lodIds_) test(i);
+  // What the last frame drew: the front-most points at rest, the level of detail while moving.
+  const std::vector<uint32_t>& drawn = points_.drawnIds();
+  if (!drawn.empty())
+    for (uint32_t i : drawn) test(i);
   else
     for (uint32_t i = 0; i < map_->size(); ++i) test(i);
   if (best >= 0) {
@@ -325,6 +328,8 @@ bool CloudView::event(QEvent* e) {
 }
 
 bool CloudView::saveScreenshot(const QString& path) {
+  // A screenshot is always full detail, even straight after a camera change.
+  points_.prepareFullDetailNow(renderer_);
   renderWindow()->Render();
   const QImage img = grabFramebuffer();
   return !img.isNull() && img.save(path, "PNG");

@@ -68,7 +68,6 @@ class CloudView : public QVTKOpenGLNativeWidget {
   PointLayer points_;
   std::shared_ptr<const Map> map_;
   std::shared_ptr<const PickIndex> index_;
-  std::vector<uint32_t> lodIds_;
   Tool* tool_ = nullptr;
   bool top_ = false, renderQueued_ = false, toolOwnsMouse_ = false;
 };

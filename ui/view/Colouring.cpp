@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <thread>
 #include <cmath>
 #include <map>
 #include <vtkColorTransferFunction.h>
@@ -27,12 +29,30 @@ vtkSmartPointer<vtkColorTransferFunction> ramp(double lo, double hi) {
   return f;
 }
 
+// f(begin, end) over [0, n) in fixed blocks spread over the cores; colouring 20 M points is worth it.
+template <class F>
+void parallelRanges(size_t n, F&& f) {
+  constexpr size_t kBlock = size_t(1) << 20;
+  const size_t blocks = (n + kBlock - 1) / kBlock;
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t b = next++; b < blocks; b = next++) f(b * kBlock, std::min(n, (b + 1) * kBlock));
+  };
+  const unsigned threads =
+      static_cast<unsigned>(std::min<size_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u), blocks));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+}
+
 // 1st and 99th percentiles of a sample of values (a stride sample keeps this fast on 20 M points).
-std::pair<double, double> robustRange(const std::vector<float>& v) {
+template <class V>
+std::pair<double, double> robustRange(size_t n, const V& value) {
   std::vector<float> s;
-  const size_t step = std::max<size_t>(1, v.size() / 200000);
-  for (size_t i = 0; i < v.size(); i += step)
-    if (std::isfinite(v[i])) s.push_back(v[i]);
+  const size_t step = std::max<size_t>(1, n / 200000);
+  for (size_t i = 0; i < n; i += step)
+    if (std::isfinite(value(i))) s.push_back(value(i));
   if (s.empty()) return {0, 1};
   const size_t a = s.size() / 100, b = s.size() - 1 - s.size() / 100;
   std::nth_element(s.begin(), s.begin() + a, s.end());
@@ -42,8 +62,10 @@ std::pair<double, double> robustRange(const std::vector<float>& v) {
   return {lo, hi > lo ? hi : lo + 1};
 }
 
-Colouring continuous(const std::vector<float>& v, const QString& title) {
-  const auto [lo, hi] = robustRange(v);
+// value(i): the quantity of point i (float; non-finite values get the ramp's first colour).
+template <class V>
+Colouring continuous(size_t n, const V& value, const QString& title) {
+  const auto [lo, hi] = robustRange(n, value);
   auto f = ramp(lo, hi);
   unsigned char table[256][3];
   for (int i = 0; i < 256; ++i) {
@@ -53,14 +75,21 @@ Colouring continuous(const std::vector<float>& v, const QString& title) {
   }
   auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
   rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
+  rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
   unsigned char* out = rgb->GetPointer(0);
   const double scale = 255.0 / (hi - lo);
-  for (size_t i = 0; i < v.size(); ++i) {
-    const int k = std::isfinite(v[i]) ? std::clamp(static_cast<int>((v[i] - lo) * scale), 0, 255) : 0;
-    std::copy(table[k], table[k] + 3, out + 3 * i);
-  }
+  parallelRanges(n, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const float v = value(i);
+      const int k = std::isfinite(v) ? std::clamp(static_cast<int>((v - lo) * scale), 0, 255) : 0;
+      std::copy(table[k], table[k] + 3, out + 3 * i);
+    }
+  });
   return {rgb, f, title};
+}
+
+Colouring continuous(const std::vector<float>& v, const QString& title) {
+  return continuous(v.size(), [&v](size_t i) { return v[i]; }, title);
 }
 
 void categoryColour(int c, unsigned char out[3]) {
@@ -135,7 +164,7 @@ Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* hei
   if (mode == ColourBy::Height && heights && heights->size() == map.size())
     return continuous(*heights, "Height above z-ref (m)");
   if (mode == ColourBy::Intensity && map.hasIntensity())
-    return continuous(std::vector<float>(map.intensity.begin(), map.intensity.end()), "Intensity");
+    return continuous(map.size(), [&map](size_t i) { return static_cast<float>(map.intensity[i]); }, "Intensity");
   if (mode == ColourBy::Classification && map.hasClassification())
     return categorical(std::vector<int>(map.classification.begin(), map.classification.end()), "Class", true);
   if ((mode == ColourBy::Cluster || mode == ColourBy::Plot) && labels && labels->size() == map.size())
@@ -153,9 +182,9 @@ Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* hei
       for (int k = 0; k < 3; ++k) out[3 * i + k] = static_cast<unsigned char>(map.rgb[i][k] * s);
     return {rgb, nullptr, "RGB"};
   }
-  std::vector<float> z(map.size());
-  for (size_t i = 0; i < map.size(); ++i) z[i] = static_cast<float>(map.points[i].z() + map.offset.z());
-  Colouring c = continuous(z, "Elevation (m)");
+  const double z0 = map.offset.z();
+  const auto* pts = map.points.data();
+  Colouring c = continuous(map.size(), [pts, z0](size_t i) { return static_cast<float>(pts[i].z() + z0); }, "Elevation (m)");
   if (mode != ColourBy::Elevation) c.title = "Elevation (m) - " + colourByName(mode) + " not available";
   return c;
 }

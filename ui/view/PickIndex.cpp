@@ -1,10 +1,29 @@
 #include "view/PickIndex.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <cmath>
 #include <limits>
 
 namespace cc::ui {
+namespace {
+
+// f(chunk) for chunks 0..count-1 spread over the cores.
+template <class F>
+void parallelChunks(size_t count, F&& f) {
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t c = next++; c < count; c = next++) f(c);
+  };
+  const unsigned threads = static_cast<unsigned>(std::min<size_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u), count));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace
 
 PickIndex::PickIndex(const Map& map) : map_(&map) {
   const Bounds b = localBounds(map);
@@ -12,23 +31,50 @@ PickIndex::PickIndex(const Map& map) : map_(&map) {
   x0_ = b.min.x();
   y0_ = b.min.y();
   const double w = std::max(b.max.x() - b.min.x(), 1e-3), h = std::max(b.max.y() - b.min.y(), 1e-3);
-  // About 8 points per cell on average keeps both the grid and the per-query scan small.
-  cell_ = std::max(std::sqrt(w * h * 8.0 / static_cast<double>(map.size())), 1e-3);
+  // About 32 points per cell on average: the per-query scan stays small and the grid's counters stay in cache
+  // while 20 M points are sorted into it.
+  cell_ = std::max(std::sqrt(w * h * 32.0 / static_cast<double>(map.size())), 1e-3);
   nx_ = std::min(static_cast<int>(w / cell_) + 1, 1 << 14);
   ny_ = std::min(static_cast<int>(h / cell_) + 1, 1 << 14);
   cell_ = std::max(w / (nx_ - 0.5), h / (ny_ - 0.5));
-  std::vector<uint32_t> cellOf(map.size());
-  start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
-  for (size_t i = 0; i < map.size(); ++i) {
-    const int cx = std::clamp(static_cast<int>((map.points[i].x() - x0_) / cell_), 0, nx_ - 1);
-    const int cy = std::clamp(static_cast<int>((map.points[i].y() - y0_) / cell_), 0, ny_ - 1);
-    cellOf[i] = static_cast<uint32_t>(cy * nx_ + cx);
-    ++start_[cellOf[i] + 1];
+  // A counting sort over contiguous chunks of points, one per core: each chunk counts its cells, the prefix sums give
+  // every chunk its slots in each cell, and chunks scatter side by side. Stable, so the order is that of a serial
+  // sort whatever the chunking; on 20 M points this is most of the index's cost.
+  const size_t n = map.size(), cells = static_cast<size_t>(nx_) * ny_;
+  const size_t cores = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+  const size_t chunk = std::max<size_t>(size_t(1) << 20, (n + cores - 1) / cores);
+  const size_t chunks = (n + chunk - 1) / chunk;
+  std::vector<uint32_t> cellOf(n);
+  std::vector<std::vector<uint32_t>> counts(chunks);
+  const double inv = 1.0 / cell_;
+  parallelChunks(chunks, [&](size_t c) {
+    std::vector<uint32_t>& count = counts[c];
+    count.assign(cells, 0);
+    for (size_t i = c * chunk, end = std::min(n, (c + 1) * chunk); i < end; ++i) {
+      const int cx = std::clamp(static_cast<int>((map.points[i].x() - x0_) * inv), 0, nx_ - 1);
+      const int cy = std::clamp(static_cast<int>((map.points[i].y() - y0_) * inv), 0, ny_ - 1);
+      cellOf[i] = static_cast<uint32_t>(cy * nx_ + cx);
+      ++count[cellOf[i]];
+    }
+  });
+  // Turn counts into each chunk's first slot per cell.
+  start_.assign(cells + 1, 0);
+  uint32_t total = 0;
+  for (size_t k = 0; k < cells; ++k) {
+    start_[k] = total;
+    for (size_t c = 0; c < chunks; ++c) {
+      const uint32_t m = counts[c][k];
+      counts[c][k] = total;
+      total += m;
+    }
   }
-  for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-  order_.resize(map.size());
-  std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (size_t i = 0; i < map.size(); ++i) order_[fill[cellOf[i]]++] = static_cast<uint32_t>(i);
+  start_[cells] = total;
+  order_.resize(n);
+  parallelChunks(chunks, [&](size_t c) {
+    std::vector<uint32_t>& fill = counts[c];
+    for (size_t i = c * chunk, end = std::min(n, (c + 1) * chunk); i < end; ++i)
+      order_[fill[cellOf[i]]++] = static_cast<uint32_t>(i);
+  });
 }
 
 void PickIndex::forEachInDisc(double x, double y, double radius, const std::function<void(uint32_t)>& f) const {

@@ -31,7 +31,8 @@ ScenePresenter::ScenePresenter(ProjectModel* model, CloudView* view, QObject* pa
     redrawOverlays();
   });
   connect(model_, &ProjectModel::treesChanged, this, [this] {
-    recolourTimer_.start();
+    // Recolouring a 20 M point map is not free: only when the green canopy points actually changed.
+    if (model_->treeMetrics().canopyPointIds != paintedCanopy_) recolourTimer_.start();
     redrawOverlays();
   });
   connect(model_, &ProjectModel::selectedTreeChanged, this, &ScenePresenter::redrawOverlays);
@@ -64,8 +65,11 @@ void ScenePresenter::recolour() {
   Colouring c = colourMap(map, colourBy_, &model_->heights(), &model_->plotLabels());
   unsigned char* rgb = c.rgb->GetPointer(0);
   for (uint32_t i : model_->treeMetrics().canopyPointIds) {
+    // Metrics can still describe the previous map while a new one is being shown.
+    if (i >= map.size()) continue;
     rgb[3 * i] = colours::green[0], rgb[3 * i + 1] = colours::green[1], rgb[3 * i + 2] = colours::green[2];
   }
+  paintedCanopy_ = model_->treeMetrics().canopyPointIds;
   legendTitle_ = c.title;
   view_->setColouring(c);
 }

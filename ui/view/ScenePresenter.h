@@ -45,6 +45,7 @@ class ScenePresenter : public QObject {
   double marginM_ = 0.15;
   QTimer recolourTimer_;
   QString legendTitle_;
+  std::vector<uint32_t> paintedCanopy_;  // canopy points painted green by the last recolour
 };
 
 }  // namespace cc::ui
