@@ -69,6 +69,8 @@ void compareViews(DetailView& d) {
     // Culling must actually leave most points out, or this test says nothing.
     QVERIFY2(drawn > 1000 && drawn < d.view->points().drawnCount() / 2, qPrintable(QString::number(drawn)));
     const int bad = differingPixels(every, front);
+    qInfo("%s view: %zu of %zu points drawn, %d of %d pixels differ from drawing every point", top ? "top" : "3D",
+          drawn, d.view->points().drawnCount(), bad, every.width() * every.height());
     // A point exactly on a pixel's edge may be painted one pixel over by the GPU; allow a handful in 576,000.
     QVERIFY2(bad <= 20, qPrintable(QString("%1 pixels differ (top view %2)").arg(bad).arg(top)));
   }

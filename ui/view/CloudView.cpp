@@ -161,8 +161,9 @@ void CloudView::applyCameraMode() {
 
 void CloudView::resetView() {
   vtkCamera* cam = renderer_->GetActiveCamera();
-  if (map_ && !map_->empty()) {
-    const Bounds b = localBounds(*map_);
+  const bool hasMap = map_ && !map_->empty();
+  const Bounds b = hasMap ? localBounds(*map_) : Bounds{};
+  if (hasMap) {
     const Eigen::Vector3d c = (b.min + b.max) / 2;
     const double span = std::max({b.max.x() - b.min.x(), b.max.y() - b.min.y(), 1.0});
     cam->SetFocalPoint(c.data());
@@ -177,8 +178,7 @@ void CloudView::resetView() {
   }
   renderer_->ResetCamera();
   if (!top_) cam->Zoom(1.5);
-  if (top_ && map_ && !map_->empty()) {
-    const Bounds b = localBounds(*map_);
+  if (top_ && hasMap) {
     const double aspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
     cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
   }

@@ -40,6 +40,7 @@ ScenePresenter::ScenePresenter(ProjectModel* model, CloudView* view, QObject* pa
 
 void ScenePresenter::onMap() {
   const LoadedMap& m = model_->loaded();
+  topZ_ = m.map ? localBounds(*m.map).max.z() : 0;
   view_->setMapData(m.map, m.geometry, m.index);
   recolour();
   updateMask();
@@ -94,7 +95,7 @@ void ScenePresenter::updateMask() {
 }
 
 double ScenePresenter::overlayZ() const {
-  return model_->hasMap() ? localBounds(*model_->map()).max.z() + 0.05 : 0;
+  return model_->hasMap() ? topZ_ + 0.05 : 0;
 }
 
 void ScenePresenter::redrawOverlays() {

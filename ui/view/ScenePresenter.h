@@ -43,6 +43,7 @@ class ScenePresenter : public QObject {
   ColourBy colourBy_ = ColourBy::Elevation;
   bool hideBelow_ = false;
   double marginM_ = 0.15;
+  double topZ_ = 0;  // highest local z of the map: a pass over 20 M points, so not redone for every overlay redraw
   QTimer recolourTimer_;
   QString legendTitle_;
   std::vector<uint32_t> paintedCanopy_;  // canopy points painted green by the last recolour
