@@ -1,4 +1,4 @@
-// bench_ui [--stages] [POINTS...]: open-to-first-frame time and frame times (full detail / level of detail) of the real
+// bench_ui [--stages] [--shots=DIR] [POINTS...]: open-to-first-frame time and frame times (full detail / level of detail) of the real
 // MainWindow on generated orchard maps (default 2 M and 20 M points), then the same stages called one by one so a
 // slow figure can be traced to its stage. Run under xvfb-run; prints figures only, never asserts.
 #include <QApplication>
@@ -71,6 +71,15 @@ std::string mapFor(size_t points) {
   return path;
 }
 
+// --shots=DIR: the level-of-detail and full-detail frames are also saved there as PNGs, to look at.
+std::string shotsDir;
+
+void saveShot(cc::ui::MainWindow& w, size_t points, const char* what) {
+  if (shotsDir.empty()) return;
+  const QString file = QString::fromStdString(shotsDir + "/bench_ui_" + std::to_string(points) + "_" + what + ".png");
+  w.view()->grabFramebuffer().save(file, "PNG");
+}
+
 void runGui(size_t points, const std::string& path) {
   cc::ui::MainWindow w;
   w.resize(1400, 900);
@@ -78,27 +87,31 @@ void runGui(size_t points, const std::string& path) {
   QApplication::processEvents();
   QElapsedTimer open;
   open.start();
+  const double openCpu = cpuMs();
   bool done = false, ok = false;
-  double loadedMs = 0;
+  double loadedMs = 0, loadedCpu = 0;
   w.documents()->openMap(QString::fromStdString(path), [&](bool r) {
     done = true, ok = r;
     loadedMs = sinceMs(open);
+    loadedCpu = cpuMs() - openCpu;
   });
   while (!done) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
   if (!ok) return (void)std::printf("%zu points: could not open\n", points);
   w.view()->renderWindow()->Render();
-  const double firstFrameS = open.nsecsElapsed() / 1e9;
+  const double firstFrameS = open.nsecsElapsed() / 1e9, firstFrameCpu = cpuMs() - openCpu;
   cc::ui::PointLayer& layer = w.view()->points();
   const bool lodFirst = !layer.fullDetailShown();
   const double waitMs = untilFullDetail(w);
   const double openFullS = open.nsecsElapsed() / 1e9;
   double fullCpu = 0, lodCpu = 0, emptyCpu = 0;
   const double full = frameMs(w, 3, &fullCpu);
+  saveShot(w, points, "full");
   layer.setVisible(false);
   const double empty = frameMs(w, 3, &emptyCpu);
   layer.setVisible(true);
   layer.setInteracting(true);
   const double lod = frameMs(w, 5, &lodCpu);
+  saveShot(w, points, "lod");
   const size_t lodDrawn = layer.drawnIds().size();
   layer.setInteracting(false);
   // A camera that moved and stopped: the level of detail at once, full detail when the background work is done.
@@ -112,9 +125,10 @@ void runGui(size_t points, const std::string& path) {
   untilFullDetail(w);
   const double stopMs = sinceMs(stop);
   const size_t fullDrawn = layer.fullDetailDrawnCount();
-  std::printf("%10zu points: open to first frame %.2f s (%s; map loaded and handed to the view at %.2f s), "
-              "full detail on screen at %.2f s (+%.0f ms)\n",
-              points, firstFrameS, lodFirst ? "level of detail" : "full detail", loadedMs / 1e3, openFullS, waitMs);
+  std::printf("%10zu points: open to first frame %.2f s (cpu %.2f s; %s; map loaded and handed to the view at %.2f s, "
+              "cpu %.2f s), full detail on screen at %.2f s (+%.0f ms)\n",
+              points, firstFrameS, firstFrameCpu / 1e3, lodFirst ? "level of detail" : "full detail", loadedMs / 1e3,
+              loadedCpu / 1e3, openFullS, waitMs);
   std::printf("%10s frame full detail %.1f ms (cpu %.0f; %zu front-most points drawn), frame while moving "
               "(LOD, %zu points) %.1f ms (cpu %.0f), camera stop to full detail %.0f ms; frame without points %.1f ms "
               "(cpu %.0f)\n",
@@ -197,8 +211,11 @@ int main(int argc, char** argv) {
   std::vector<size_t> sizes;
   bool stagesOnly = false;
   for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--stages")
+    const std::string a = argv[i];
+    if (a == "--stages")
       stagesOnly = true;
+    else if (a.rfind("--shots=", 0) == 0)
+      shotsDir = a.substr(8);
     else
       sizes.push_back(std::stoull(argv[i]));
   }

@@ -25,6 +25,10 @@
 namespace cc::ui {
 namespace {
 
+// Points drawn while the camera moves, at most. bench_ui under Xvfb + llvmpipe: about 0.25 us per point on a quiet
+// 2-core machine (400,000 points: ~100 ms), plus ~7 ms for the rest of the frame.
+constexpr size_t kMovingPoints = 300000;
+
 // Both actors report the whole map's bounds, so the camera's clipping range (and reset view) never depends on which
 // subset happens to be drawn: a point that is drawn is never clipped, and the range stays put at rest.
 class MapBoundsActor : public vtkOpenGLActor {
@@ -233,6 +237,12 @@ void PointLayer::rebuildLod() {
     ids.reserve(lodSubset_.size());
     for (uint32_t i : lodSubset_)
       if (visible_.empty() || visible_[i]) ids.push_back(i);
+    // Every k-th of a random subset is still a random subset: thin it to what keeps a moving frame near 75 ms.
+    if (ids.size() > kMovingPoints) {
+      const double step = static_cast<double>(ids.size()) / kMovingPoints;
+      for (size_t k = 0; k < kMovingPoints; ++k) ids[k] = ids[static_cast<size_t>(k * step)];
+      ids.resize(kMovingPoints);
+    }
   }
   const float* src = coordsOf(cloud_);
   if (!src) ids.clear();
@@ -305,6 +315,7 @@ CullView PointLayer::cullViewOf(vtkRenderer* r, double pointSizePx) {
 
 void PointLayer::prepareFrame(vtkRenderer* r) {
   fullShown_ = false;
+  if (!shown_) return showActors();
   if (hasLod_ && !moving_ && culling_) {
     const ViewKey key = keyOf(r, pointSizePx_);
     if (fullVersion_ == version_ && key == fullKey_)
