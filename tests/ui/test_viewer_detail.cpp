@@ -3,6 +3,7 @@
 #include <QImage>
 #include <QTest>
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
@@ -124,6 +125,30 @@ void ViewerDetailTest::movingDrawsDecimatedThenFullDetailReturns() {
   const ui::ViewEvent ev = d.view->pickAt(d.view->worldToWidget(d.map->points[target].cast<double>()));
   QVERIFY(ev.onPoint);
   QVERIFY(std::binary_search(ids.begin(), ids.end(), static_cast<uint32_t>(ev.pointIndex)));
+}
+
+void ViewerDetailTest::categoryColoursFollowTheLabels() {
+  const Map& map = orchardFile().scene.map;
+  const ui::Colouring cls = ui::colourMap(map, ui::ColourBy::Classification, nullptr, nullptr);
+  QCOMPARE(static_cast<size_t>(cls.rgb->GetNumberOfTuples()), map.size());
+  const unsigned char* c = cls.rgb->GetPointer(0);
+  for (size_t i = 0; i < map.size(); ++i) {
+    // The ASPRS palette: ground brown, unclassified light grey.
+    const std::array<int, 3> want = map.classification[i] == 2 ? std::array<int, 3>{166, 118, 60}
+                                                               : std::array<int, 3>{200, 200, 200};
+    QVERIFY(map.classification[i] == 1 || map.classification[i] == 2);
+    QCOMPARE((std::array<int, 3>{c[3 * i], c[3 * i + 1], c[3 * i + 2]}), want);
+  }
+  // Plot-style labels: -1 (outside every plot) grey, the same colour within a label, different ones between labels.
+  std::vector<int> labels(map.size());
+  for (size_t i = 0; i < labels.size(); ++i) labels[i] = static_cast<int>(i % 7) - 1;
+  const ui::Colouring plots = ui::colourMap(map, ui::ColourBy::Plot, nullptr, &labels);
+  const unsigned char* p = plots.rgb->GetPointer(0);
+  auto at = [p](size_t i) { return std::array<int, 3>{p[3 * i], p[3 * i + 1], p[3 * i + 2]}; };
+  QCOMPARE(at(0), (std::array<int, 3>{90, 90, 90}));
+  for (size_t i = 7; i < 7000; ++i) QCOMPARE(at(i), at(i % 7));
+  for (size_t a = 0; a < 7; ++a)
+    for (size_t b = a + 1; b < 7; ++b) QVERIFY(at(a) != at(b));
 }
 
 }  // namespace cc::test

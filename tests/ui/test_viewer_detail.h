@@ -12,6 +12,7 @@ class ViewerDetailTest : public QObject {
   void frontPointsLookLikeEveryPoint();
   void frontPointsLookLikeEveryPointWithHiddenPoints();
   void movingDrawsDecimatedThenFullDetailReturns();
+  void categoryColoursFollowTheLabels();
 };
 
 }  // namespace cc::test

@@ -101,8 +101,20 @@ void categoryColour(int c, unsigned char out[3]) {
 }
 
 Colouring categorical(const std::vector<int>& labels, const QString& title, bool asprs) {
+  // Labels are small integers (classes, cluster and plot numbers): flat tables instead of a std::map lookup for
+  // each of 20 M points, unless the ids are spread too widely for that.
+  const auto [mnIt, mxIt] = std::minmax_element(labels.begin(), labels.end());
+  const int64_t lo = labels.empty() ? 0 : *mnIt, span = labels.empty() ? 1 : int64_t(*mxIt) - lo + 1;
+  const bool flat = span <= (int64_t(1) << 22);
   std::map<int, size_t> present;
-  for (int l : labels) ++present[l];
+  if (flat) {
+    std::vector<size_t> count(static_cast<size_t>(span), 0);
+    for (int l : labels) ++count[static_cast<size_t>(l - lo)];
+    for (int64_t k = 0; k < span; ++k)
+      if (count[size_t(k)]) present[static_cast<int>(k + lo)] = count[size_t(k)];
+  } else {
+    for (int l : labels) ++present[l];
+  }
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   lut->IndexedLookupOn();
   lut->SetNumberOfTableValues(static_cast<vtkIdType>(std::min<size_t>(present.size(), 64)));
@@ -131,7 +143,19 @@ Colouring categorical(const std::vector<int>& labels, const QString& title, bool
   rgb->SetNumberOfComponents(3);
   rgb->SetNumberOfTuples(static_cast<vtkIdType>(labels.size()));
   unsigned char* out = rgb->GetPointer(0);
-  for (size_t i = 0; i < labels.size(); ++i) std::copy(colour[labels[i]].begin(), colour[labels[i]].end(), out + 3 * i);
+  if (flat) {
+    std::vector<std::array<unsigned char, 3>> table(static_cast<size_t>(span));
+    for (const auto& [l, c] : colour) table[static_cast<size_t>(l - lo)] = c;
+    parallelRanges(labels.size(), [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) {
+        const auto& c = table[static_cast<size_t>(labels[i] - lo)];
+        std::copy(c.begin(), c.end(), out + 3 * i);
+      }
+    });
+  } else {
+    for (size_t i = 0; i < labels.size(); ++i)
+      std::copy(colour[labels[i]].begin(), colour[labels[i]].end(), out + 3 * i);
+  }
   return {rgb, lut, title};
 }
 
