@@ -32,6 +32,7 @@ list(APPEND UI_SOURCES
   view/CloudView.cpp view/CloudView.h
   view/Colouring.cpp view/Colouring.h
   view/GrowthLayer.cpp view/GrowthLayer.h
+  view/OcclusionCull.cpp view/OcclusionCull.h
   view/Overlay.cpp view/Overlay.h
   view/PickIndex.cpp view/PickIndex.h
   view/PointLayer.cpp view/PointLayer.h

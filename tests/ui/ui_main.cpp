@@ -17,6 +17,7 @@
 #include "test_plot_edit.h"
 #include "test_plots.h"
 #include "test_selection.h"
+#include "test_viewer_detail.h"
 
 int main(int argc, char** argv) {
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
@@ -64,6 +65,10 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::GrowthTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::ViewerDetailTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   return failed == 0 ? 0 : 1;

@@ -64,6 +64,7 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   renderer_->GradientBackgroundOn();
   window->AddRenderer(renderer_);
   points_.attach(renderer_);
+  points_.setFullDetailReady([this] { requestRender(); });
 
   legend_ = vtkSmartPointer<vtkScalarBarActor>::New();
   legend_->SetNumberOfLabels(6);
@@ -115,6 +116,7 @@ void CloudView::onFrame(vtkObject*, unsigned long, void*) {
                          ? 2 * cam->GetParallelScale() / h
                          : 2 * std::tan(cam->GetViewAngle() * M_PI / 360.0) * cam->GetDistance() / h;
   scale_.update(mpp, size[0], size[1]);
+  points_.prepareFrame(renderer_);
 }
 
 void CloudView::onStart(vtkObject*, unsigned long, void*) {
@@ -132,8 +134,7 @@ void CloudView::setMapData(std::shared_ptr<const Map> map, const PointGeometry& 
                            std::shared_ptr<const PickIndex> index) {
   map_ = std::move(map);
   index_ = std::move(index);
-  lodIds_ = g.lodSubset;
-  points_.setGeometry(g, map_ ? map_->size() : 0);
+  points_.setGeometry(g, map_);
   resetView();
 }
 
@@ -160,8 +161,9 @@ void CloudView::applyCameraMode() {
 
 void CloudView::resetView() {
   vtkCamera* cam = renderer_->GetActiveCamera();
-  if (map_ && !map_->empty()) {
-    const Bounds b = localBounds(*map_);
+  const bool hasMap = map_ && !map_->empty();
+  const Bounds b = hasMap ? localBounds(*map_) : Bounds{};
+  if (hasMap) {
     const Eigen::Vector3d c = (b.min + b.max) / 2;
     const double span = std::max({b.max.x() - b.min.x(), b.max.y() - b.min.y(), 1.0});
     cam->SetFocalPoint(c.data());
@@ -176,8 +178,7 @@ void CloudView::resetView() {
   }
   renderer_->ResetCamera();
   if (!top_) cam->Zoom(1.5);
-  if (top_ && map_ && !map_->empty()) {
-    const Bounds b = localBounds(*map_);
+  if (top_ && hasMap) {
     const double aspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
     cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
   }
@@ -267,8 +268,10 @@ ViewEvent CloudView::pickAt(const QPoint& px) const {
     const double tol = 4 * pxAtUnit * t;
     if ((q - t * dir).squaredNorm() <= tol * tol) bestT = t, best = i;
   };
-  if (!lodIds_.empty())
-    for (uint32_t i : lodIds_) test(i);
+  // What the last frame drew: the front-most points at rest, the level of detail while moving.
+  const std::vector<uint32_t>& drawn = points_.drawnIds();
+  if (!drawn.empty())
+    for (uint32_t i : drawn) test(i);
   else
     for (uint32_t i = 0; i < map_->size(); ++i) test(i);
   if (best >= 0) {
@@ -330,6 +333,8 @@ bool CloudView::event(QEvent* e) {
 }
 
 bool CloudView::saveScreenshot(const QString& path) {
+  // A screenshot is always full detail, even straight after a camera change.
+  points_.prepareFullDetailNow(renderer_);
   renderWindow()->Render();
   const QImage img = grabFramebuffer();
   return !img.isNull() && img.save(path, "PNG");
