@@ -12,6 +12,7 @@ add_executable(cropcloud-cli main_cli.cpp ${CLI_SOURCES})
 target_include_directories(cropcloud-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cropcloud-cli PRIVATE cropcloud_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cropcloud-cli PRIVATE -Wall -Wextra)
+set_source_files_properties(main_cli.cpp PROPERTIES COMPILE_DEFINITIONS "CROPCLOUD_VERSION=\"${PROJECT_VERSION}\"")
 
 if(CROPCLOUD_BUILD_GUI)
   add_executable(cropcloud main_gui.cpp)

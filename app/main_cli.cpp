@@ -6,7 +6,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"cropcloud-cli: LiDAR maps of fields, plots and trees, headless"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "cropcloud-cli 0.1.0");
+  app.set_version_flag("--version", "cropcloud-cli " CROPCLOUD_VERSION);  // the CMake project version
   cc::cli::Runner run;
   cc::cli::addInfo(app, run);
   cc::cli::addConvert(app, run);

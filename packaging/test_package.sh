@@ -51,7 +51,7 @@ done
 
 # The installed CLI on a small synthetic trial: 3 x 4 plots.
 cli="$root/usr/bin/cropcloud-cli"
-"$cli" --version
+[ "$("$cli" --version)" = "cropcloud-cli $(dpkg-deb -f "$deb" Version)" ] || fail "--version: $("$cli" --version)"
 "$cli" synth wheat-plots --rows 3 --cols 4 --points 40000 --out "$scratch/trial.las" --truth "$scratch/truth.csv"
 "$cli" info "$scratch/trial.las" --json > "$scratch/info.json"
 grep -q '"points": [1-9]' "$scratch/info.json" || fail "info --json: $(cat "$scratch/info.json")"
