@@ -69,10 +69,23 @@ class ProjectModel : public QObject {
   void setPlotGrid(const std::string& gridJson, const PlotTable& table);
   // The measurement of a grid that arrived without one (an opened project); ignored when the grid has changed since.
   void setPlotTableFor(const std::string& gridJson, const PlotTable& table);
+  void insertAnnotation(int index, const Annotation& a);
+  void removeAnnotation(int index);
+  void setAnnotation(int index, const Annotation& a);
+  void setPlotNote(const std::string& plotId, const ItemNote& note);  // an empty note removes it
+
+  void insertSelection(int index, const SelectionShape& s);
+  void removeSelection(int index);
+  void setSelection(int index, const SelectionShape& s);
 
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
   void selectTree(int index);
+  // The selection the Selection dock, the histogram and the select tool work on; -1 = none.
+  int selectedSelection() const { return selectedSelection_; }
+  void selectSelection(int index);
+  int selectedAnnotation() const { return selectedAnnotation_; }
+  void selectAnnotation(int index);  // index into project().annotations, -1 = none
 
  signals:
   void mapChanged();
@@ -86,6 +99,11 @@ class ProjectModel : public QObject {
   void parametersChanged();
   void plotGridChanged();
   void selectedPlotChanged(int index);
+  void selectionsChanged();
+  void selectedSelectionChanged(int index);
+  // Annotations or the notes of plots changed (trees' notes come with treesChanged).
+  void annotationsChanged();
+  void selectedAnnotationChanged(int index);
 
  private:
   void recomputeGround();
@@ -104,6 +122,8 @@ class ProjectModel : public QObject {
   PlotTable plotTable_;
   std::vector<int> plotLabels_;
   int selectedPlot_ = -1;
+  int selectedSelection_ = -1;
+  int selectedAnnotation_ = -1;
 };
 
 }  // namespace cc::ui

@@ -6,6 +6,13 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_io.cpp
   cli/test_cli_synth.cpp
   cli/test_cli_laz.cpp
+  cli/test_cli_laz_copy.cpp
+  core/laz_twin_util.cpp
   cli/test_cli_plots.cpp
   cli/test_cli_run.cpp
+  cli/test_cli_align.cpp
+  cli/test_cli_assemble.cpp
+  cli/test_cli_growth.cpp
+  cli/test_cli_run_selection.cpp
+  cli/test_cli_annotations.cpp
 )

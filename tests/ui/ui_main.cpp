@@ -10,7 +10,10 @@
 #include "test_documents.h"
 #include "test_help.h"
 #include "test_orchard_workflow.h"
+#include "test_annotate.h"
+#include "test_plot_edit.h"
 #include "test_plots.h"
+#include "test_selection.h"
 
 int main(int argc, char** argv) {
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM")) {
@@ -34,6 +37,18 @@ int main(int argc, char** argv) {
   }
   {
     cc::test::PlotsTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::SelectionTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::PlotEditTest t;
+    failed += QTest::qExec(&t, argc, argv);
+  }
+  {
+    cc::test::AnnotateTest t;
     failed += QTest::qExec(&t, argc, argv);
   }
   {

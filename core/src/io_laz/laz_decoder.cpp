@@ -3,32 +3,33 @@
 #include "io_laz/laz_decoder.h"
 
 #include <algorithm>
+#include <cstring>
 #include <exception>
 #include <thread>
 
 #include "cropcloud/error.h"
 #include "io_laz/byte_order.h"
+#include "io_laz/chunk_decode.h"
 #include "io_laz/item_codecs.h"
 
 namespace cc {
 
-namespace {
+namespace laz {
 
-struct ChunkJob {
-  LazChunk chunk;
-  size_t index = 0;
-  std::vector<uint8_t> records;
-  std::exception_ptr error;
-};
-
-// Grows the output as points are decoded, so a lying point count costs decoding time, not memory up front.
-inline uint8_t* recordSlot(std::vector<uint8_t>& out, uint64_t p, uint64_t points, size_t rl) {
-  if ((p + 1) * rl > out.size()) out.resize(size_t(std::min<uint64_t>(points, std::max<uint64_t>(2 * p, 4096)) * rl));
+// Grows the output as points are decoded, so a lying point count costs decoding time, not memory up front:
+// the first guess is what a chunk of this many bytes plausibly holds, then it doubles.
+inline uint8_t* recordSlot(ChunkBuffer& out, uint64_t p, uint64_t points, size_t rl) {
+  if ((p + 1) * rl > out.size()) out.grow(size_t(std::min<uint64_t>(points, std::max<uint64_t>(2 * p, 4096)) * rl));
   return out.data() + p * rl;
 }
 
+inline void storeRawFirst(ChunkBuffer& out, const uint8_t* data, size_t size, uint64_t points, size_t rl) {
+  out.grow(size_t(std::min<uint64_t>(std::max<uint64_t>(points, 1), std::max<uint64_t>(4096, 16 * uint64_t(size))) * rl));
+  std::memcpy(out.data(), data, rl);
+}
+
 void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size, uint64_t points, size_t rl,
-                          std::vector<uint8_t>& out) {
+                          ChunkBuffer& out) {
   if (size < rl) throw laz::CorruptStream("chunk is shorter than one raw point");
   laz::ArithDecoder dec;
   std::vector<std::unique_ptr<laz::ItemReader>> readers;
@@ -39,7 +40,7 @@ void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size,
     readers.back()->start(data + off, context);
     off += it.size;
   }
-  out.assign(data, data + rl);
+  storeRawFirst(out, data, size, points, rl);
   if (points <= 1) return;
   dec.start(data + rl, data + size);
   for (uint64_t p = 1; p < points; ++p) {
@@ -53,7 +54,7 @@ void decodePointwiseChunk(const LazInfo& info, const uint8_t* data, size_t size,
 }
 
 void decodeLayeredChunk(const LazInfo& info, const uint8_t* data, size_t size, uint64_t points, size_t rl,
-                        std::vector<uint8_t>& out) {
+                        ChunkBuffer& out) {
   if (size < rl + 4) throw laz::CorruptStream("chunk is shorter than one raw point and its count");
   const uint32_t stored = laz::loadU32(data + rl);
   if (stored < points)
@@ -85,7 +86,7 @@ void decodeLayeredChunk(const LazInfo& info, const uint8_t* data, size_t size, u
     readers[i]->start(data + off, context);
     off += info.items[i].size;
   }
-  out.assign(data, data + rl);
+  storeRawFirst(out, data, size, points, rl);
   if (points <= 1) return;
   for (uint64_t p = 1; p < points; ++p) {
     uint8_t* rec = recordSlot(out, p, points, rl);
@@ -97,14 +98,26 @@ void decodeLayeredChunk(const LazInfo& info, const uint8_t* data, size_t size, u
   }
 }
 
+}  // namespace laz
+
+namespace {
+
+struct ChunkJob {
+  LazChunk chunk;
+  size_t index = 0;
+  laz::ChunkBuffer records, compressed;  // reused by the next chunk this slot decodes
+  std::exception_ptr error;
+};
+
 void runJob(const LazSource& src, const LazInfo& info, size_t rl, ChunkJob& job) {
   try {
-    std::vector<uint8_t> data(size_t(job.chunk.bytes));
-    src.read(job.chunk.offset, data.data(), data.size());
+    laz::ChunkBuffer& data = job.compressed;
+    data.grow(size_t(job.chunk.bytes));
+    src.read(job.chunk.offset, data.data(), size_t(job.chunk.bytes));
     if (info.compressor == 3)
-      decodeLayeredChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
+      laz::decodeLayeredChunk(info, data.data(), size_t(job.chunk.bytes), job.chunk.points, rl, job.records);
     else
-      decodePointwiseChunk(info, data.data(), data.size(), job.chunk.points, rl, job.records);
+      laz::decodePointwiseChunk(info, data.data(), size_t(job.chunk.bytes), job.chunk.points, rl, job.records);
   } catch (const laz::CorruptStream& e) {
     try {
       throwInput(src.name(), "LAZ chunk " + std::to_string(job.index) + ": " + e.what(),
@@ -127,14 +140,16 @@ void decodeLazPoints(const LazSource& src, const LazInfo& info, const LazPointLa
                                std::to_string(layout.recordLength), "the LASzip VLR does not match the header");
   if (layout.pointCount == 0) return;
   const std::vector<LazChunk> chunks = readLazChunkTable(src, info, layout);
+  if (chunks.empty()) return laz::decodeSequentially(src, info, layout, sink, progress);
   // A chunk's point count is bounded by the fixed chunk size or, for variable chunks, by the header count
   // (already enforced); the decoded buffer only grows as points are really decoded.
   const unsigned threads = std::max(1u, opt.threads);
+  std::vector<ChunkJob> jobs(std::min<size_t>(threads, chunks.size()));
   for (size_t first = 0; first < chunks.size(); first += threads) {
     progress.check(double(first) / double(chunks.size()), "decoding LAZ");
     const size_t n = std::min<size_t>(threads, chunks.size() - first);
-    std::vector<ChunkJob> jobs(n);
     for (size_t j = 0; j < n; ++j) {
+      jobs[j].error = nullptr;
       jobs[j].chunk = chunks[first + j];
       jobs[j].index = first + j;
     }
@@ -142,7 +157,8 @@ void decodeLazPoints(const LazSource& src, const LazInfo& info, const LazPointLa
     for (size_t j = 1; j < n; ++j) helpers.emplace_back(runJob, std::cref(src), std::cref(info), rl, std::ref(jobs[j]));
     runJob(src, info, rl, jobs[0]);
     for (auto& t : helpers) t.join();
-    for (auto& job : jobs) {
+    for (size_t j = 0; j < n; ++j) {
+      ChunkJob& job = jobs[j];
       if (job.error) std::rethrow_exception(job.error);
       sink(job.records.data(), size_t(job.chunk.points));
     }

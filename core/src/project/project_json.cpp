@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cropcloud/error.h"
+#include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/project.h"
 
@@ -51,6 +52,11 @@ struct Reader {
     if (!j.at(key).is_string()) fail(std::string("'") + key + "' is not text");
     return j.at(key).get<std::string>();
   }
+  bool flag(const json& j, const char* key) const {
+    if (!j.contains(key)) return false;
+    if (!j.at(key).is_boolean()) fail(std::string("'") + key + "' is not true or false");
+    return j.at(key).get<bool>();
+  }
   const json& array(const json& j, const char* key) const {
     static const json empty = json::array();
     if (!j.contains(key)) return empty;
@@ -91,6 +97,25 @@ ZRef readZRef(const Reader& r, const json& j) {
   return z;
 }
 
+// Added after schema 1 shipped: both keys are optional, so older files load unchanged.
+void readGrowth(const Reader& r, const json& j, Project& p) {
+  for (const auto& d : r.array(j, "map_dates")) {
+    if (!d.is_string()) r.fail("'map_dates' holds something that is not text");
+    const std::string text = d.get<std::string>();
+    try {
+      p.mapDates.push_back(text.empty() ? text : parseIsoDate(text, "map_dates"));
+    } catch (const Error& e) {
+      r.fail("'map_dates': " + e.problem());
+    }
+  }
+  if (p.mapDates.size() > p.mapPaths.size())
+    r.fail("'map_dates' has " + std::to_string(p.mapDates.size()) + " dates for " +
+           std::to_string(p.mapPaths.size()) + " maps");
+  if (!p.mapDates.empty()) p.mapDates.resize(p.mapPaths.size());
+  if (j.contains("growth_region")) p.growthRegion = r.vec2s(j["growth_region"], "growth_region");
+  if (!p.growthRegion.empty() && p.growthRegion.size() < 3) r.fail("'growth_region' has fewer than 3 vertices");
+}
+
 }  // namespace
 
 std::string projectToJson(const Project& p) {
@@ -108,16 +133,31 @@ std::string projectToJson(const Project& p) {
   j["zref"] = z;
   j["trees"] = json::array();
   for (const auto& t : p.trees)
-    j["trees"].push_back({{"furrow", t.furrow}, {"centre", vec2(t.centre)}, {"radius_m", t.radiusM}});
+  {
+    json tj = {{"furrow", t.furrow}, {"centre", vec2(t.centre)}, {"radius_m", t.radiusM}};
+    // Written only when set, so projects without notes stay as they were.
+    if (!t.note.empty()) tj["note"] = t.note;
+    if (t.flagged) tj["flagged"] = true;
+    j["trees"].push_back(tj);
+  }
   j["active_furrow"] = p.activeFurrow;
   if (!p.plotGridJson.empty()) j["plot_grid"] = json::parse(p.plotGridJson);
   j["selections"] = json::array();
-  for (const auto& s : p.selections) j["selections"].push_back({{"name", s.name}, {"polygon", vec2List(s.polygon)}});
+  for (const auto& s : p.selections) {
+    json sel = {{"name", s.name}, {"polygon", vec2List(s.polygon)}};
+    if (s.routine.any()) sel["routine"] = json::parse(selectionRoutineToJson(s.routine));
+    j["selections"].push_back(sel);
+  }
   j["annotations"] = json::array();
   for (const auto& a : p.annotations)
     j["annotations"].push_back(
         {{"kind", a.kind}, {"label", a.label}, {"note", a.note}, {"vertices", vec2List(a.vertices)}});
+  j["plot_notes"] = json::object();
+  for (const auto& [id, n] : p.plotNotes)
+    if (!n.empty()) j["plot_notes"][id] = {{"note", n.note}, {"flagged", n.flagged}};
   j["parameters"] = p.parameters;
+  if (!p.mapDates.empty()) j["map_dates"] = p.mapDates;
+  if (!p.growthRegion.empty()) j["growth_region"] = vec2List(p.growthRegion);
   // Dumped with full double precision by nlohmann (round-trip), so UTM coordinates keep their millimetres.
   return j.dump(2) + "\n";
 }
@@ -151,25 +191,41 @@ Project projectFromJson(const std::string& text, const std::string& source) {
     m.centre = r.vec<2>(r.at(t, "centre"), "trees.centre");
     m.radiusM = r.num(r.at(t, "radius_m"), "trees.radius_m");
     if (m.radiusM <= 0) r.fail("a tree's radius_m is not positive");
+    m.note = r.str(t, "note");
+    m.flagged = r.flag(t, "flagged");
     p.trees.push_back(m);
   }
   if (j.contains("active_furrow")) p.activeFurrow = static_cast<int>(r.num(j["active_furrow"], "active_furrow"));
   if (p.activeFurrow < 1) r.fail("'active_furrow' is not positive");
   if (j.contains("plot_grid") && !j["plot_grid"].is_null()) p.plotGridJson = j["plot_grid"].dump();
-  for (const auto& s : r.array(j, "selections"))
-    p.selections.push_back({r.str(s, "name"), r.vec2s(r.at(s, "polygon"), "selections.polygon")});
+  for (const auto& s : r.array(j, "selections")) {
+    p.selections.push_back({r.str(s, "name"), r.vec2s(r.at(s, "polygon"), "selections.polygon"), {}});
+    // Files written before selections carried a routine have none: the default (nothing run) applies.
+    if (s.contains("routine")) p.selections.back().routine = selectionRoutineFromJson(s["routine"].dump(), source);
+  }
   for (const auto& a : r.array(j, "annotations")) {
     Annotation an;
     an.kind = r.str(a, "kind", "marker");
     an.label = r.str(a, "label");
     an.note = r.str(a, "note");
     an.vertices = r.vec2s(r.at(a, "vertices"), "annotations.vertices");
+    if (an.kind != "marker" && an.kind != "polygon") r.fail("unknown annotation kind '" + an.kind + "'");
+    if (an.kind == "marker" ? an.vertices.size() != 1 : an.vertices.size() < 3)
+      r.fail("an annotation " + an.kind + " has " + std::to_string(an.vertices.size()) + " vertices");
     p.annotations.push_back(an);
+  }
+  if (j.contains("plot_notes")) {
+    if (!j["plot_notes"].is_object()) r.fail("'plot_notes' is not an object");
+    for (const auto& [id, n] : j["plot_notes"].items()) {
+      ItemNote note{r.str(n, "note"), r.flag(n, "flagged")};
+      if (!note.empty()) p.plotNotes[id] = note;
+    }
   }
   if (j.contains("parameters")) {
     if (!j["parameters"].is_object()) r.fail("'parameters' is not an object");
     for (const auto& [k, v] : j["parameters"].items()) p.parameters[k] = r.num(v, "parameters." + k);
   }
+  readGrowth(r, j, p);
   return p;
 }
 
