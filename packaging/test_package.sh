@@ -16,10 +16,9 @@ rm -rf "$scratch"
 mkdir -p "$scratch"
 start=$(date +%s)
 
-# Up to date after a build of the tree: only the targets the package holds are checked, nothing else is built.
-targets="cropcloud-cli packaging_files"
-[ -x "$build/bin/cropcloud" ] && targets="$targets cropcloud"
-"$cmake" --build "$build" --target $targets > "$scratch/build.log" 2>&1 || { cat "$scratch/build.log"; fail "build"; }
+# Packages the tree as built (packaging_files is part of ALL). Building here would relink binaries that the
+# tests running beside this one (ctest -j) are executing.
+[ -x "$build/bin/cropcloud-cli" ] || fail "build the tree first: $build/bin/cropcloud-cli is missing"
 (cd "$build" && "$cpack" -G DEB -B "$scratch/pkg" -D CPACK_INSTALL_CMAKE_PROJECTS= \
    -D CPACK_INSTALL_SCRIPTS="$build/packaging/cpack_prebuilt.cmake") > "$scratch/cpack.log" 2>&1 \
   || { cat "$scratch/cpack.log"; fail "cpack"; }

@@ -2,6 +2,9 @@
 // correct with weighted-sum or local, where a single plane scores clearly worse; the test shows both).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "cropcloud/ground.h"
 #include "cropcloud/synth.h"
 
@@ -48,4 +51,27 @@ TEST(GroundOnScenes, WheatPlotsRansacRecoversTheGeneratedPlane) {
 }
 
 }  // namespace
+}  // namespace cc
+
+namespace cc {
+// Seed 001's pots hide most of the floor: the local terrain model has to bridge them. On seed 1 a node whose
+// candidate points lay along a pot rim took an extrapolated plane value 9 m off the floor, and a plant 0.1 m tall
+// came out 9.1 m tall. The truth is the generator's flat floor.
+TEST(GroundOnScenes, LocalGroundBridgesLettucePotsAtTheFloor) {
+  for (uint64_t seed : {1, 2, 3}) {
+    LettucePotsParams p;
+    p.common.seed = seed;
+    const LettucePotsScene s = makeLettucePots(p);
+    const GroundModel g = fitLocalGround(s.map, allIndices(s.map));
+    const double floorLocal = s.floorZ - s.map.offset.z();
+    double worst = 0;
+    for (float z : g.gridZ) worst = std::max(worst, std::abs(double(z) - floorLocal));
+    EXPECT_LT(worst, 0.05) << "seed " << seed << ": a terrain node is " << worst << " m off the floor";
+    for (const LettuceTruth& t : s.plants) {
+      const Eigen::Vector2d c = t.centre - s.map.offset.head<2>();
+      EXPECT_NEAR(g.groundZAt(c.x(), c.y()), floorLocal, 0.02) << "seed " << seed << " under a pot";
+    }
+  }
+}
+
 }  // namespace cc

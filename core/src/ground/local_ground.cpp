@@ -50,6 +50,9 @@ double bilinear(const Raster& r, const Frame& f, double x, double y) {
 
 constexpr int kRefinePasses = 3;
 constexpr double kBandSigmas = 3;  // candidates for the node planes: within 3 sigma of the surface
+// Smallest spread (variance across the weakest direction, in cells squared) of the candidates that still fixes a
+// plane's tilt; a 3 x 3 patch evenly covered has about 0.75.
+constexpr double kMinSpreadCells2 = 0.02;
 
 // Node values from least-squares planes through the candidates (residual within [-lo, hi] of the current
 // surface) of the 3 x 3 cells around each node; nodes with too few candidates keep the current value.
@@ -85,15 +88,29 @@ Raster refineNodes(const Map& map, const Indices& idx, const Frame& f, const Ras
           sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
         }
       if (n < 4) continue;
+      // Candidates along a line (a pot rim, a furrow edge) leave the plane's tilt across it undetermined: its value
+      // at the node is then an extrapolation that can land metres away. Such nodes take the candidates' mean.
+      const double mx = sx / n, my = sy / n;
+      const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
+      const double minSpread = 0.5 * (cxx + cyy) - std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+      const double mean = sz / n;
+      if (!(minSpread > kMinSpreadCells2 * f.cell * f.cell)) {
+        out.at(i, j) = float(mean);
+        continue;
+      }
       Eigen::Matrix3d A;
       A << n, sx, sy, sx, sxx, sxy, sy, sxy, syy;
       const Eigen::Vector3d rhs(sz, sxz, syz);
       Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
       if (lu.rank() < 3) {
-        out.at(i, j) = float(sz / n);
+        out.at(i, j) = float(mean);
         continue;
       }
-      out.at(i, j) = float(lu.solve(rhs)(0));
+      // Every candidate lies within [-lo, hi] of the current surface; a plane leaving that band at the node is
+      // extrapolating from a lopsided patch (one cell of slope 1 allowed on top), so the node falls back to the mean.
+      const double z = lu.solve(rhs)(0);
+      const double here = dtm.at(i, j);
+      out.at(i, j) = float(std::isfinite(z) && z >= here - 2 * lo - f.cell && z <= here + 2 * hi + f.cell ? z : mean);
     }
   return out;
 }
