@@ -177,7 +177,10 @@ void CloudView::resetView() {
     }
   }
   renderer_->ResetCamera();
-  if (!top_) cam->Zoom(1.5);
+  // ResetCamera fits the bounds to the vertical view angle; a view narrowed by docks (aspect below the 1.6 this
+  // oblique framing was tuned on) would cut the field's sides off, so it zooms in less.
+  const double viewAspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
+  if (!top_) cam->Zoom(1.5 * std::min(1.0, viewAspect / 1.6));
   if (top_ && hasMap) {
     const double aspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
     cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
