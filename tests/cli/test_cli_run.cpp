@@ -26,21 +26,7 @@ namespace {
 
 using cc::test::runCli;
 using cc::test::slurpFile;
-
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurpFile(path));
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream ls(line);
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    rows.push_back(cells);
-  }
-  return rows;
-}
+using cc::test::readCsvFile;
 
 std::string fmt(double v, int decimals = 4) {
   if (!std::isfinite(v)) return "";
@@ -79,12 +65,12 @@ TEST(CliRun, TreesTableMatchesTruthAndInProcessMeasurement) {
   EXPECT_EQ(j["written"][0]["table"], "trees");
   EXPECT_EQ(j["written"][0]["rows"], scene.trees.size());
 
-  const auto rows = readCsv(dir + "/tables/trees.csv");
+  const auto rows = readCsvFile(dir + "/tables/trees.csv");
   ASSERT_EQ(rows.size(), scene.trees.size() + 1);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"furrow", "tree", "x", "y", "radius", "canopy_height",
                                                "crown_diameter", "crown_diameter_points", "tree_to_tree",
                                                "annotations", "note", "flag"}));
-  const auto frows = readCsv(dir + "/tables/furrows.csv");
+  const auto frows = readCsvFile(dir + "/tables/furrows.csv");
   ASSERT_EQ(frows.size(), size_t(op.furrows) + 1);
   EXPECT_EQ(frows[0], (std::vector<std::string>{"furrow", "n_trees", "mean_canopy_height", "mean_crown_diameter",
                                                 "mean_tree_to_tree", "furrow_to_next"}));

@@ -19,20 +19,7 @@ namespace {
 
 using cc::test::runCli;
 using cc::test::slurpFile;
-
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurpFile(path));
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream ls(line);
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
+using cc::test::readCsvFile;
 
 // Type-7 percentile by a full sort: the independent hand computation.
 double percentileBySort(std::vector<double> v, double p) {
@@ -98,7 +85,7 @@ TEST(CliRunSelection, StatisticsAndPlantsMatchHandComputationAndTruth) {
   std::string out;
   ASSERT_EQ(runCli(f.dir, "run " + f.dir + "/pots.cropcloud --out " + f.dir + "/tables", out), 0)
       << slurpFile(f.dir + "/err.txt");
-  const auto stats = readCsv(f.dir + "/tables/selection_stats.csv");
+  const auto stats = readCsvFile(f.dir + "/tables/selection_stats.csv");
   ASSERT_EQ(stats.size(), 2u) << "one statistics row: only Strip 1 ran percentile heights";
   EXPECT_EQ(stats[0], (std::vector<std::string>{"selection", "n_points", "ground", "h_max", "h_mean", "h_p50",
                                                 "h_p75", "h_p90", "h_p95", "h_p97_5", "h_p99", "h_p99_5"}));
@@ -123,7 +110,7 @@ TEST(CliRunSelection, StatisticsAndPlantsMatchHandComputationAndTruth) {
   const double ps[] = {50, 75, 90, 95, 97.5, 99, 99.5};
   for (size_t k = 0; k < 7; ++k) EXPECT_NEAR(std::stod(stats[1][5 + k]), percentileBySort(h, ps[k]), 1e-4) << ps[k];
 
-  const auto plants = readCsv(f.dir + "/tables/selection_plants.csv");
+  const auto plants = readCsvFile(f.dir + "/tables/selection_plants.csv");
   EXPECT_EQ(plants[0], (std::vector<std::string>{"selection", "plant_id", "x", "y", "z", "n_points", "height",
                                                  "crown_width", "crown_area", "hull_volume"}));
   // Rows of one selection, matched to the generator's pots of one strip.

@@ -39,4 +39,19 @@ std::string sharedData(const std::string& sub) {
   return std::filesystem::exists(dir, ec) ? dir.string() : std::string();
 }
 
+std::vector<std::vector<std::string>> readCsvFile(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(slurpFile(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 }  // namespace cc::test

@@ -1,6 +1,7 @@
 // Helpers shared by the tests: scratch folders and the optional third-party data of ../shared.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace cc::test {
 
@@ -11,6 +12,8 @@ std::string slurpFile(const std::string& path);
 // Runs the real cropcloud-cli with args (a shell fragment), stdout to dir/out.txt (also returned in out) and stderr
 // to dir/err.txt; returns the exit code, or -1 when the process did not exit normally.
 int runCli(const std::string& dir, const std::string& args, std::string& out);
+// Rows of a plain CSV file (no quoted fields), cells split on ','; a trailing ',' gives a last empty cell.
+std::vector<std::vector<std::string>> readCsvFile(const std::string& path);
 // ../shared/data/<sub> if it exists, else "" (tests then GTEST_SKIP with a message).
 std::string sharedData(const std::string& sub);
 

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 
+#include "panels/TableExport.h"
 #include "ProjectModel.h"
 #include "commands/AnnotationCommands.h"
 #include "cropcloud/annotations.h"
@@ -50,11 +51,7 @@ AnnotationsPanel::AnnotationsPanel(ProjectModel* model, AnnotateTool* tool, QWid
   view_->setModel(sorted_);
   view_->setSortingEnabled(true);
   view_->sortByColumn(Number, Qt::AscendingOrder);
-  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  view_->setSelectionMode(QAbstractItemView::SingleSelection);
-  view_->setAlternatingRowColors(true);
-  view_->verticalHeader()->hide();
-  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  setUpResultTable(view_, QAbstractItemView::SingleSelection);
   view_->horizontalHeader()->setStretchLastSection(true);
 
   marker_ = new QPushButton(tr("Marker"), this);

@@ -78,17 +78,7 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   view_->setModel(sorted_);
   view_->setSortingEnabled(true);
   view_->sortByColumn(1, Qt::AscendingOrder);  // by plot number, as the CSV lists them
-  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  view_->setSelectionMode(QAbstractItemView::SingleSelection);
-  view_->setAlternatingRowColors(true);
-  view_->verticalHeader()->hide();
-  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  auto* copy = new QAction(tr("Copy"), view_);
-  copy->setShortcut(QKeySequence::Copy);
-  copy->setShortcutContext(Qt::WidgetShortcut);
-  connect(copy, &QAction::triggered, view_, [this] { QApplication::clipboard()->setText(tableAsTsv(view_)); });
-  view_->addAction(copy);
-  view_->setContextMenuPolicy(Qt::ActionsContextMenu);
+  setUpResultTable(view_, QAbstractItemView::SingleSelection);
 
   count_ = new QSpinBox(this);
   count_->setRange(0, 100000);

@@ -92,17 +92,7 @@ SelectionTablePanel::SelectionTablePanel(Kind kind, ProjectModel* model, Selecti
   view_ = new QTableView(this);
   view_->setModel(sorted_);
   view_->setSortingEnabled(true);
-  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  view_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-  view_->setAlternatingRowColors(true);
-  view_->verticalHeader()->hide();
-  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  auto* copy = new QAction(tr("Copy"), view_);
-  copy->setShortcut(QKeySequence::Copy);
-  copy->setShortcutContext(Qt::WidgetShortcut);
-  connect(copy, &QAction::triggered, view_, [this] { QApplication::clipboard()->setText(tableAsTsv(view_)); });
-  view_->addAction(copy);
-  view_->setContextMenuPolicy(Qt::ActionsContextMenu);
+  setUpResultTable(view_, QAbstractItemView::ExtendedSelection);
   summary_ = new QLabel(this);
   export_ = new QPushButton(tr("Export CSV..."), this);
   connect(export_, &QPushButton::clicked, this, [this] {

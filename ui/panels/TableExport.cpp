@@ -1,6 +1,10 @@
 #include "panels/TableExport.h"
 
 #include <QAbstractItemModel>
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QTableView>
 #include <fstream>
@@ -16,6 +20,20 @@ QString csvField(QString s) {
   return s;
 }
 }  // namespace
+
+void setUpResultTable(QTableView* view, QAbstractItemView::SelectionMode mode) {
+  view->setSelectionBehavior(QAbstractItemView::SelectRows);
+  view->setSelectionMode(mode);
+  view->setAlternatingRowColors(true);
+  view->verticalHeader()->hide();
+  view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  auto* copy = new QAction(QObject::tr("Copy"), view);
+  copy->setShortcut(QKeySequence::Copy);
+  copy->setShortcutContext(Qt::WidgetShortcut);
+  QObject::connect(copy, &QAction::triggered, view, [view] { QApplication::clipboard()->setText(tableAsTsv(view)); });
+  view->addAction(copy);
+  view->setContextMenuPolicy(Qt::ActionsContextMenu);
+}
 
 QString tableAsTsv(const QTableView* view) {
   const QAbstractItemModel* m = view->model();

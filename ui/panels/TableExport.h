@@ -1,5 +1,6 @@
 // Copy and CSV export for any result table: what the user sees (sorted order, displayed columns) is what goes out.
 #pragma once
+#include <QAbstractItemView>
 #include <QString>
 
 class QAbstractItemModel;
@@ -7,6 +8,9 @@ class QTableView;
 
 namespace cc::ui {
 
+// The look and behaviour every result table shares: whole rows selected, alternating rows, columns fitted to their
+// contents, no row numbers, and Ctrl+C (also in the context menu) copying tableAsTsv.
+void setUpResultTable(QTableView* view, QAbstractItemView::SelectionMode mode);
 // Tab-separated text of the selected cells (whole table when nothing is selected), with the header row.
 QString tableAsTsv(const QTableView* view);
 // Writes the table as CSV (header row, full precision values from Qt::EditRole); throws cc::Error on failure.

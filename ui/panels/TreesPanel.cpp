@@ -26,16 +26,7 @@ QTableView* makeView(QAbstractItemModel* m, QWidget* parent) {
   auto* v = new QTableView(parent);
   v->setModel(m);
   v->setSortingEnabled(true);
-  v->setSelectionBehavior(QAbstractItemView::SelectRows);
-  v->setAlternatingRowColors(true);
-  v->verticalHeader()->hide();
-  v->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  auto* copy = new QAction(QObject::tr("Copy"), v);
-  copy->setShortcut(QKeySequence::Copy);
-  copy->setShortcutContext(Qt::WidgetShortcut);
-  QObject::connect(copy, &QAction::triggered, v, [v] { QApplication::clipboard()->setText(tableAsTsv(v)); });
-  v->addAction(copy);
-  v->setContextMenuPolicy(Qt::ActionsContextMenu);
+  setUpResultTable(v, QAbstractItemView::ExtendedSelection);
   return v;
 }
 }  // namespace
