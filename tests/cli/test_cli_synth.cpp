@@ -26,8 +26,11 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+// One folder per test: ctest runs the tests of this file side by side, and a shared folder was wiped under a
+// neighbour's feet (SameSeedSameFilesAcrossRuns read a vanished file in CI).
 std::filesystem::path scratch() {
-  const auto dir = std::filesystem::path(CC_BUILD_DIR) / "test-scratch" / "cli_synth";
+  const auto dir = std::filesystem::path(CC_BUILD_DIR) / "test-scratch" /
+                   ("cli_synth_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
