@@ -10,7 +10,9 @@
 
 #include "DocumentController.h"
 #include "ProjectModel.h"
+#include "cropcloud/geo.h"
 #include "cropcloud/io.h"
+#include "cropcloud/plot_grid.h"
 #include "cropcloud/synth.h"
 #include "jobs/JobRunner.h"
 #include "panels/PlotsPanel.h"
@@ -140,6 +142,51 @@ void PlotsTest::detectFillsTableWithTrueHeights() {
   QCOMPARE(w2->window->plotsPanel()->table()->rowCount(), 20);
   // The project file re-indents the embedded JSON: compare the grids, not the text.
   QCOMPARE(plotGridToJson(*w2->window->model()->plotGrid()), plotGridToJson(*w->window->model()->plotGrid()));
+}
+
+// Lay grid: a grid from the spin boxes, centred on the map's bounds (hand computation from the generated map),
+// one undo step, measured, and exported as one GeoJSON polygon per plot.
+void PlotsTest::layGridByHandCentredAndExportGeoJson() {
+  const WheatFile& f = wheatFile();
+  auto w = makeWindow();
+  QVERIFY(openMapAndWait(*w, f.lasPath));
+  ui::PlotsPanel* panel = w->window->plotsPanel();
+  QVERIFY(panel->layButton()->isEnabled());
+  panel->rowsEdit()->setValue(3);
+  panel->colsEdit()->setValue(2);
+  panel->angleEdit()->setValue(30);
+  QUndoStack* undo = w->window->model()->undoStack();
+  const int steps = undo->count();
+  QTest::mouseClick(panel->layButton(), Qt::LeftButton);
+  QElapsedTimer t;
+  t.start();
+  while ((w->window->jobs()->busy() || panel->table()->rowCount() == 0) && t.elapsed() < 60000 && w->errors.isEmpty())
+    QTest::qWait(50);
+  QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
+  QCOMPARE(undo->count(), steps + 1);
+  const auto& g = w->window->model()->plotGrid();
+  QVERIFY(g.has_value());
+  QCOMPARE(g->rows, 3);
+  QCOMPARE(g->cols, 2);
+  QCOMPARE(panel->table()->rowCount(), 6);
+  // The mean of the six cell centres is the centre of the map's bounding box (the generated points, which the LAS
+  // file stores at 1 mm resolution).
+  double lox = 1e300, loy = 1e300, hix = -1e300, hiy = -1e300;
+  for (const auto& p : f.scene.map.points) {
+    const double x = p.x() + f.scene.map.offset.x(), y = p.y() + f.scene.map.offset.y();
+    lox = std::min(lox, x), hix = std::max(hix, x), loy = std::min(loy, y), hiy = std::max(hiy, y);
+  }
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const PlotCell& c : plotCells(*g)) mean += c.centre / 6.0;
+  QVERIFY2((mean - Eigen::Vector2d(0.5 * (lox + hix), 0.5 * (loy + hiy))).norm() < 1e-3,
+           qPrintable(QString("grid centre is %1 m off the map's centre")
+                          .arg((mean - Eigen::Vector2d(0.5 * (lox + hix), 0.5 * (loy + hiy))).norm())));
+  QVERIFY(std::abs(g->angleRad - M_PI / 6) < 1e-12);
+  const QString geo = scratchPath("laid_grid.geojson");
+  panel->writeGeoJson(geo);
+  QCOMPARE(readGeoJsonRegions(geo.toStdString()).size(), size_t(6));
+  undo->undo();
+  QVERIFY(!w->window->model()->plotGrid().has_value());
 }
 
 }  // namespace cc::test

@@ -9,6 +9,7 @@ class PlotsTest : public QObject {
   Q_OBJECT
  private slots:
   void detectFillsTableWithTrueHeights();
+  void layGridByHandCentredAndExportGeoJson();
 };
 
 }  // namespace cc::test

@@ -23,6 +23,8 @@
 #include "commands/AnnotationCommands.h"
 #include "commands/ProjectCommands.h"
 #include "cropcloud/annotations.h"
+#include "cropcloud/map.h"
+#include "cropcloud/plots.h"
 #include "jobs/JobRunner.h"
 #include "panels/ResultTableModel.h"
 #include "panels/TableExport.h"
@@ -93,10 +95,16 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   minHeight_->setToolTip(tr("Canopy threshold above ground; auto = 0.4 x the map's p99 height"));
   detect_ = new QPushButton(tr("Detect plots"), this);
   export_ = new QPushButton(tr("Export CSV..."), this);
+  exportGeo_ = new QPushButton(tr("Export GeoJSON..."), this);
+  lay_ = new QPushButton(tr("Lay grid"), this);
+  lay_->setToolTip(tr("Lay a grid by hand from the rows, columns, sizes, pitches and angle below, centred on the "
+                      "map; then move and rotate it with the Plot grid tool (G)"));
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
   connect(detect_, &QPushButton::clicked, this, &PlotsPanel::detect);
   connect(export_, &QPushButton::clicked, this, &PlotsPanel::exportCsv);
+  connect(exportGeo_, &QPushButton::clicked, this, &PlotsPanel::exportGeoJson);
+  connect(lay_, &QPushButton::clicked, this, &PlotsPanel::layGridByHand);
 
   rows_ = new QSpinBox(this);
   cols_ = new QSpinBox(this);
@@ -110,6 +118,13 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   width_ = metres(this, 0.01, 1000);
   angle_ = metres(this, -180, 180, QString::fromUtf8(" °"));
   angle_->setSingleStep(0.25);
+  // Until a grid exists these are the values Lay grid uses: seed 000's 4 x 1.5 m plots, 0.5 m alleys.
+  {
+    const QSignalBlocker b1(rows_), b2(cols_), b3(colPitch_), b4(rowPitch_), b5(length_), b6(width_);
+    rows_->setValue(4), cols_->setValue(4);
+    length_->setValue(4.0), width_->setValue(1.5);
+    colPitch_->setValue(4.5), rowPitch_->setValue(2.0);
+  }
   editTimer_.setSingleShot(true);
   editTimer_.setInterval(250);
   connect(&editTimer_, &QTimer::timeout, this, &PlotsPanel::applyEdits);
@@ -137,8 +152,10 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   form->addRow(tr("Angle"), angle_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(detect_);
+  buttons->addWidget(lay_);
   buttons->addStretch();
   buttons->addWidget(export_);
+  buttons->addWidget(exportGeo_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addLayout(buttons);
@@ -235,8 +252,10 @@ void PlotsPanel::refresh() {
                           .arg(t.plots.size()));
   }
   export_->setEnabled(!t.plots.empty());
+  exportGeo_->setEnabled(!t.plots.empty());
+  lay_->setEnabled(model_->hasMap());
   for (QWidget* e : std::initializer_list<QWidget*>{rows_, cols_, colPitch_, rowPitch_, length_, width_, angle_})
-    e->setEnabled(g.has_value());
+    e->setEnabled(model_->hasMap());
   if (g) {
     // Showing the model's values must not read as a user edit.
     const QSignalBlocker b1(rows_), b2(cols_), b3(colPitch_), b4(rowPitch_), b5(length_), b6(width_), b7(angle_);
@@ -329,6 +348,39 @@ void PlotsPanel::commitGrid(const PlotGrid& g, const QString& text) {
       });
 }
 
+void PlotsPanel::layGridByHand() {
+  if (!model_->hasMap()) return emit failed(tr("Lay grid"), tr("Open a map first."));
+  editTimer_.stop();  // the spin-box values are used here, not as an edit of the old grid
+  PlotGrid g;
+  g.rows = rows_->value();
+  g.cols = cols_->value();
+  g.plotLengthM = length_->value();
+  g.plotWidthM = width_->value();
+  g.colPitchM = colPitch_->value();
+  g.rowPitchM = rowPitch_->value();
+  g.angleRad = angle_->value() * M_PI / 180.0;
+  g.crs = model_->map()->crs;
+  // Centred on the map: the grid's own centre (half its extent along u and v) rotated onto the map's centre.
+  const Bounds b = originalBounds(*model_->map());
+  const Eigen::Vector2d centre = 0.5 * (b.min + b.max).head<2>();
+  const Eigen::Vector2d half(0.5 * ((g.cols - 1) * g.colPitchM + g.plotLengthM),
+                             0.5 * ((g.rows - 1) * g.rowPitchM + g.plotWidthM));
+  const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
+  g.origin = centre - half.x() * u - half.y() * v;
+  commitGrid(g, tr("Lay plot grid"));
+}
+
+void PlotsPanel::exportGeoJson() {
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export plots GeoJSON"), "plots.geojson", tr("GeoJSON (*.geojson *.json)"));
+  if (path.isEmpty()) return;
+  try {
+    writeGeoJson(path);
+  } catch (const std::exception& e) {
+    emit failed(tr("Export"), QString::fromStdString(e.what()));
+  }
+}
+
 void PlotsPanel::exportCsv() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export plots CSV"), "plots.csv", tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
@@ -347,6 +399,12 @@ void PlotsPanel::writeCsv(const QString& path) const {
   PlotTable t = model_->plotTable();
   joinAnnotations(t, model_->project());
   writeTextFile(path.toStdString(), plotTableWideCsv(t));
+}
+
+void PlotsPanel::writeGeoJson(const QString& path) const {
+  PlotTable t = model_->plotTable();
+  joinAnnotations(t, model_->project());
+  writeTextFile(path.toStdString(), plotTableGeoJson(t));
 }
 
 void PlotsPanel::editCell(int row, int col, const QString& value) {

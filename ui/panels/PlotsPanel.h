@@ -43,6 +43,12 @@ class PlotsPanel : public QWidget {
   void commitGrid(const PlotGrid& grid, const QString& text);
   // The wide CSV of the table with the annotation columns (what Export CSV writes); throws cc::Error.
   void writeCsv(const QString& path) const;
+  // The plots as GeoJSON polygons with the table's columns (what Export GeoJSON writes); throws cc::Error.
+  void writeGeoJson(const QString& path) const;
+  // Lays a grid by hand from the spin boxes (rows, columns, sizes, pitches, angle), centred on the map, replacing
+  // any grid: one undoable step, measured like every grid edit.
+  void layGridByHand();
+  QPushButton* layButton() const { return lay_; }
 
  signals:
   void failed(const QString& title, const QString& message);
@@ -50,6 +56,7 @@ class PlotsPanel : public QWidget {
  private:
   void refresh();
   void exportCsv();
+  void exportGeoJson();
   void applyEdits();
   void measureIfUnmeasured();
   void editCell(int row, int col, const QString& value);
@@ -61,7 +68,7 @@ class PlotsPanel : public QWidget {
   QTableView* view_;
   QSpinBox* count_;
   QDoubleSpinBox* minHeight_;
-  QPushButton *detect_, *export_;
+  QPushButton *detect_, *export_, *lay_, *exportGeo_;
   QLabel* summary_;
   QSpinBox *rows_, *cols_;
   QDoubleSpinBox *colPitch_, *rowPitch_, *length_, *width_, *angle_;
