@@ -31,6 +31,29 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters sample
 set(CROPCLOUD_SOURCE_DATA_DIR ${CMAKE_SOURCE_DIR}/tests/data)
 get_filename_component(CROPCLOUD_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
 
+# The core's modules: each has core/src/<module>/sources.cmake and, optionally, tests/core/<module>.cmake.
+set(CROPCLOUD_CORE_MODULES
+    common
+    io
+    io_las
+    io_laz
+    io_formats
+    synth
+    filters
+    ground
+    heights
+    cluster
+    traits
+    trees
+    eval
+    geo
+    plots
+    project
+    register
+    assemble
+    growth
+    selection
+)
 add_subdirectory(core)
 if(CROPCLOUD_BUILD_GUI)
   add_subdirectory(ui)

@@ -1,28 +1,7 @@
 # libcropcloud_core: Eigen + PCL, no Qt, no VTK. Each module folder lists its own sources in sources.cmake
 # (explicit lists, no globbing), appending paths relative to this folder to CORE_SOURCES.
 set(CORE_SOURCES)
-foreach(module
-        common
-        io
-        io_las
-        io_laz
-        io_formats
-        synth
-        filters
-        ground
-        heights
-        cluster
-        traits
-        trees
-        eval
-        geo
-        plots
-        project
-        register
-        assemble
-        growth
-        selection
-        )
+foreach(module ${CROPCLOUD_CORE_MODULES})
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/sources.cmake OPTIONAL)
 endforeach()
 

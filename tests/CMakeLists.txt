@@ -6,28 +6,7 @@ configure_file(test_paths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.
 
 # Core tests: one executable; each module's tests are listed in core/<module>.cmake.
 set(CORE_TEST_SOURCES)
-foreach(module
-        common
-        io
-        io_las
-        io_laz
-        io_formats
-        synth
-        filters
-        ground
-        heights
-        cluster
-        traits
-        trees
-        eval
-        geo
-        plots
-        project
-        register
-        assemble
-        growth
-        selection
-        )
+foreach(module ${CROPCLOUD_CORE_MODULES})
   include(${CMAKE_CURRENT_SOURCE_DIR}/core/${module}.cmake OPTIONAL)
 endforeach()
 add_executable(core_tests ${CORE_TEST_SOURCES})
