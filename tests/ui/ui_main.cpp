@@ -34,42 +34,17 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("cropcloud");
   // Settings, recent files and recovery files go to a test location, not the user's.
   QStandardPaths::setTestModeEnabled(true);
+  // Each class runs in its own scope (a fresh window per class, destroyed before the next starts).
   int failed = 0;
-  {
-    cc::test::OrchardWorkflowTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::DocumentsTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::PlotsTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::SelectionTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::PlotEditTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::AnnotateTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::HelpTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::GrowthTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
-  {
-    cc::test::ViewerDetailTest t;
-    failed += QTest::qExec(&t, argc, argv);
-  }
+  auto run = [&](auto&& test) { failed += QTest::qExec(&test, argc, argv); };
+  run(cc::test::OrchardWorkflowTest());
+  run(cc::test::DocumentsTest());
+  run(cc::test::PlotsTest());
+  run(cc::test::SelectionTest());
+  run(cc::test::PlotEditTest());
+  run(cc::test::AnnotateTest());
+  run(cc::test::HelpTest());
+  run(cc::test::GrowthTest());
+  run(cc::test::ViewerDetailTest());
   return failed == 0 ? 0 : 1;
 }
