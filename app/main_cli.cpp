@@ -2,11 +2,18 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/common.h"
+#include "cropcloud/threads.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"cropcloud-cli: LiDAR maps of fields, plots and trees, headless"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "cropcloud-cli " CROPCLOUD_VERSION);  // the CMake project version
+  unsigned threads = 0;
+  app.add_option("--threads", threads,
+                 "Threads for the parallel routines (default: CROPCLOUD_THREADS or every hardware thread); "
+                 "results are identical for any count")
+      ->check(CLI::Range(1, 1024));
+  app.fallthrough();  // --threads may also follow the subcommand's name
   cc::cli::Runner run;
   cc::cli::addInfo(app, run);
   cc::cli::addConvert(app, run);
@@ -33,5 +40,6 @@ int main(int argc, char** argv) {
     app.exit(e);
     return cc::cli::kUsage;
   }
+  if (threads) cc::setMaxThreads(threads);
   return cc::cli::guarded(run);
 }

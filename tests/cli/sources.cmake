@@ -17,4 +17,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_annotations.cpp
   cli/test_cli_ground.cpp
   cli/test_cli_convert.cpp
+  cli/test_cli_threads.cpp
 )

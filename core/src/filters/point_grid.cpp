@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "cropcloud/error.h"
+#include "cropcloud/threads.h"
 
 namespace cc::detail {
 
@@ -103,7 +104,7 @@ int PointGrid::knn(const Eigen::Vector3f& q, int k, size_t self, std::vector<flo
 void parallelFor(size_t n, const std::function<void(size_t, size_t)>& body, size_t chunk) {
   if (n == 0) return;
   const size_t chunks = (n + chunk - 1) / chunk;
-  const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), chunks);
+  const size_t threads = std::min<size_t>(maxThreads(), chunks);
   if (threads <= 1) {
     body(0, n);
     return;

@@ -58,7 +58,7 @@ class PointGrid {
   std::vector<uint32_t> slotOfMapIndex_;  // built lazily is not thread safe: built in the constructor
 };
 
-// Runs body(begin, end) over [0, n) in fixed chunks on up to hardware_concurrency threads. Chunks do not depend
+// Runs body(begin, end) over [0, n) in fixed chunks on up to maxThreads() threads. Chunks do not depend
 // on the thread count; bodies must write only to their own range.
 void parallelFor(size_t n, const std::function<void(size_t, size_t)>& body, size_t chunk = 16384);
 

@@ -7,6 +7,7 @@
 #include <exception>
 #include <thread>
 
+#include "cropcloud/threads.h"
 #include "cropcloud/error.h"
 #include "io_laz/byte_order.h"
 #include "io_laz/chunk_decode.h"
@@ -143,7 +144,7 @@ void decodeLazPoints(const LazSource& src, const LazInfo& info, const LazPointLa
   if (chunks.empty()) return laz::decodeSequentially(src, info, layout, sink, progress);
   // A chunk's point count is bounded by the fixed chunk size or, for variable chunks, by the header count
   // (already enforced); the decoded buffer only grows as points are really decoded.
-  const unsigned threads = std::max(1u, opt.threads);
+  const unsigned threads = (opt.threads ? opt.threads : maxThreads());
   std::vector<ChunkJob> jobs(std::min<size_t>(threads, chunks.size()));
   for (size_t first = 0; first < chunks.size(); first += threads) {
     progress.check(double(first) / double(chunks.size()), "decoding LAZ");

@@ -93,7 +93,7 @@ struct LazPointLayout {
 };
 
 struct LazDecodeOptions {
-  unsigned threads = 2;  // chunks decoded at once; output order never depends on it
+  unsigned threads = 0;  // chunks decoded at once (0: maxThreads()); output order never depends on it
 };
 
 // Receives `count` consecutive records (count * recordLength bytes), in file order.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "cropcloud/threads.h"
 #include "cropcloud/error.h"
 #include "io_laz/byte_order.h"
 #include "io_laz/item_encoders.h"
@@ -113,7 +114,7 @@ std::vector<std::vector<uint8_t>> encodeLazChunks(const uint8_t* records, uint64
   const uint64_t chunkSize = info.chunkSize;
   const uint64_t chunks = (count + chunkSize - 1) / chunkSize;
   std::vector<std::vector<uint8_t>> done(static_cast<size_t>(chunks));
-  const unsigned threads = std::max(1u, opt.threads);
+  const unsigned threads = (opt.threads ? opt.threads : maxThreads());
   for (uint64_t first = 0; first < chunks; first += threads) {
     const uint64_t batch = std::min<uint64_t>(threads, chunks - first);
     const auto work = [&](uint64_t j) {

@@ -11,7 +11,7 @@ namespace cc {
 
 struct LazWriteOptions {
   uint32_t chunkSize = 50000;  // points per chunk (LASzip's default)
-  unsigned threads = 2;        // chunks compressed at once; the bytes never depend on it
+  unsigned threads = 0;        // chunks compressed at once (0: maxThreads()); the bytes never depend on it
 };
 
 // Items for a LAS point format with recordLength bytes per point (extra bytes beyond the format become a

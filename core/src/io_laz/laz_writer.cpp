@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cropcloud/threads.h"
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
 #include "io_laz/byte_order.h"
@@ -30,7 +31,7 @@ void LazStreamWriter::flush(size_t count) {
 }
 
 void LazStreamWriter::add(const uint8_t* records, size_t count) {
-  const size_t batch = size_t(info_.chunkSize) * std::max(1u, opt_.threads);
+  const size_t batch = size_t(info_.chunkSize) * (opt_.threads ? opt_.threads : maxThreads());
   pending_.insert(pending_.end(), records, records + count * rl_);
   points_ += count;
   if (pending_.size() >= batch * rl_) flush(pending_.size() / rl_ / batch * batch);
@@ -52,7 +53,7 @@ void writeLazFile(const Map& map, const std::string& path, const std::vector<uin
                   const std::vector<uint8_t>& vlrs, const LazInfo& info, const LazRecordFiller& fill,
                   Progress& progress, const LazWriteOptions& opt) {
   const size_t rl = info.recordLength();
-  const size_t perBatch = size_t(info.chunkSize) * std::max(1u, opt.threads);
+  const size_t perBatch = size_t(info.chunkSize) * (opt.threads ? opt.threads : maxThreads());
   writeAtomically(path, [&](const std::string& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throwProcessing(path, "cannot create " + tmp);
