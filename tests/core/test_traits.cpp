@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <set>
 
 #include "cropcloud/error.h"
 #include "cropcloud/traits.h"
@@ -48,6 +50,54 @@ TEST(Hull2D, ElongatedAndDegenerate) {
   EXPECT_EQ(line.size(), 2u);
   EXPECT_NEAR(farthestPair(line).distance, std::sqrt(18.0), 1e-12);
   EXPECT_EQ(polygonArea(line), 0.0);
+}
+
+// Gift wrapping in long double as the reference: the strict hull vertices (no collinear ones) of pts.
+std::set<std::pair<double, double>> giftWrap(const std::vector<Eigen::Vector2d>& pts) {
+  size_t start = 0;
+  for (size_t i = 1; i < pts.size(); ++i)
+    if (pts[i].x() < pts[start].x() || (pts[i].x() == pts[start].x() && pts[i].y() < pts[start].y())) start = i;
+  std::set<std::pair<double, double>> out;
+  size_t cur = start;
+  do {
+    out.insert({pts[cur].x(), pts[cur].y()});
+    size_t next = cur == 0 ? 1 : 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (pts[i] == pts[cur]) continue;
+      const long double ax = pts[next].x() - pts[cur].x(), ay = pts[next].y() - pts[cur].y();
+      const long double bx = pts[i].x() - pts[cur].x(), by = pts[i].y() - pts[cur].y();
+      const long double c = ax * by - ay * bx;
+      // i is clockwise of next (or collinear and farther): wrap to it.
+      if (pts[next] == pts[cur] || c < 0 || (c == 0 && bx * bx + by * by > ax * ax + ay * ay)) next = i;
+    }
+    cur = next;
+  } while (cur != start && out.size() <= pts.size());
+  return out;
+}
+
+TEST(Hull2D, DenseCrownsMatchGiftWrappingWithPointsOnTheExtremeOctagon) {
+  // Dense crowns as float-derived coordinates (as the map gives them): discs, squares whose sides hold many
+  // points exactly on the octagon of the extremes, and a thin rotated strip; hull vertex sets must match a
+  // reference computed without any interior-point shortcut.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(-1, 1);
+  for (int shape = 0; shape < 3; ++shape)
+    for (int rep = 0; rep < 4; ++rep) {
+      std::vector<Eigen::Vector2d> pts;
+      const float cx = 37.25f * float(rep), cy = -12.5f;
+      for (int i = 0; i < 3000; ++i) {
+        float x = U(rng), y = U(rng);
+        if (shape == 0 && x * x + y * y > 1) continue;
+        if (shape == 1 && i % 10 == 0) (i % 20 == 0 ? x : y) = (i % 40 < 20) ? 1.0f : -1.0f;  // on the sides
+        if (shape == 2) y *= 0.01f, x = x * 0.8f - y * 0.6f, y = x * 0.6f + y;
+        pts.push_back({double(cx + 0.15f * x), double(cy + 0.15f * y)});
+      }
+      const auto h = convexHull2D(pts);
+      std::set<std::pair<double, double>> got;
+      for (const auto& p : h) got.insert({p.x(), p.y()});
+      EXPECT_EQ(got, giftWrap(pts)) << "shape " << shape << " rep " << rep;
+      EXPECT_EQ(got.size(), h.size());
+    }
 }
 
 TEST(Hull3D, CubeVolumeAndDegenerateCases) {

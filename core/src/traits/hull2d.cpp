@@ -11,7 +11,47 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 }
 }  // namespace
 
+// Akl-Toussaint: points well inside the octagon of the extreme points in x, y, x + y and x - y cannot be hull
+// vertices, and on a dense crown that is nearly all of them, so the sort below sees a few percent of the points.
+// The margin keeps every point that rounding could put on the octagon's boundary or outside it.
+void dropInteriorPoints(std::vector<Eigen::Vector2d>& pts) {
+  if (pts.size() < 64) return;
+  size_t ext[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // min x, min x-y... in counter-clockwise order around the octagon
+  auto key = [](const Eigen::Vector2d& p, int e) {
+    switch (e) {
+      case 0: return -p.x();
+      case 1: return -p.x() - p.y();
+      case 2: return -p.y();
+      case 3: return p.x() - p.y();
+      case 4: return p.x();
+      case 5: return p.x() + p.y();
+      case 6: return p.y();
+      default: return p.y() - p.x();
+    }
+  };
+  for (size_t i = 1; i < pts.size(); ++i)
+    for (int e = 0; e < 8; ++e)
+      if (key(pts[i], e) > key(pts[ext[e]], e)) ext[e] = i;
+  // Order: min x (left), min x+y, min y, max x-y, max x, max x+y, max y, max y-x: counter-clockwise.
+  Eigen::Vector2d oct[8];
+  for (int e = 0; e < 8; ++e) oct[e] = pts[ext[e]];
+  double scale = 0;
+  for (int e = 0; e < 8; ++e) scale = std::max({scale, std::abs(oct[e].x()), std::abs(oct[e].y())});
+  const double margin = 1e-9 * std::max(scale * scale, 1e-30);
+  auto inside = [&](const Eigen::Vector2d& p) {
+    for (int e = 0; e < 8; ++e) {
+      const Eigen::Vector2d& a = oct[e];
+      const Eigen::Vector2d& b = oct[(e + 1) % 8];
+      if (a == b) continue;  // coincident extremes: a degenerate side
+      if (cross(a, b, p) <= margin) return false;
+    }
+    return true;
+  };
+  pts.erase(std::remove_if(pts.begin(), pts.end(), inside), pts.end());
+}
+
 std::vector<Eigen::Vector2d> convexHull2D(std::vector<Eigen::Vector2d> pts) {
+  dropInteriorPoints(pts);
   std::sort(pts.begin(), pts.end(),
             [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
