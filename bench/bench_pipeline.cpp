@@ -2,10 +2,11 @@
 // statistical outlier removal k = 20, RANSAC ground plane + refit, Euclidean clustering of the canopy, and heights
 // with percentiles for the 112 plots. Prints wall and CPU milliseconds per stage and in total (target <= 3 s on
 // the 2-core machine; PCL 1.13's classes took 21.8 s there, per the issue), and resident memory per point: after
-// reading, and the peak while the pipeline runs. Never asserts. Usage: bench_pipeline [points] (default 5 M).
+// reading, and the peak of each stage (the map read is released once voxelised, as a batch job would). Never asserts. Usage: bench_pipeline [points] (default 5 M).
 #include <malloc.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,8 +31,21 @@ struct Stage {
   double wall = 0, cpu = 0;
 };
 
+// Peak resident during the stage, in bytes per input point above what was resident before the whole run.
+double gPoints = 1;
+long gBaseKb = 0;
+bool gPeakReset = false;
+long gMaxPeakKb = 0;
+
 void report(const char* name, const Stage& s, const std::string& what) {
-  std::printf("  %-34s %8.1f ms wall %8.1f ms CPU   %s\n", name, s.wall, s.cpu, what.c_str());
+  const long peak = statusKb("VmHWM:");
+  gMaxPeakKb = std::max(gMaxPeakKb, peak);
+  if (gPeakReset && peak > 0)
+    std::printf("  %-34s %8.1f ms wall %8.1f ms CPU  peak %5.1f B/pt  %s\n", name, s.wall, s.cpu,
+                (peak - gBaseKb) * 1024.0 / gPoints, what.c_str());
+  else
+    std::printf("  %-34s %8.1f ms wall %8.1f ms CPU   %s\n", name, s.wall, s.cpu, what.c_str());
+  gPeakReset = cc::bench::resetPeakResident();
 }
 
 }  // namespace
@@ -55,13 +69,16 @@ int main(int argc, char** argv) {
   }
   malloc_trim(0);
   const long baseKb = statusKb("VmRSS:");
-  const bool peakReset = cc::bench::resetPeakResident();
+  gBaseKb = baseKb;
+  gPoints = double(n);
+  gPeakReset = cc::bench::resetPeakResident();
 
   Stopwatch sw;
-  const cc::Map map = cc::readMap(path);
+  cc::Map map = cc::readMap(path);
   std::filesystem::remove(path);
   const Stage read{sw.wallMs(), sw.cpuMsSince()};
   const double pts = double(map.size());
+  gPoints = pts;
   const long loadedKb = statusKb("VmRSS:");
   std::printf("bench_pipeline: %zu points (%s), %u threads, %zu plots\n", map.size(), map.attributeNames().empty()
               ? "xyz" : ("xyz + " + std::to_string(map.attributeNames().size()) + " attributes").c_str(),
@@ -71,6 +88,7 @@ int main(int argc, char** argv) {
   const Stopwatch total;
   sw = Stopwatch();
   const cc::Map vox = cc::voxelGrid(map, cc::allIndices(map), {0.05});
+  map = cc::Map();  // a batch pipeline keeps only what its next stage needs: the voxels
   const Stage sVox{sw.wallMs(), sw.cpuMsSince()};
   report("voxel grid 0.05 m", sVox, std::to_string(vox.size()) + " voxels");
 
@@ -103,11 +121,12 @@ int main(int argc, char** argv) {
   report("plot heights + percentiles", sPct, buf);
 
   const Stage all{total.wallMs(), total.cpuMsSince()};
-  report("whole pipeline", all, "(target <= 3000 ms wall; PCL 21,800 ms)");
-  const long peakKb = statusKb("VmHWM:");
+  std::printf("  %-34s %8.1f ms wall %8.1f ms CPU   (target <= 3000 ms wall; PCL 21,800 ms)\n", "whole pipeline",
+              all.wall, all.cpu);
+  const long peakKb = gMaxPeakKb;
   std::printf("  resident: %.1f bytes/point after reading (above the process's %ld kB before it)\n",
               (loadedKb - baseKb) * 1024.0 / pts, baseKb);
-  if (peakReset && peakKb > 0)
+  if (gPeakReset && peakKb > 0)
     std::printf("  resident: peak %.1f bytes/point while reading and running the pipeline (target <= 32)\n",
                 (peakKb - baseKb) * 1024.0 / pts);
   return 0;
