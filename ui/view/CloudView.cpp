@@ -145,7 +145,16 @@ void CloudView::setColouring(const Colouring& c) {
     legend_->SetLookupTable(c.lut);
     legend_->SetTitle(c.title.toStdString().c_str());
   }
+  applyLegendMargin();
   requestRender();
+}
+
+double CloudView::legendMargin() const { return legend_->GetVisibility() ? kLegendMargin : 0.0; }
+
+void CloudView::applyLegendMargin() {
+  // A lens shift: the camera keeps its position and focal point (so rotating and picking are unchanged), but
+  // the picture's centre moves left by half the legend's strip, which frees the strip for the legend.
+  renderer_->GetActiveCamera()->SetWindowCenter(legendMargin(), 0);
 }
 
 void CloudView::setTopView(bool top) {
@@ -177,14 +186,14 @@ void CloudView::resetView() {
     }
   }
   renderer_->ResetCamera();
+  applyLegendMargin();
   // ResetCamera fits the bounds to the vertical view angle; a view narrowed by docks (aspect below the 1.6 this
-  // oblique framing was tuned on) would cut the field's sides off, so it zooms in less.
-  const double viewAspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
-  if (!top_) cam->Zoom(1.5 * std::min(1.0, viewAspect / 1.6));
-  if (top_ && hasMap) {
-    const double aspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
-    cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
-  }
+  // oblique framing was tuned on) would cut the field's sides off, so it zooms in less. The legend's strip on
+  // the right is not room for the field.
+  const double aspect =
+      (1 - legendMargin()) * std::max(1.0, static_cast<double>(width())) / std::max(1, height());
+  if (!top_) cam->Zoom(1.5 * std::min(1.0, aspect / 1.6));
+  if (top_ && hasMap) cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
   renderer_->ResetCameraClippingRange();
   requestRender();
 }

@@ -59,6 +59,10 @@ class CloudView : public QVTKOpenGLNativeWidget {
   void onEnd(vtkObject*, unsigned long, void*);
   void onFrame(vtkObject*, unsigned long, void*);
   void applyCameraMode();
+  // Share of the view's width (as a fraction of the half-width lens shift) kept free for the colour legend.
+  static constexpr double kLegendMargin = 0.13;
+  double legendMargin() const;
+  void applyLegendMargin();
   double worldPerPixelAt(double depth) const;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkScalarBarActor> legend_;
