@@ -149,6 +149,12 @@ void ViewerDetailTest::categoryColoursFollowTheLabels() {
   for (size_t i = 7; i < 7000; ++i) QCOMPARE(at(i), at(i % 7));
   for (size_t a = 0; a < 7; ++a)
     for (size_t b = a + 1; b < 7; ++b) QVERIFY(at(a) != at(b));
+  QVERIFY(plots.lut != nullptr);  // 7 categories: a legend
+  // 112 plots: no legend (its swatches and labels would overlap), the colours stay.
+  for (size_t i = 0; i < labels.size(); ++i) labels[i] = static_cast<int>(i % 113) - 1;
+  const ui::Colouring many = ui::colourMap(map, ui::ColourBy::Plot, nullptr, &labels);
+  QVERIFY(many.lut == nullptr);
+  QCOMPARE(static_cast<size_t>(many.rgb->GetNumberOfTuples()), map.size());
 }
 
 }  // namespace cc::test

@@ -100,6 +100,8 @@ void categoryColour(int c, unsigned char out[3]) {
   for (int k = 0; k < 3; ++k) out[k] = static_cast<unsigned char>(rgb[k] * 255);
 }
 
+constexpr size_t kMaxLegendCategories = 16;
+
 Colouring categorical(const std::vector<int>& labels, const QString& title, bool asprs) {
   // Labels are small integers (classes, cluster and plot numbers): flat tables instead of a std::map lookup for
   // each of 20 M points, unless the ids are spread too widely for that.
@@ -156,6 +158,9 @@ Colouring categorical(const std::vector<int>& labels, const QString& title, bool
     for (size_t i = 0; i < labels.size(); ++i)
       std::copy(colour[labels[i]].begin(), colour[labels[i]].end(), out + 3 * i);
   }
+  // A legend of more swatches than fit the view's height is unreadable; with many plots or clusters the ids
+  // are on the map (plot labels) or in the tables instead.
+  if (present.size() > kMaxLegendCategories) return {rgb, nullptr, title};
   return {rgb, lut, title};
 }
 

@@ -1,6 +1,7 @@
 // Colour modes of the map layer: a per-point RGB array and the lookup table the legend shows. Continuous modes
 // (elevation, height above ground, intensity) stretch a viridis-like ramp over the 1st-99th percentile so a few
-// outliers do not flatten the picture; categorical modes (classification, cluster, plot) get a category legend.
+// outliers do not flatten the picture; categorical modes (classification, cluster, plot) get a category legend
+// while they have at most 16 categories (more swatches than that cannot be read; plot ids are on the map).
 #pragma once
 #include <QString>
 #include <vector>
