@@ -39,7 +39,7 @@ void addEvaluate(CLI::App& app, Runner& run) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("--truth", o->truth, "CSV of reference values (hand measurements, total station)")->required();
   cmd->add_option("--estimate", o->estimate, "CSV of estimates (a cropcloud table)")->required();
-  cmd->add_option("--key", o->key, "Column joining the two tables (e.g. plot_id)");
+  cmd->add_option("--key", o->key, "Column(s) joining the two tables: plot_id, or furrow,tree for several");
   cmd->add_option("--truth-column", o->truthColumn, "Reference value column");
   cmd->add_option("--estimate-column", o->estimateColumn, "Estimate value column");
   cmd->add_flag("--positions", o->positions, "Match x,y positions one-to-one instead (seed 004)");

@@ -18,4 +18,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_ground.cpp
   cli/test_cli_convert.cpp
   cli/test_cli_threads.cpp
+  cli/test_cli_evaluate.cpp
 )

@@ -50,6 +50,28 @@ TEST(Eval, JoinByKeyReportsUnmatchedAndMissing) {
   EXPECT_THROW(joinByKey(truth, est, "plot", "h", "h_est"), Error);
 }
 
+// Trees are identified by furrow and tree number together (seed 002); hand sheets write "07" or "7.0".
+TEST(Eval, JoinBySeveralKeyColumnsAndNumberSpellings) {
+  const CsvTable truth = parseCsvText("furrow,tree,height\n1,1,2.0\n1,2,2.5\n2,1,3.0\n2,07,3.5\n", "hand.csv");
+  const CsvTable est = parseCsvText("tree,furrow,canopy_height\n1.0,2,3.1\n7,2,3.4\n2,1,2.4\n1,1,2.1\n3,1,9\n",
+                                    "trees.csv");
+  const JoinedValues j = joinByKey(truth, est, "furrow, tree", "height", "canopy_height");
+  ASSERT_EQ(j.keys, (std::vector<std::string>{"1,1", "1,2", "2,1", "2,7"}));
+  EXPECT_EQ(j.truth, (std::vector<double>{2.0, 2.5, 3.0, 3.5}));
+  EXPECT_EQ(j.estimate, (std::vector<double>{2.1, 2.4, 3.1, 3.4}));
+  EXPECT_EQ(j.unmatchedEstimate, std::vector<std::string>{"1,3"});
+  // One column alone no longer identifies a row: a clear error naming the file.
+  try {
+    joinByKey(truth, est, "furrow", "height", "canopy_height");
+    FAIL() << "a repeated key must throw";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("hand.csv"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("appears twice"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(joinByKey(truth, est, "furrow,,tree", "height", "canopy_height"), Error);
+  EXPECT_THROW(joinByKey(truth, est, "furrow,row", "height", "canopy_height"), Error);
+}
+
 // Hand computation: truth 1 2 3 4, estimate 1.5 1.5 3.5 4.5; errors 0.5 -0.5 0.5 0.5.
 TEST(Eval, AgreementMetricsByHand) {
   const AgreementMetrics m = agreement({1, 2, 3, 4}, {1.5, 1.5, 3.5, 4.5});

@@ -30,7 +30,8 @@ struct JoinedValues {
   std::vector<std::string> unmatchedTruth, unmatchedEstimate;  // keys present on one side only
   std::vector<std::string> missing;  // keys on both sides where either value is empty or not a number
 };
-// One-to-one join by key. Throws Input on a repeated key in either table or a missing column.
+// One-to-one join by key: one column or several separated by commas ("furrow,tree"); whole numbers match in any
+// spelling ("7" = "07" = "7.0"). Throws Input on a repeated key in either table or a missing column.
 JoinedValues joinByKey(const CsvTable& truth, const CsvTable& estimate, const std::string& key,
                        const std::string& truthColumn, const std::string& estimateColumn);
 

@@ -7,15 +7,49 @@
 
 namespace cc {
 
+namespace {
+
+// "furrow,tree" -> {"furrow", "tree"}; blanks around the names are ignored.
+std::vector<std::string> keyColumns(const std::string& key) {
+  std::vector<std::string> out;
+  size_t a = 0;
+  for (;;) {
+    const size_t b = key.find(',', a);
+    std::string name = key.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    if (name.empty()) throwUsage("--key", "empty column name in the key '" + key + "'", "e.g. --key furrow,tree");
+    out.push_back(name);
+    if (b == std::string::npos) return out;
+    a = b + 1;
+  }
+}
+
+// A key cell as it is compared: whole numbers in any spelling ("7", "07", "7.0") match each other, since
+// hand-kept sheets and exported tables rarely agree on that; any other text must match exactly.
+std::string keyPart(const std::string& cell) {
+  double v;
+  if (parseNumber(cell, v) && v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(int64_t(v));
+  return cell;
+}
+
+}  // namespace
+
 JoinedValues joinByKey(const CsvTable& truth, const CsvTable& est, const std::string& key,
                        const std::string& truthColumn, const std::string& estimateColumn) {
-  const size_t tk = truth.column(key), tv = truth.column(truthColumn);
-  const size_t ek = est.column(key), ev = est.column(estimateColumn);
-  auto index = [](const CsvTable& t, size_t k) {
+  const std::vector<std::string> names = keyColumns(key);
+  std::vector<size_t> tk, ek;
+  for (const std::string& n : names) tk.push_back(truth.column(n)), ek.push_back(est.column(n));
+  const size_t tv = truth.column(truthColumn), ev = est.column(estimateColumn);
+  auto index = [](const CsvTable& t, const std::vector<size_t>& cols) {
     std::map<std::string, size_t> m;
-    for (size_t r = 0; r < t.rows.size(); ++r)
-      if (!m.emplace(t.rows[r][k], r).second)
-        throwInput(t.path, "key '" + t.rows[r][k] + "' appears twice", "a key must identify one row");
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      std::string k;
+      for (size_t c = 0; c < cols.size(); ++c) k += (c ? "," : "") + keyPart(t.rows[r][cols[c]]);
+      if (!m.emplace(k, r).second)
+        throwInput(t.path, "key '" + k + "' appears twice (row " + std::to_string(r + 2) + ")",
+                   "a key must identify one row; several columns join as --key furrow,tree");
+    }
     return m;
   };
   const auto ti = index(truth, tk), ei = index(est, ek);
