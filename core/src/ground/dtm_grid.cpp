@@ -1,7 +1,8 @@
 #include "ground/dtm_grid.h"
 
 #include <algorithm>
-#include <deque>
+
+#include "filters/point_grid.h"
 
 namespace cc::detail {
 
@@ -41,26 +42,51 @@ void fillGaps(Raster& r) {
 }
 
 namespace {
-// Running min/max over a window of 2h+1 along one line (monotone deque, O(n)).
-void filterLine(const float* in, float* out, int n, int stride, int h, bool takeMin) {
-  std::deque<int> q;
-  auto better = [&](float a, float b) { return takeMin ? a <= b : a >= b; };
-  int next = 0;
+// Running min/max over the window [i - h, i + h] (clipped to the line) of a contiguous line: a monotone queue of
+// candidate indices in a plain array, O(n).
+void filterLine(const float* in, float* out, int n, int h, bool takeMin, std::vector<int>& q) {
+  q.resize(size_t(n));
+  int head = 0, tail = 0, next = 0;
   for (int i = 0; i < n; ++i) {
     for (; next < n && next <= i + h; ++next) {
-      while (!q.empty() && better(in[size_t(next) * stride], in[size_t(q.back()) * stride])) q.pop_back();
-      q.push_back(next);
+      const float v = in[next];
+      while (tail > head && (takeMin ? v <= in[q[tail - 1]] : v >= in[q[tail - 1]])) --tail;
+      q[tail++] = next;
     }
-    while (q.front() < i - h) q.pop_front();
-    out[size_t(i) * stride] = in[size_t(q.front()) * stride];
+    while (q[head] < i - h) ++head;
+    out[i] = in[q[head]];
   }
+}
+
+// out (ny x nx) = transpose of in (nx x ny), in cache-sized blocks.
+void transpose(const std::vector<float>& in, int nx, int ny, std::vector<float>& out) {
+  out.resize(in.size());
+  constexpr int B = 32;
+  for (int j0 = 0; j0 < ny; j0 += B)
+    for (int i0 = 0; i0 < nx; i0 += B)
+      for (int j = j0; j < std::min(j0 + B, ny); ++j)
+        for (int i = i0; i < std::min(i0 + B, nx); ++i) out[size_t(i) * ny + j] = in[size_t(j) * nx + i];
+}
+
+// Filters every line of a (lines x n) array; lines are independent, so any split gives the same values.
+void filterLines(const std::vector<float>& in, std::vector<float>& out, int n, int lines, int h, bool takeMin) {
+  out.resize(in.size());
+  parallelFor(size_t(lines), [&](size_t a, size_t b) {
+    std::vector<int> q;
+    for (size_t l = a; l < b; ++l) filterLine(&in[l * size_t(n)], &out[l * size_t(n)], n, h, takeMin, q);
+  }, 64);
 }
 }  // namespace
 
 Raster squareFilter(const Raster& r, int h, bool takeMin) {
-  Raster tmp = r, out = r;
-  for (int j = 0; j < r.ny; ++j) filterLine(&r.v[size_t(j) * r.nx], &tmp.v[size_t(j) * r.nx], r.nx, 1, h, takeMin);
-  for (int i = 0; i < r.nx; ++i) filterLine(&tmp.v[i], &out.v[i], r.ny, r.nx, h, takeMin);
+  // Rows, then columns as rows of the transposed raster: striding down columns misses the cache on every cell.
+  std::vector<float> rows, t, cols;
+  filterLines(r.v, rows, r.nx, r.ny, h, takeMin);
+  transpose(rows, r.nx, r.ny, t);
+  filterLines(t, cols, r.ny, r.nx, h, takeMin);
+  Raster out;
+  out.nx = r.nx, out.ny = r.ny;
+  transpose(cols, r.ny, r.nx, out.v);
   return out;
 }
 

@@ -7,9 +7,11 @@
 #include <Eigen/LU>
 #include <array>
 #include <cmath>
+#include <functional>
 
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
+#include "filters/point_grid.h"
 #include "ground/dtm_grid.h"
 #include "ground/plane_fit.h"
 
@@ -48,6 +50,63 @@ double bilinear(const Raster& r, const Frame& f, double x, double y) {
   return (1 - ty) * ((1 - tx) * r.at(i, j) + tx * r.at(i1, j)) + ty * ((1 - tx) * r.at(i, j1) + tx * r.at(i1, j1));
 }
 
+// The selection grouped by DTM cell: a stable counting sort, so within a cell the points keep their selection
+// order and every per-cell sum adds them in the same order as one pass over the selection would. Cells are then
+// independent, which lets the passes below run in parallel with results that do not depend on the thread count.
+// The coordinates are copied in that order: gathering them through indices would miss the cache on every point.
+struct CellPoints {
+  std::vector<uint32_t> start;      // cells + 1 offsets into pts
+  std::vector<Eigen::Vector3f> pts;  // the points, cell by cell
+};
+
+CellPoints groupByCell(const Map& map, const Indices& idx, const Frame& f) {
+  const size_t cells = size_t(f.nx) * f.ny;
+  CellPoints g;
+  std::vector<uint32_t> cellOf(idx.size());
+  detail::parallelFor(idx.size(), [&](size_t a, size_t b) {
+    for (size_t k = a; k < b; ++k) {
+      const auto& p = map.points[idx[k]];
+      cellOf[k] = uint32_t(size_t(f.cellY(p.y())) * f.nx + f.cellX(p.x()));
+    }
+  });
+  g.start.assign(cells + 1, 0);
+  for (uint32_t c : cellOf) ++g.start[c + 1];
+  for (size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+  g.pts.resize(idx.size());
+  std::vector<uint32_t> fill(g.start.begin(), g.start.end() - 1);
+  for (size_t k = 0; k < idx.size(); ++k) g.pts[fill[cellOf[k]]++] = map.points[idx[k]];
+  return g;
+}
+
+// body(cellBegin, cellEnd) over every cell in fixed pieces of rows; bodies write only to their own cells.
+void forCellRows(const Frame& f, const std::function<void(size_t, size_t)>& body) {
+  const size_t rowsPerPiece = std::max<size_t>(1, 16384 / size_t(f.nx));
+  detail::parallelFor(size_t(f.ny), [&](size_t a, size_t b) { body(a * f.nx, b * f.nx); }, rowsPerPiece);
+}
+
+// Sum over every point of fn(point), as partial sums per fixed piece of rows added in order: the same on any
+// number of threads.
+template <class Fn>
+std::pair<double, size_t> sumOverPoints(const Frame& f, const CellPoints& cp, Fn fn) {
+  const size_t rowsPerPiece = std::max<size_t>(1, 16384 / size_t(f.nx));
+  const size_t pieces = (size_t(f.ny) + rowsPerPiece - 1) / rowsPerPiece;
+  std::vector<double> sums(pieces, 0.0);
+  std::vector<size_t> counts(pieces, 0);
+  detail::parallelFor(pieces, [&](size_t a, size_t b) {
+    for (size_t piece = a; piece < b; ++piece) {
+      const size_t c0 = piece * rowsPerPiece * f.nx, c1 = std::min(size_t(f.ny), (piece + 1) * rowsPerPiece) * f.nx;
+      double s = 0;
+      size_t n = 0;
+      for (uint32_t q = cp.start[c0]; q < cp.start[c1]; ++q) fn(cp.pts[q], s, n);
+      sums[piece] = s, counts[piece] = n;
+    }
+  }, 1);
+  double s = 0;
+  size_t n = 0;
+  for (size_t piece = 0; piece < pieces; ++piece) s += sums[piece], n += counts[piece];
+  return {s, n};
+}
+
 constexpr int kRefinePasses = 3;
 constexpr double kBandSigmas = 3;  // candidates for the node planes: within 3 sigma of the surface
 // Smallest spread (variance across the weakest direction, in cells squared) of the candidates that still fixes a
@@ -56,22 +115,29 @@ constexpr double kMinSpreadCells2 = 0.02;
 
 // Node values from least-squares planes through the candidates (residual within [-lo, hi] of the current
 // surface) of the 3 x 3 cells around each node; nodes with too few candidates keep the current value.
-Raster refineNodes(const Map& map, const Indices& idx, const Frame& f, const Raster& dtm, double lo, double hi) {
-  const size_t cells = size_t(f.nx) * f.ny;
-  std::vector<std::array<double, 9>> mom(cells, std::array<double, 9>{});  // n, sx, sy, sz, sxx, sxy, syy, sxz, syz
-  for (uint32_t k : idx) {
-    const auto& p = map.points[k];
-    const double res = p.z() - bilinear(dtm, f, p.x(), p.y());
-    if (res < -lo || res > hi) continue;
-    const int ci = f.cellX(p.x()), cj = f.cellY(p.y());
-    auto& m = mom[size_t(cj) * f.nx + ci];
-    // Relative to the cell's own node so that sums stay small.
-    const double x = p.x() - (f.x0 + (ci + 0.5) * f.cell), y = p.y() - (f.y0 + (cj + 0.5) * f.cell), z = p.z();
-    m[0] += 1, m[1] += x, m[2] += y, m[3] += z, m[4] += x * x, m[5] += x * y, m[6] += y * y, m[7] += x * z,
-        m[8] += y * z;
-  }
+// mom is scratch of the caller's (cells x 9), reused across passes: fresh pages cost more than the sums here.
+Raster refineNodes(const CellPoints& cp, const Frame& f, const Raster& dtm, double lo, double hi,
+                   std::vector<std::array<double, 9>>& mom) {
+  mom.resize(size_t(f.nx) * f.ny);  // per cell: n, sx, sy, sz, sxx, sxy, syy, sxz, syz
+  forCellRows(f, [&](size_t c0, size_t c1) {
+    for (size_t c = c0; c < c1; ++c) {
+      auto& m = mom[c];
+      m.fill(0.0);
+      const int ci = int(c % size_t(f.nx)), cj = int(c / size_t(f.nx));
+      for (uint32_t q = cp.start[c]; q < cp.start[c + 1]; ++q) {
+        const auto& p = cp.pts[q];
+        const double res = p.z() - bilinear(dtm, f, p.x(), p.y());
+        if (res < -lo || res > hi) continue;
+        // Relative to the cell's own node so that sums stay small.
+        const double x = p.x() - (f.x0 + (ci + 0.5) * f.cell), y = p.y() - (f.y0 + (cj + 0.5) * f.cell), z = p.z();
+        m[0] += 1, m[1] += x, m[2] += y, m[3] += z, m[4] += x * x, m[5] += x * y, m[6] += y * y, m[7] += x * z,
+            m[8] += y * z;
+      }
+    }
+  });
   Raster out = dtm;
-  for (int j = 0; j < f.ny; ++j)
+  forCellRows(f, [&](size_t c0, size_t c1) {
+  for (int j = int(c0 / size_t(f.nx)); j < int(c1 / size_t(f.nx)); ++j)
     for (int i = 0; i < f.nx; ++i) {
       double n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
       for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
@@ -112,6 +178,7 @@ Raster refineNodes(const Map& map, const Indices& idx, const Frame& f, const Ras
       const double here = dtm.at(i, j);
       out.at(i, j) = float(std::isfinite(z) && z >= here - 2 * lo - f.cell && z <= here + 2 * hi + f.cell ? z : mean);
     }
+  });
   return out;
 }
 
@@ -142,12 +209,15 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   f.x0 = lox, f.y0 = loy;
   progress.check(0.05, "local ground: lowest surface");
 
+  const CellPoints cp = groupByCell(map, idx, f);
   Raster zmin(f.nx, f.ny, NAN);
-  for (uint32_t k : idx) {
-    const auto& p = map.points[k];
-    float& z = zmin.at(f.cellX(p.x()), f.cellY(p.y()));
-    if (std::isnan(z) || p.z() < z) z = p.z();
-  }
+  forCellRows(f, [&](size_t c0, size_t c1) {
+    for (size_t c = c0; c < c1; ++c)
+      for (uint32_t q = cp.start[c]; q < cp.start[c + 1]; ++q) {
+        const float z = cp.pts[q].z();
+        if (std::isnan(zmin.v[c]) || z < zmin.v[c]) zmin.v[c] = z;
+      }
+  });
   Raster surface = zmin;
   detail::fillGaps(surface);
 
@@ -174,16 +244,14 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   // it, never below, so the negative residuals see the ground's own spread. Each pass refits the nodes through
   // the points within the noise band, which lifts the surface from the cell minima onto the ground's centre.
   double lo = params.maxSlope * f.cell, hi = lo, sigma = 0;
+  std::vector<std::array<double, 9>> moments;
   for (int pass = 0; pass < kRefinePasses; ++pass) {
-    dtm = refineNodes(map, idx, f, dtm, lo, hi);
-    double sum2 = 0;
-    size_t n = 0;
-    for (uint32_t k : idx) {
-      const auto& p = map.points[k];
+    dtm = refineNodes(cp, f, dtm, lo, hi, moments);
+    const auto [sum2, n] = sumOverPoints(f, cp, [&](const Eigen::Vector3f& p, double& s2, size_t& cnt) {
       const double r = p.z() - bilinear(dtm, f, p.x(), p.y());
-      if (r < 0 && r >= -lo) sum2 += r * r, ++n;
-    }
-    sigma = n ? std::sqrt(sum2 / n) : 0.0;
+      if (r < 0 && r >= -lo) s2 += r * r, ++cnt;
+    });
+    sigma = n ? std::sqrt(sum2 / double(n)) : 0.0;
     lo = hi = std::max(kBandSigmas * sigma, 1e-6 * f.cell);
   }
   const double tol = params.groundToleranceM > 0 ? params.groundToleranceM : params.toleranceSigmas * sigma;
@@ -197,9 +265,13 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   g.y0 = f.y0 + 0.5 * f.cell;
   g.nx = f.nx, g.ny = f.ny;
   g.gridZ = dtm.v;
+  std::vector<uint8_t> isGround(idx.size());
+  detail::parallelFor(idx.size(), [&](size_t a, size_t b) {
+    for (size_t k = a; k < b; ++k) isGround[k] = std::abs(g.heightOf(map.points[idx[k]])) <= tol;
+  });
   Indices ground;
-  for (uint32_t k : idx)
-    if (std::abs(g.heightOf(map.points[k])) <= tol) ground.push_back(k);
+  for (size_t k = 0; k < idx.size(); ++k)
+    if (isGround[k]) ground.push_back(idx[k]);
   detail::finishModel(g, map, ground);
   return g;
 }
