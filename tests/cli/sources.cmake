@@ -19,4 +19,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_convert.cpp
   cli/test_cli_threads.cpp
   cli/test_cli_evaluate.cpp
+  cli/test_cli_trees_real.cpp
 )
