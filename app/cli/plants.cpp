@@ -5,6 +5,7 @@
 // planting positions cut (seed 003, row direction = principal axis of the canopy), then per-plant traits.
 // --stem-peaks: row crops with thin stems and spreading leaves (seed 004 maize) are found as XY density peaks at
 // least half a planting distance apart instead; x, y are then the stem positions, not the point centroids.
+#include <cmath>
 #include <iostream>
 
 #include "cli/common.h"
@@ -45,7 +46,11 @@ void addPlants(CLI::App& app, Runner& run) {
     run = [o] {
       StderrProgress progress;
       if (o->kmeans < 0) throwUsage("--kmeans", "K must be at least 1");
-      if (o->plantingDistance < 0) throwUsage("--planting-distance", "the planting distance must be > 0");
+      if (!(o->plantingDistance >= 0) || !std::isfinite(o->plantingDistance))
+        throwUsage("--planting-distance", "the planting distance must be a finite number of metres > 0");
+      if (!(o->potHeight >= 0) || !std::isfinite(o->potHeight))
+        throwUsage("--pot-height", "the pot height must be a finite number of metres >= 0");
+      if (!std::isfinite(o->minHeight)) throwUsage("--min-height", "the height threshold must be a finite number");
       if (o->stemPeaks && o->plantingDistance <= 0)
         throwUsage("--stem-peaks", "needs --planting-distance (the nominal in-row distance, m)");
       if (o->stemPeaks && o->kmeans > 0) throwUsage("--stem-peaks", "cannot be combined with --kmeans");

@@ -20,4 +20,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_threads.cpp
   cli/test_cli_evaluate.cpp
   cli/test_cli_trees_real.cpp
+  cli/test_cli_plants.cpp
 )

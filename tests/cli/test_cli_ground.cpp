@@ -168,6 +168,12 @@ TEST(CliGround, BadInputAndUsageExitCodes) {
   std::ofstream(dir + "/short.las", std::ios::binary).write(bytes.data(), long(bytes.size() / 2));
   EXPECT_EQ(runCli(dir, "ground " + dir + "/short.las --method ransac-plane --out " + dir + "/g.las", out), 2);
   EXPECT_NE(slurpFile(dir + "/err.txt").find("short.las"), std::string::npos) << "the error names the file";
+  // A grid cell so small that the node count overflows: a usage error naming --cell, not an allocation failure.
+  for (const char* method : {"local", "weighted-sum"}) {
+    EXPECT_EQ(runCli(dir, "ground " + sc.path + " --method " + method + " --cell 1e-9 --out " + dir + "/g.las", out),
+              1) << method;
+    EXPECT_NE(slurpFile(dir + "/err.txt").find("--cell"), std::string::npos) << slurpFile(dir + "/err.txt");
+  }
 }
 
 }  // namespace

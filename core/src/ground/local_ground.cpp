@@ -204,8 +204,11 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   const double spacing = pointSpacing(map, idx, w, h, lox, loy);
   Frame f;
   f.cell = params.cellM > 0 ? params.cellM : std::max(params.cellSpacings * spacing, 1e-6);
+  // Checked in floating point first: the node counts of a tiny cell overflow an int.
+  if ((w / f.cell + 1) * (h / f.cell + 1) > 5e7)
+    throwUsage("--cell", "the DTM cell is too small for the map's extent (more than 50 million nodes)",
+               "use a larger --cell, or 0 for the automatic one");
   f.nx = int(w / f.cell) + 1, f.ny = int(h / f.cell) + 1;
-  if (double(f.nx) * f.ny > 5e7) throwUsage("--cell", "the DTM cell is too small for the map's extent");
   f.x0 = lox, f.y0 = loy;
   progress.check(0.05, "local ground: lowest surface");
 

@@ -24,8 +24,10 @@ GroundModel soilGrid(const Map& map, const Indices& idx, const std::vector<uint8
     const auto& p = map.points[i];
     lox = std::min(lox, p.x()), hix = std::max(hix, p.x()), loy = std::min(loy, p.y()), hiy = std::max(hiy, p.y());
   }
+  // Checked in floating point first: the node counts of a tiny cell overflow an int.
+  if ((double(hix - lox) / cell + 1) * (double(hiy - loy) / cell + 1) > 5e7)
+    throwUsage("--cell", "the ground grid cell is too small for the map's extent (more than 50 million nodes)");
   const int nx = int((hix - lox) / cell) + 1, ny = int((hiy - loy) / cell) + 1;
-  if (double(nx) * ny > 5e7) throwUsage("--cell", "the ground grid cell is too small for the map's extent");
   std::vector<double> sum(size_t(nx) * ny, 0);
   std::vector<uint32_t> count(sum.size(), 0);
   for (uint32_t i : idx) {

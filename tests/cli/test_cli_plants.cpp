@@ -1,0 +1,76 @@
+// End-to-end: cropcloud-cli plants on generated scenes whose plants are known: lettuce pots (seed 001: heights
+// above the pot rim, crown widths) with k-means for touching neighbours, early maize rows (seed 004: stem positions
+// by stem peaks), compared with the scenes' truth tables through the real binary; bad parameters exit 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/test_util.h"
+#include "cropcloud/eval.h"
+
+namespace {
+
+using cc::test::runCli;
+using cc::test::slurpFile;
+
+TEST(CliPlants, LettucePotsHeightsAndCrownWidthsAgainstTheTruth) {
+  const std::string d = cc::test::scratchDir("cli_plants_lettuce") + "/";
+  std::string out;
+  ASSERT_EQ(runCli(d, "synth lettuce-pots --seed 4 --out " + d + "pots.las --truth " + d + "truth.csv", out), 0);
+  ASSERT_EQ(runCli(d, "plants " + d + "pots.las --ground local --tolerance 0.02 --min-points 50 --pot-height 0.12 "
+                          "--kmeans 18 --table " + d + "plants.csv", out), 0)
+      << slurpFile(d + "err.txt");
+  const cc::CsvTable truth = cc::readCsvTable(d + "truth.csv"), est = cc::readCsvTable(d + "plants.csv");
+  ASSERT_EQ(est.rows.size(), 18u);
+  const size_t tx = truth.column("x"), ty = truth.column("y"), th = truth.column("height"),
+               tw = truth.column("crown_width");
+  const size_t ex = est.column("x"), ey = est.column("y"), eh = est.column("height"), ew = est.column("crown_width");
+  double sh = 0, sw = 0;
+  std::set<size_t> used;
+  for (const auto& t : truth.rows) {
+    size_t best = 0;
+    double bestD = INFINITY;
+    for (size_t r = 0; r < est.rows.size(); ++r) {
+      const double dd = std::hypot(std::stod(est.rows[r][ex]) - std::stod(t[tx]), std::stod(est.rows[r][ey]) - std::stod(t[ty]));
+      if (dd < bestD) bestD = dd, best = r;
+    }
+    EXPECT_LT(bestD, 0.05) << "plant at " << t[tx] << " " << t[ty];  // original-frame coordinates
+    used.insert(best);
+    sh += std::pow(std::stod(est.rows[best][eh]) - std::stod(t[th]), 2);
+    sw += std::pow(std::stod(est.rows[best][ew]) - std::stod(t[tw]), 2);
+  }
+  EXPECT_EQ(used.size(), truth.rows.size()) << "one estimate per plant";
+  EXPECT_LT(std::sqrt(sh / double(truth.rows.size())), 0.015);  // issue 3: heights RMSE under 1.5 cm
+  EXPECT_LT(std::sqrt(sw / double(truth.rows.size())), 0.03);   // crown width RMSE under 3 cm
+}
+
+TEST(CliPlants, MaizeStemPeaksFindThePlantsOfTheRows) {
+  const std::string d = cc::test::scratchDir("cli_plants_maize") + "/";
+  std::string out;
+  ASSERT_EQ(runCli(d, "synth maize-rows --out " + d + "maize.las --truth " + d + "truth.csv", out), 0);
+  ASSERT_EQ(runCli(d, "plants " + d + "maize.las --stem-peaks --planting-distance 0.15 --table " + d + "plants.csv",
+                   out), 0)
+      << slurpFile(d + "err.txt");
+  ASSERT_EQ(runCli(d, "evaluate --positions --truth " + d + "truth.csv --estimate " + d +
+                          "plants.csv --max-distance 0.05 --json", out), 0);
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_GE(j["detection_rate"].get<double>(), 0.9);  // issue 3: maize detected at 90 % or more
+  EXPECT_LT(j["rmse_m"].get<double>(), 0.03);         // with RMSE under 3 cm
+}
+
+TEST(CliPlants, BadParametersAreUsageErrors) {
+  const std::string d = cc::test::scratchDir("cli_plants_bad") + "/";
+  std::string out;
+  ASSERT_EQ(runCli(d, "synth lettuce-pots --points 3000 --out " + d + "pots.las", out), 0);
+  const std::string base = "plants " + d + "pots.las --table " + d + "p.csv ";
+  for (const char* bad : {"--tolerance 0", "--tolerance nan", "--kmeans -2", "--pot-height inf", "--min-height nan",
+                          "--planting-distance -1", "--stem-peaks", "--kmeans 100000"}) {
+    EXPECT_EQ(runCli(d, base + bad, out), 1) << bad << ": " << slurpFile(d + "err.txt");
+    EXPECT_FALSE(slurpFile(d + "err.txt").empty()) << bad;
+  }
+  EXPECT_EQ(runCli(d, "plants " + d + "none.las --table " + d + "p.csv", out), 2);
+}
+
+}  // namespace
