@@ -21,4 +21,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_evaluate.cpp
   cli/test_cli_trees_real.cpp
   cli/test_cli_plants.cpp
+  cli/test_cli_trees.cpp
 )
