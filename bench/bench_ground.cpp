@@ -1,6 +1,7 @@
 // Filters and the RANSAC ground on a generated 5-million-point field, each next to PCL's class on the same data
 // (pcl::VoxelGrid, pcl::StatisticalOutlierRemoval, pcl::SACSegmentation), in one run. Prints ms and points/s,
-// and resident memory. Never asserts. Usage: bench_ground [points] (default 5,000,000).
+// and resident memory. Never asserts. Usage: bench_ground [points] [voxel] (default 5,000,000; "voxel" stops after
+// the voxel grids, to time or profile that routine alone).
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
@@ -110,6 +111,10 @@ int main(int argc, char** argv) {
       });
     row("pcl::VoxelGrid 0.05", ms, n, std::to_string(pclVox.size()) + " voxels");
   };
+  if (argc > 2 && std::string(argv[2]) == "voxel") {
+    std::printf("peak resident: %ld kB\n", statusKb("VmHWM:"));
+    return 0;
+  }
 
   cc::Indices kept;
   {

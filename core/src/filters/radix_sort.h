@@ -52,4 +52,65 @@ inline int bitsFor(uint64_t maxValue) {
   return b;
 }
 
+// Scratch for radixSortWords, kept by the caller across many small sorts.
+struct RadixScratch {
+  std::vector<uint64_t> words;
+  std::vector<uint32_t> count;
+};
+
+// Sorts words[0, n) by (word >> shift), stable: a key in the high bits and a payload below. Made for one bucket of
+// an MSD pass, where keys share their top bits: only the bits in which this range's keys differ are sorted, in
+// digits sized to n (at most 11 bits), so a bucket of a few thousand words takes one or two passes in cache.
+inline void radixSortWords(uint64_t* words, size_t n, int shift, RadixScratch& scratch) {
+  if (n < 2) return;
+  if (n <= 32) {
+    for (size_t i = 1; i < n; ++i) {
+      const uint64_t w = words[i], k = w >> shift;
+      size_t j = i;
+      for (; j > 0 && (words[j - 1] >> shift) > k; --j) words[j] = words[j - 1];
+      words[j] = w;
+    }
+    return;
+  }
+  uint64_t lo = ~uint64_t(0), hi = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const uint64_t k = words[i] >> shift;
+    lo = std::min(lo, k);
+    hi = std::max(hi, k);
+  }
+  const int bits = bitsFor(hi - lo);
+  if (bits == 0) return;
+  const int widest = std::min(11, std::max(4, bitsFor(n)));
+  const int passes = (bits + widest - 1) / widest;
+  const int digit = (bits + passes - 1) / passes;
+  const size_t buckets = size_t(1) << digit;
+  const uint64_t mask = buckets - 1;
+  scratch.count.assign(buckets * size_t(passes), 0);
+  uint32_t* count = scratch.count.data();
+  for (size_t i = 0; i < n; ++i) {
+    const uint64_t k = (words[i] >> shift) - lo;
+    for (int p = 0; p < passes; ++p) ++count[size_t(p) * buckets + size_t((k >> (p * digit)) & mask)];
+  }
+  if (scratch.words.size() < n) scratch.words.resize(n);
+  uint64_t* src = words;
+  uint64_t* dst = scratch.words.data();
+  for (int p = 0; p < passes; ++p) {
+    uint32_t* c = count + size_t(p) * buckets;
+    if (*std::max_element(c, c + buckets) == n) continue;
+    uint32_t sum = 0;
+    for (size_t b = 0; b < buckets; ++b) {
+      const uint32_t t = c[b];
+      c[b] = sum;
+      sum += t;
+    }
+    const int at = p * digit;
+    for (size_t i = 0; i < n; ++i) {
+      const uint64_t w = src[i];
+      dst[c[(((w >> shift) - lo) >> at) & mask]++] = w;
+    }
+    std::swap(src, dst);
+  }
+  if (src != words) std::copy(src, src + n, words);
+}
+
 }  // namespace cc::detail

@@ -1,18 +1,235 @@
+// Voxel grid as a sort of packed words (cell key above, point below): one counting pass scatters the words into
+// buckets by the key's top bits, each bucket is then radix-sorted in cache and averaged. Both run in fixed pieces
+// on the core's threads; a sort has one answer and every voxel is summed by one thread in selection order, so the
+// result is the same for any thread count. Keys too wide to pack with the point take the plain pair sort.
+#include <xmmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
+#include "filters/huge_pages.h"
+#include "filters/point_grid.h"
 #include "filters/radix_sort.h"
 
 namespace cc {
 namespace {
 
+// Points per piece of the parallel passes: large enough that per-piece bucket counts stay small next to the data.
+constexpr size_t kPiece = size_t(1) << 18;
+// Buckets of the first pass: 4096 keeps the scatter's open cache lines within L2 while a field's buckets shrink to
+// a few thousand words, which the second stage sorts in L1/L2.
+constexpr int kTopBits = 12;
+// How many words ahead the averaging loop prefetches the points it will gather.
+constexpr size_t kAhead = 16;
+
+// floor(v * inv) as an integer, for |v * inv| < 2^62 (the caller bounds it by 1e9): truncation, then one down for
+// negative non-integers. The same double product as std::floor would see, without a libm call per coordinate.
+inline int64_t floorCell(float v, double inv) {
+  const double d = double(v) * inv;
+  const int64_t t = int64_t(d);
+  return t - int64_t(double(t) > d);
+}
+
+// Key x fastest, then y, then z, relative to the selection's lowest cell.
+struct CellKey {
+  double inv;
+  int64_t lo[3];
+  uint64_t sx, sxy;
+  uint64_t operator()(const Eigen::Vector3f& p) const {
+    return uint64_t(floorCell(p.x(), inv) - lo[0]) + sx * uint64_t(floorCell(p.y(), inv) - lo[1]) +
+           sxy * uint64_t(floorCell(p.z(), inv) - lo[2]);
+  }
+};
+
+// What one piece of the selection looks like: bounds, the first problem met, and whether it is increasing.
+struct PieceScan {
+  Eigen::Array3f lo = Eigen::Array3f::Constant(INFINITY), hi = Eigen::Array3f::Constant(-INFINITY);
+  enum { kFine, kPastEnd, kNotFinite } problem = kFine;
+  bool increasing = true;
+};
+
+PieceScan scanPiece(const Map& map, const Indices& idx, size_t b, size_t e) {
+  PieceScan s;
+  uint32_t prev = b > 0 ? idx[b - 1] : 0;
+  for (size_t k = b; k < e; ++k) {
+    const uint32_t i = idx[k];
+    if (i >= map.size()) {
+      s.problem = PieceScan::kPastEnd;
+      return s;
+    }
+    const Eigen::Array3f p = map.points[i].array();
+    if (!p.allFinite()) {
+      s.problem = PieceScan::kNotFinite;
+      return s;
+    }
+    s.lo = s.lo.min(p);
+    s.hi = s.hi.max(p);
+    s.increasing &= k == 0 || i > prev;
+    prev = i;
+  }
+  return s;
+}
+
+// Averages the runs of equal keys in sorted positions [a, e) into points[v...], first point of each run into
+// first[v...] when first is given. indexAt(s) is the map index at sorted position s, keyAt(s) its key.
+template <class KeyAt, class IndexAt>
+void averageRuns(const Map& map, size_t a, size_t e, size_t v, KeyAt keyAt, IndexAt indexAt,
+                 Eigen::Vector3f* points, uint32_t* first) {
+  while (a < e) {
+    const uint64_t key = keyAt(a);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    size_t b = a;
+    for (; b < e && keyAt(b) == key; ++b) {
+      if (b + kAhead < e) _mm_prefetch(reinterpret_cast<const char*>(&map.points[indexAt(b + kAhead)]), _MM_HINT_T0);
+      const Eigen::Vector3f& p = map.points[indexAt(b)];
+      sum += p.cast<double>();
+    }
+    points[v] = (sum / double(b - a)).cast<float>();
+    if (first) first[v] = indexAt(a);
+    ++v;
+    a = b;
+  }
+}
+
+struct Voxels {
+  std::vector<Eigen::Vector3f> points;
+  std::unique_ptr<uint32_t[]> first;  // map index of each voxel's first point, when attributes are wanted
+};
+
+// Words are key << payloadBits | payload, payload the map index (selection increasing) or the selection position:
+// either way ascending payload within a key is selection order, and every word is distinct.
+Voxels voxelsPacked(const Map& map, const Indices& idx, const CellKey& keyOf, int bits, bool increasing,
+                    bool wantFirst, Progress& progress) {
+  const size_t n = idx.size();
+  const int payloadBits = detail::bitsFor(increasing ? idx.back() : n - 1);
+  const uint64_t payloadMask = (uint64_t(1) << payloadBits) - 1;
+  const int top = std::min(bits, kTopBits), below = bits - top;
+  const size_t buckets = size_t(1) << top, pieces = (n + kPiece - 1) / kPiece;
+  auto pieceEnd = [&](size_t c) { return std::min(n, (c + 1) * kPiece); };
+
+  std::vector<uint32_t> count(pieces * buckets, 0);
+  detail::parallelFor(
+      pieces,
+      [&](size_t c0, size_t c1) {
+        for (size_t c = c0; c < c1; ++c) {
+          uint32_t* h = count.data() + c * buckets;
+          for (size_t k = c * kPiece; k < pieceEnd(c); ++k) ++h[keyOf(map.points[idx[k]]) >> below];
+        }
+      },
+      1);
+  // Bucket-major offsets, pieces in order within a bucket: the scatter keeps selection order in every bucket.
+  std::vector<size_t> start(buckets + 1);
+  size_t sum = 0;
+  for (size_t b = 0; b < buckets; ++b) {
+    start[b] = sum;
+    for (size_t c = 0; c < pieces; ++c) {
+      const uint32_t t = count[c * buckets + b];
+      count[c * buckets + b] = uint32_t(sum);
+      sum += t;
+    }
+  }
+  start[buckets] = n;
+  std::unique_ptr<uint64_t[]> words = detail::freshArray<uint64_t>(n);
+  detail::parallelFor(
+      pieces,
+      [&](size_t c0, size_t c1) {
+        for (size_t c = c0; c < c1; ++c) {
+          uint32_t* h = count.data() + c * buckets;
+          for (size_t k = c * kPiece; k < pieceEnd(c); ++k) {
+            const uint64_t key = keyOf(map.points[idx[k]]);
+            words[h[key >> below]++] = key << payloadBits | (increasing ? idx[k] : k);
+          }
+        }
+      },
+      1);
+  count = {};
+  progress.check(0.45, "voxel grid");
+
+  // Tasks of whole buckets with enough words each to be worth a hand-off; runs of a key never cross buckets.
+  std::vector<size_t> taskBucket{0};
+  const size_t target = std::max(kPiece / 4, n / 64);
+  for (size_t b = 0, since = 0; b < buckets; ++b) {
+    since += start[b + 1] - start[b];
+    if (since >= target || b + 1 == buckets) taskBucket.push_back(b + 1), since = 0;
+  }
+  const size_t tasks = taskBucket.size() - 1;
+  std::vector<size_t> voxelsIn(tasks);
+  detail::parallelFor(
+      tasks,
+      [&](size_t t0, size_t t1) {
+        detail::RadixScratch scratch;
+        for (size_t t = t0; t < t1; ++t) {
+          for (size_t b = taskBucket[t]; b < taskBucket[t + 1]; ++b)
+            detail::radixSortWords(words.get() + start[b], start[b + 1] - start[b], payloadBits, scratch);
+          size_t v = 0;
+          const size_t a = start[taskBucket[t]], e = start[taskBucket[t + 1]];
+          for (size_t s = a; s < e; ++s) v += s == a || (words[s] >> payloadBits) != (words[s - 1] >> payloadBits);
+          voxelsIn[t] = v;
+        }
+      },
+      1);
+  progress.check(0.7, "voxel grid");
+
+  std::vector<size_t> firstVoxel(tasks + 1, 0);
+  for (size_t t = 0; t < tasks; ++t) firstVoxel[t + 1] = firstVoxel[t] + voxelsIn[t];
+  Voxels out;
+  detail::reserveFresh(out.points, firstVoxel[tasks]);
+  out.points.resize(firstVoxel[tasks]);
+  if (wantFirst) out.first = detail::freshArray<uint32_t>(firstVoxel[tasks]);
+  const uint64_t* w = words.get();
+  auto keyAt = [w, payloadBits](size_t s) { return w[s] >> payloadBits; };
+  detail::parallelFor(
+      tasks,
+      [&](size_t t0, size_t t1) {
+        for (size_t t = t0; t < t1; ++t) {
+          const size_t a = start[taskBucket[t]], e = start[taskBucket[t + 1]];
+          if (increasing) {
+            averageRuns(map, a, e, firstVoxel[t], keyAt, [&](size_t s) { return uint32_t(w[s] & payloadMask); },
+                        out.points.data(), out.first.get());
+          } else {
+            averageRuns(
+                map, a, e, firstVoxel[t], keyAt,
+                [&](size_t s) {
+                  if (s + 2 * kAhead < e)
+                    _mm_prefetch(reinterpret_cast<const char*>(&idx[w[s + 2 * kAhead] & payloadMask]), _MM_HINT_T0);
+                  return idx[w[s] & payloadMask];
+                },
+                out.points.data(), out.first.get());
+          }
+        }
+      },
+      1);
+  return out;
+}
+
+// Keys wider than 64 bits minus the payload: a stable sort of (key, selection position) pairs.
+Voxels voxelsWide(const Map& map, const Indices& idx, const CellKey& keyOf, int bits, bool wantFirst,
+                  Progress& progress) {
+  std::vector<uint64_t> keys(idx.size());
+  std::vector<uint32_t> order(idx.size());
+  for (size_t k = 0; k < idx.size(); ++k) keys[k] = keyOf(map.points[idx[k]]), order[k] = uint32_t(k);
+  detail::radixSortPairs(keys, order, bits);
+  progress.check(0.7, "voxel grid");
+  size_t voxels = 0;
+  for (size_t q = 0; q < keys.size(); ++q) voxels += q == 0 || keys[q] != keys[q - 1];
+  Voxels out;
+  out.points.resize(voxels);
+  if (wantFirst) out.first = detail::freshArray<uint32_t>(voxels);
+  averageRuns(map, 0, keys.size(), 0, [&](size_t s) { return keys[s]; }, [&](size_t s) { return idx[order[s]]; },
+              out.points.data(), out.first.get());
+  return out;
+}
+
 template <class T>
-void pickFirst(const std::vector<T>& src, const std::vector<uint32_t>& first, std::vector<T>& dst) {
+void pickFirst(const std::vector<T>& src, const uint32_t* first, size_t voxels, std::vector<T>& dst) {
   if (src.empty()) return;
-  dst.resize(first.size());
-  for (size_t v = 0; v < first.size(); ++v) dst[v] = src[first[v]];
+  detail::reserveFresh(dst, voxels);
+  dst.resize(voxels);
+  detail::parallelFor(voxels, [&](size_t a, size_t e) {
+    for (size_t v = a; v < e; ++v) dst[v] = src[first[v]];
+  });
 }
 
 }  // namespace
@@ -21,16 +238,26 @@ Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params,
   if (!(params.leafM > 0) || !std::isfinite(params.leafM))
     throwUsage("--voxel", "the voxel size must be a positive number of metres", "e.g. 0.05");
   if (idx.empty()) throwUsage("selection", "the selection is empty; nothing to down-sample");
-  const double inv = 1.0 / params.leafM;
-  // Cells are floor(p / leaf), monotone in p, so the cell range follows from the coordinate range.
+  const size_t n = idx.size();
+  std::vector<PieceScan> scans((n + kPiece - 1) / kPiece);
+  detail::parallelFor(
+      scans.size(),
+      [&](size_t c0, size_t c1) {
+        for (size_t c = c0; c < c1; ++c) scans[c] = scanPiece(map, idx, c * kPiece, std::min(n, (c + 1) * kPiece));
+      },
+      1);
+  // The first problem in selection order wins, as a serial scan would report it.
   Eigen::Array3f lo = Eigen::Array3f::Constant(INFINITY), hi = Eigen::Array3f::Constant(-INFINITY);
-  for (uint32_t i : idx) {
-    if (i >= map.size()) throwUsage("selection", "index past the map's end");
-    const Eigen::Array3f p = map.points[i].array();
-    if (!p.allFinite()) throwInput(map.sourcePath, "a point has a NaN or infinite coordinate");
-    lo = lo.min(p);
-    hi = hi.max(p);
+  bool increasing = true;
+  for (const PieceScan& s : scans) {
+    if (s.problem == PieceScan::kPastEnd) throwUsage("selection", "index past the map's end");
+    if (s.problem == PieceScan::kNotFinite) throwInput(map.sourcePath, "a point has a NaN or infinite coordinate");
+    lo = lo.min(s.lo);
+    hi = hi.max(s.hi);
+    increasing &= s.increasing;
   }
+  // Cells are floor(p / leaf), monotone in p, so the cell range follows from the coordinate range.
+  const double inv = 1.0 / params.leafM;
   auto cellOf = [inv](float v) { return std::floor(double(v) * inv); };
   Eigen::Array3d cLo, span;
   for (int d = 0; d < 3; ++d) {
@@ -43,16 +270,17 @@ Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params,
   if (span.prod() > 9.2e18)
     throwUsage("--voxel", "the voxel size is too small for the map's extent", "use a larger voxel");
   progress.check(0.2, "voxel grid");
-  // Key x fastest, then y, then z; a stable sort keeps selection order within a voxel, so the first point of a
-  // voxel in sorted order is its first point in selection order and sums run in selection order.
-  const uint64_t sx = uint64_t(span.x()), sxy = sx * uint64_t(span.y());
+  const uint64_t sx = uint64_t(span.x());
+  const CellKey keyOf{inv, {int64_t(cLo.x()), int64_t(cLo.y()), int64_t(cLo.z())}, sx, sx * uint64_t(span.y())};
   const int bits = detail::bitsFor(uint64_t(span.prod()) - 1);
-  std::vector<uint32_t> order(idx.size());
-  auto keyOf = [&](uint32_t i) {
-    const Eigen::Vector3f& p = map.points[i];
-    return uint64_t(cellOf(p.x()) - cLo.x()) + sx * uint64_t(cellOf(p.y()) - cLo.y()) +
-           sxy * uint64_t(cellOf(p.z()) - cLo.z());
-  };
+  bool wantFirst = !map.intensity.empty() || !map.classification.empty() || !map.returnNumber.empty() ||
+                   !map.numberOfReturns.empty() || !map.rgb.empty() || !map.gpsTime.empty();
+  for (const auto& f : map.extra) wantFirst |= !f.values.empty();
+  const int payloadBits = detail::bitsFor(increasing ? idx.back() : n - 1);
+  Voxels vox = bits + payloadBits <= 64 ? voxelsPacked(map, idx, keyOf, bits, increasing, wantFirst, progress)
+                                        : voxelsWide(map, idx, keyOf, bits, wantFirst, progress);
+  progress.check(0.9, "voxel grid");
+
   Map out;
   out.offset = map.offset;
   out.sourcePath = map.sourcePath;
@@ -61,42 +289,18 @@ Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params,
   out.lasVersionMinor = map.lasVersionMinor;
   out.lasPointFormat = map.lasPointFormat;
   out.crs = map.crs;
-  std::vector<uint32_t> first;
-  auto sortAndAverage = [&](auto& keys) {
-    for (size_t k = 0; k < idx.size(); ++k) keys[k] = keyOf(idx[k]), order[k] = uint32_t(k);
-    detail::radixSortPairs(keys, order, bits);
-    progress.check(0.7, "voxel grid");
-    size_t voxels = 0;
-    for (size_t q = 0; q < keys.size(); ++q) voxels += q == 0 || keys[q] != keys[q - 1];
-    out.points.resize(voxels);
-    first.resize(voxels);
-    size_t v = 0;
-    for (size_t a = 0; a < keys.size(); ++v) {
-      const auto key = keys[a];
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      size_t b = a;
-      for (; b < keys.size() && keys[b] == key; ++b) sum += map.points[idx[order[b]]].cast<double>();
-      out.points[v] = (sum / double(b - a)).cast<float>();
-      first[v] = idx[order[a]];
-      a = b;
-    }
-  };
-  if (bits <= 32) {
-    std::vector<uint32_t> keys(idx.size());
-    sortAndAverage(keys);
-  } else {
-    std::vector<uint64_t> keys(idx.size());
-    sortAndAverage(keys);
-  }
-  pickFirst(map.intensity, first, out.intensity);
-  pickFirst(map.classification, first, out.classification);
-  pickFirst(map.returnNumber, first, out.returnNumber);
-  pickFirst(map.numberOfReturns, first, out.numberOfReturns);
-  pickFirst(map.rgb, first, out.rgb);
-  pickFirst(map.gpsTime, first, out.gpsTime);
+  out.points = std::move(vox.points);
+  const size_t voxels = out.points.size();
+  const uint32_t* first = vox.first.get();
+  pickFirst(map.intensity, first, voxels, out.intensity);
+  pickFirst(map.classification, first, voxels, out.classification);
+  pickFirst(map.returnNumber, first, voxels, out.returnNumber);
+  pickFirst(map.numberOfReturns, first, voxels, out.numberOfReturns);
+  pickFirst(map.rgb, first, voxels, out.rgb);
+  pickFirst(map.gpsTime, first, voxels, out.gpsTime);
   for (const auto& f : map.extra) {
     ScalarField g{f.name, {}};
-    pickFirst(f.values, first, g.values);
+    pickFirst(f.values, first, voxels, g.values);
     out.extra.push_back(std::move(g));
   }
   progress.check(1.0, "voxel grid");
