@@ -1,6 +1,7 @@
 // Stable LSD radix sort of unsigned keys carrying a 32-bit payload, shared by the voxel grid, the kNN grid and
 // Euclidean clustering: cell keys of a few tens of bits sort in 2-4 linear passes, where std::sort of millions of
 // points costs several times more. Stability is what makes ties keep selection order (first point of a voxel).
+// radixSortWords sorts one bucket of packed (key, payload) words after an MSD pass (the voxel grid).
 #pragma once
 #include <algorithm>
 #include <cstdint>

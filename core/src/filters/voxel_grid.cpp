@@ -101,9 +101,8 @@ struct Voxels {
 // Words are key << payloadBits | payload, payload the map index (selection increasing) or the selection position:
 // either way ascending payload within a key is selection order, and every word is distinct.
 Voxels voxelsPacked(const Map& map, const Indices& idx, const CellKey& keyOf, int bits, bool increasing,
-                    bool wantFirst, Progress& progress) {
+                    int payloadBits, bool wantFirst, Progress& progress) {
   const size_t n = idx.size();
-  const int payloadBits = detail::bitsFor(increasing ? idx.back() : n - 1);
   const uint64_t payloadMask = (uint64_t(1) << payloadBits) - 1;
   const int top = std::min(bits, kTopBits), below = bits - top;
   const size_t buckets = size_t(1) << top, pieces = (n + kPiece - 1) / kPiece;
@@ -277,8 +276,9 @@ Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params,
                    !map.numberOfReturns.empty() || !map.rgb.empty() || !map.gpsTime.empty();
   for (const auto& f : map.extra) wantFirst |= !f.values.empty();
   const int payloadBits = detail::bitsFor(increasing ? idx.back() : n - 1);
-  Voxels vox = bits + payloadBits <= 64 ? voxelsPacked(map, idx, keyOf, bits, increasing, wantFirst, progress)
-                                        : voxelsWide(map, idx, keyOf, bits, wantFirst, progress);
+  Voxels vox = bits + payloadBits <= 64
+                   ? voxelsPacked(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, progress)
+                   : voxelsWide(map, idx, keyOf, bits, wantFirst, progress);
   progress.check(0.9, "voxel grid");
 
   Map out;
