@@ -227,7 +227,10 @@ void pickFirst(const std::vector<T>& src, const uint32_t* first, size_t voxels, 
   detail::reserveFresh(dst, voxels);
   dst.resize(voxels);
   detail::parallelFor(voxels, [&](size_t a, size_t e) {
-    for (size_t v = a; v < e; ++v) dst[v] = src[first[v]];
+    for (size_t v = a; v < e; ++v) {
+      if (v + kAhead < e) _mm_prefetch(reinterpret_cast<const char*>(&src[first[v + kAhead]]), _MM_HINT_T0);
+      dst[v] = src[first[v]];
+    }
   });
 }
 
