@@ -18,8 +18,8 @@ namespace {
 
 // Points per piece of the parallel passes: large enough that per-piece bucket counts stay small next to the data.
 constexpr size_t kPiece = size_t(1) << 18;
-// Buckets of the first pass: 4096 keeps the scatter's open cache lines within L2 while a field's buckets shrink to
-// a few thousand words, which the second stage sorts in L1/L2.
+// Buckets of the first pass: a field's buckets shrink to some thousands of words, which the second stage sorts in
+// L1/L2, while the scatter keeps few enough lines open (10, 12 and 14 bits timed alike on bench_ground's field).
 constexpr int kTopBits = 12;
 // How many words ahead the averaging loop prefetches the points it will gather.
 constexpr size_t kAhead = 16;
