@@ -6,6 +6,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 
+#include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstring>
@@ -136,6 +137,17 @@ void benchField(bool withPcl) {
   std::printf("  percentiles for 120 plots:        %8.1f ms  (+ region lookup %.1f ms, grid index build %.1f ms;"
               " target <= 100 ms) [mean p99 %.3f m]\n",
               tPct, tLookup, tGrid, sink / 120);
+  // The same 120 rows from the map and the polygons in one call (no index to build): CPU of all threads and wall.
+  const auto w0 = std::chrono::steady_clock::now();
+  t0 = CpuClock::now();
+  const std::vector<HeightStats> rows = regionsHeights(f.map, f.plots, f.ground);
+  const double tRows = msSince(t0);
+  const double wRows = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
+  double sinkRows = 0;
+  for (const HeightStats& s : rows) sinkRows += s.valuesM[5];
+  std::printf("  regionsHeights, 120 plots:        %8.1f ms  (wall %.1f ms; lookup + heights + percentiles;"
+              " target <= 100 ms) [mean p99 %.3f m]\n",
+              tRows, wRows, sinkRows / 120);
 
   if (!withPcl) return;
   auto cloud = toPcl(f.map, f.canopy);

@@ -1,1 +1,2 @@
 list(APPEND CORE_TEST_SOURCES core/test_heights.cpp)
+list(APPEND CORE_TEST_SOURCES core/test_regions_heights.cpp)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cropcloud/map.h"
+#include "cropcloud/progress.h"
 
 namespace cc {
 
@@ -75,5 +76,14 @@ class XYGridIndex {
 // Points of idx inside the polygon (original frame); a bbox prefilter then the ring test. For many regions over
 // one map build an XYGridIndex once instead.
 Indices pointsInPolygon(const Map& map, const Indices& idx, const Polygon& polyOriginal);
+
+// The points of every region (original frame; a point inside any of a region's polygons, holes excluded, as
+// pointsInPolygon decides) in one pass over the map, without an index: each cell of a raster over the regions
+// knows the regions that cover it wholly and those whose edges cross it, and only points in crossed cells take the
+// ring test. One Indices per region, ascending; a region with no polygon or no point gets an empty one. Parallel
+// over parts of the map (threads 0 = every core), merged in point order: the result does not depend on threads.
+// Throws Usage for a polygon with fewer than 3 vertices or a non-finite vertex.
+std::vector<Indices> pointsInRegions(const Map& map, const std::vector<Region>& regionsOriginal,
+                                     Progress& progress = noProgress(), unsigned threads = 0);
 
 }  // namespace cc

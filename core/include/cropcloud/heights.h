@@ -21,6 +21,7 @@ namespace cc {
 struct HeightStatsParams {
   std::vector<double> percentiles = {50, 75, 90, 95, 97.5, 99, 99.5};  // seed 000's reported set, in [0, 100]
   double potHeightM = 0;  // subtracted from every height (seed 001: known pot height); 0 = none
+  unsigned threads = 0;   // regionsHeights: threads to use, 0 = every core (results never depend on it)
 };
 
 struct HeightStats {
@@ -34,6 +35,16 @@ struct HeightStats {
 // [0, 100] or non-finite, and Processing when a height is not finite.
 HeightStats regionHeights(const Map& map, const Indices& idx, const GroundModel& g,
                           const HeightStatsParams& params = {}, Progress& progress = noProgress());
+
+// Heights above g of the points of every region (original frame; membership as pointsInRegions decides) in one
+// pass over the map: each point's height is computed once and collected per region, then each region's
+// statistics as regionHeights gives for its points in ascending index order. One HeightStats per region, in order;
+// a region holding no point gets count 0 and NaN statistics (the percentiles still listed). Parallel over parts of
+// the map and then over regions (params.threads); the result does not depend on the thread count. Throws as
+// regionHeights and as pointsInRegions for bad polygons.
+std::vector<HeightStats> regionsHeights(const Map& map, const std::vector<Region>& regionsOriginal,
+                                        const GroundModel& g, const HeightStatsParams& params = {},
+                                        Progress& progress = noProgress());
 
 // The same statistics on given values (reordered in place). Throws Usage when values is empty.
 HeightStats heightStatsOfValues(std::vector<float>& values, const HeightStatsParams& params = {});

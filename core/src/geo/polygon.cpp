@@ -3,6 +3,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/geo.h"
+#include "geo/region_raster.h"
 
 namespace cc {
 
@@ -67,14 +68,7 @@ Eigen::Vector2d regionCentroid(const Region& region) {
 
 namespace {
 
-Polygon toLocal(const Polygon& p, const Eigen::Vector3d& offset) {
-  Polygon q = p;
-  const Eigen::Vector2d o = offset.head<2>();
-  for (auto& v : q.outer) v -= o;
-  for (auto& h : q.holes)
-    for (auto& v : h) v -= o;
-  return q;
-}
+Polygon toLocal(const Polygon& p, const Eigen::Vector3d& offset) { return detail::polygonToLocal(p, offset); }
 
 void ringBox(const Ring& r, double& x0, double& y0, double& x1, double& y1) {
   x0 = y0 = HUGE_VAL;
@@ -87,16 +81,10 @@ void ringBox(const Ring& r, double& x0, double& y0, double& x1, double& y1) {
   }
 }
 
-void checkPolygon(const Polygon& p) {
-  if (p.outer.size() < 3) throwUsage("polygon", "a polygon needs at least 3 vertices");
-  for (const auto& v : p.outer)
-    if (!v.allFinite()) throwUsage("polygon", "a polygon vertex is not finite");
-}
-
 }  // namespace
 
 Indices pointsInPolygon(const Map& map, const Indices& idx, const Polygon& polyOriginal) {
-  checkPolygon(polyOriginal);
+  detail::checkPolygon(polyOriginal);
   const Polygon poly = toLocal(polyOriginal, map.offset);
   double x0, y0, x1, y1;
   ringBox(poly.outer, x0, y0, x1, y1);
@@ -184,7 +172,7 @@ Indices XYGridIndex::inCircle(double cx, double cy, double radiusM) const {
 // Edge cells are found by sampling each edge every half cell and marking the 3 x 3 cells around each sample,
 // which covers every cell an edge passes through (a corner it only clips is next to a sampled cell).
 Indices XYGridIndex::inPolygon(const Polygon& polyOriginal) const {
-  checkPolygon(polyOriginal);
+  detail::checkPolygon(polyOriginal);
   Indices out;
   if (!map_ || order_.empty()) return out;
   const Polygon poly = toLocal(polyOriginal, map_->offset);

@@ -1,1 +1,1 @@
-list(APPEND CORE_SOURCES src/heights/heights.cpp)
+list(APPEND CORE_SOURCES src/heights/heights.cpp src/heights/regions_heights.cpp)
