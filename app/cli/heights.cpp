@@ -55,37 +55,46 @@ void addHeights(CLI::App& app, Runner& run) {
       if (m.empty()) throwInput(o->map, "the map holds no points");
       GroundModel whole;
       if (!o->perRegion) whole = fitGroundByName(m, allIndices(m), o->ground, progress);
-      const XYGridIndex index(m);
       std::vector<std::string> header = {"id", "n_points", "ground_z", "h_max", "h_mean"};
       for (double p : hp.percentiles) header.push_back(percentileColumnName(p));
       std::vector<std::vector<std::string>> rows;
       size_t empty = 0;
-      for (size_t r = 0; r < regions.size(); ++r) {
-        progress.check(double(r) / double(regions.size()), "heights per region");
-        const Indices idx = index.inRegion(regions[r]);
-        std::vector<std::string> row = {regions[r].id, std::to_string(idx.size())};
-        const Eigen::Vector2d c = regionCentroid(regions[r]) - m.offset.head<2>();
-        if (idx.empty()) {
+      auto row = [&](const Region& region, const HeightStats& s, const GroundModel* g) {
+        std::vector<std::string> out = {region.id, std::to_string(s.count)};
+        const Eigen::Vector2d c = regionCentroid(region) - m.offset.head<2>();
+        out.push_back(g ? num(g->groundZAt(c.x(), c.y()) + m.offset.z(), 4) : "");
+        if (s.count == 0) {
           ++empty;
-          row.push_back(o->perRegion ? "" : num(whole.groundZAt(c.x(), c.y()) + m.offset.z(), 4));
-          row.resize(header.size());
-          rows.push_back(row);
-          continue;
+          out.resize(header.size());
+          return out;
         }
-        GroundModel g = whole;
-        if (o->perRegion) {
+        out.push_back(num(s.maxM));
+        out.push_back(num(s.meanM));
+        for (double v : s.valuesM) out.push_back(num(v));
+        return out;
+      };
+      if (!o->perRegion) {
+        // One ground for all: every region's heights in one pass over the map.
+        const std::vector<HeightStats> stats = regionsHeights(m, regions, whole, hp, progress);
+        for (size_t r = 0; r < regions.size(); ++r) rows.push_back(row(regions[r], stats[r], &whole));
+      } else {
+        const XYGridIndex index(m);
+        for (size_t r = 0; r < regions.size(); ++r) {
+          progress.check(double(r) / double(regions.size()), "heights per region");
+          // The grid index's order of the points, as the per-region ground fit has always been given them.
+          const Indices idx = index.inRegion(regions[r]);
+          if (idx.empty()) {
+            rows.push_back(row(regions[r], HeightStats{}, nullptr));
+            continue;
+          }
+          GroundModel g;
           try {
             g = fitGroundByName(m, idx, o->ground, noProgress());
           } catch (const Error& e) {
             throwProcessing("region " + regions[r].id, e.problem(), "try without --per-region");
           }
+          rows.push_back(row(regions[r], regionHeights(m, idx, g, hp), &g));
         }
-        const HeightStats s = regionHeights(m, idx, g, hp);
-        row.push_back(num(g.groundZAt(c.x(), c.y()) + m.offset.z(), 4));
-        row.push_back(num(s.maxM));
-        row.push_back(num(s.meanM));
-        for (double v : s.valuesM) row.push_back(num(v));
-        rows.push_back(row);
       }
       writeCsvRows(o->table, header, rows);
       std::cerr << "wrote " << rows.size() << " regions to " << o->table;
