@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "cropcloud/ground.h"
 #include "cropcloud/plots.h"
@@ -12,6 +13,12 @@
 namespace {
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+// Process CPU seconds (every thread): the machine is shared, so wall time alone says little.
+double cpuNow() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 }  // namespace
 
@@ -33,13 +40,14 @@ int main(int argc, char** argv) {
   const double tDetect = since(t0);
 
   t0 = std::chrono::steady_clock::now();
+  const double c0 = cpuNow();
   const cc::PlotTable table = cc::measurePlots(scene.map, det.grid, ground, {}, cc::noProgress(), det.cellConfidence);
-  const double tMeasure = since(t0);
+  const double tMeasure = since(t0), cMeasure = cpuNow() - c0;
 
   std::printf("local ground:                 %8.3f s\n", tGround);
   std::printf("plot detection (112 plots):   %8.3f s   (target < 3 s; %zu canopy points, %zu sampled for k-means)\n",
               tDetect, det.canopyPoints, det.sampledPoints);
-  std::printf("per-plot table (%zu plots):   %8.3f s\n", table.plots.size(), tMeasure);
+  std::printf("per-plot table (%zu plots):   %8.3f s   (CPU %.3f s)\n", table.plots.size(), tMeasure, cMeasure);
   std::printf("detected %d plots, %d x %d, angle %.3f deg (truth %.3f), %.3f x %.3f m, votes angle %d length %d "
               "width %d of %zu\n",
               det.occupiedCells, det.grid.rows, det.grid.cols, det.grid.angleRad * 180 / M_PI, wp.angleDeg,

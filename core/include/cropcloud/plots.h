@@ -84,6 +84,7 @@ struct PlotMeasureParams {
   double canopyPercentile = 99, canopyFraction = 0.4;
   double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's
   double touchToleranceM = 0.02;    // neighbours closer than this touch
+  unsigned threads = 0;             // 0 = every core; the table never depends on it
 };
 
 struct PlotMeasurement {

@@ -1,6 +1,7 @@
 // Per-plot extraction and heights (seed 000 sections 3.3.3 and 3.4): each enabled box, extended vertically, gets its
 // own ground plane (least squares through the points at the field's ground level inside it) and region heights.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <Eigen/Dense>
@@ -8,6 +9,8 @@
 #include "cropcloud/error.h"
 #include "cropcloud/heights.h"
 #include "cropcloud/plots.h"
+#include "common/parallel.h"
+#include "common/scratch_array.h"
 #include "plots/plot_geometry.h"
 
 namespace cc {
@@ -17,8 +20,17 @@ struct Frame {
   Eigen::Vector2d o, u, v;
 };
 
-// Members of every cell (row-major index), all z. A point may belong to several boxes when boxes overlap.
-std::vector<Indices> assignPoints(const Map& map, const PlotGrid& g, Progress& progress) {
+// Members of every cell (row-major index), all z, in ascending point order: members.values[start[k] ..
+// start[k + 1]). A point may belong to several boxes when boxes overlap. Each point is tested against only the
+// boxes that reach its pitch bin (listed once per bin, with a margin far above rounding), with the same box test
+// as always; parts of the map run in parallel and are merged in point order.
+struct Members {
+  detail::ScratchArray<uint32_t> values;
+  std::vector<size_t> start;
+  size_t size(size_t k) const { return start[k + 1] - start[k]; }
+};
+
+Members assignPoints(const Map& map, const PlotGrid& g, unsigned threads, Progress& progress) {
   Frame f;
   f.o = g.origin - map.offset.head<2>();
   f.u = {std::cos(g.angleRad), std::sin(g.angleRad)};
@@ -33,21 +45,73 @@ std::vector<Indices> assignPoints(const Map& map, const PlotGrid& g, Progress& p
       const Eigen::Vector2d n = g.nudge(r, c);
       lo[size_t(r) * g.cols + c] = {c * g.colPitchM + n.dot(f.u), r * g.rowPitchM + n.dot(f.v)};
     }
-  std::vector<Indices> members(g.cellCount());
-  for (size_t i = 0; i < map.size(); ++i) {
-    if ((i & 0xFFFFF) == 0) progress.check(0.5 * double(i) / double(map.size()), "points in plots");
-    const Eigen::Vector2d d = Eigen::Vector2d(map.points[i].x(), map.points[i].y()) - f.o;
-    const double pu = d.dot(f.u), pv = d.dot(f.v);
-    const int c0 = int(std::floor(pu / g.colPitchM)), r0 = int(std::floor(pv / g.rowPitchM));
-    for (int r = std::max(0, r0 - reachR); r <= std::min(g.rows - 1, r0 + reachR); ++r)
-      for (int c = std::max(0, c0 - reachC); c <= std::min(g.cols - 1, c0 + reachC); ++c) {
-        const size_t k = size_t(r) * g.cols + c;
-        if (!g.isEnabled(r, c)) continue;
-        const double a = pu - lo[k].x(), b = pv - lo[k].y();
-        if (a >= 0 && a <= g.plotLengthM && b >= 0 && b <= g.plotWidthM) members[k].push_back(uint32_t(i));
+  // Bins (r0, c0) for r0 in [-reachR, rows - 1 + reachR] (beyond them the search window holds no box).
+  const int binR0 = -reachR, binC0 = -reachC, binRows = g.rows + 2 * reachR, binCols = g.cols + 2 * reachC;
+  const double margin = 1e-6 * (g.colPitchM + g.rowPitchM) + 1e-9;
+  std::vector<uint32_t> binStart(size_t(binRows) * binCols + 1, 0), binBoxes;
+  for (int br = 0; br < binRows; ++br)
+    for (int bc = 0; bc < binCols; ++bc) {
+      const int r0 = br + binR0, c0 = bc + binC0;
+      const double u0 = c0 * g.colPitchM - margin, u1 = (c0 + 1) * g.colPitchM + margin;
+      const double v0 = r0 * g.rowPitchM - margin, v1 = (r0 + 1) * g.rowPitchM + margin;
+      for (int r = std::max(0, r0 - reachR); r <= std::min(g.rows - 1, r0 + reachR); ++r)
+        for (int c = std::max(0, c0 - reachC); c <= std::min(g.cols - 1, c0 + reachC); ++c) {
+          const size_t k = size_t(r) * g.cols + c;
+          if (!g.isEnabled(r, c)) continue;
+          if (lo[k].x() > u1 || lo[k].x() + g.plotLengthM < u0 || lo[k].y() > v1 || lo[k].y() + g.plotWidthM < v0)
+            continue;
+          binBoxes.push_back(uint32_t(k));
+        }
+      binStart[size_t(br) * binCols + bc + 1] = uint32_t(binBoxes.size());
+    }
+  struct Part {
+    detail::ScratchArray<uint64_t> tagged;  // cell << 32 | point
+    size_t used = 0;
+    std::vector<size_t> count;
+  };
+  const size_t n = map.size(), cells = g.cellCount();
+  constexpr size_t kBlock = size_t(1) << 18;
+  const unsigned parts = detail::partCount(threads, n, kBlock);
+  std::vector<Part> ps(parts);
+  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
+    const size_t a = n * part / parts, b = n * (part + 1) / parts;
+    Part& P = ps[part];
+    P.count.assign(cells, 0);
+    P.tagged = detail::ScratchArray<uint64_t>(b - a + 1024);
+    for (size_t i = a; i < b && !stop; ++i) {
+      if (part == 0 && ((i - a) & 0xFFFFF) == 0) progress.check(0.5 * double(i - a) / double(b - a), "points in plots");
+      const Eigen::Vector2d d = Eigen::Vector2d(map.points[i].x(), map.points[i].y()) - f.o;
+      const double pu = d.dot(f.u), pv = d.dot(f.v);
+      const double bu = std::floor(pu / g.colPitchM) - binC0, bv = std::floor(pv / g.rowPitchM) - binR0;
+      if (!(bu >= 0 && bv >= 0 && bu < binCols && bv < binRows)) continue;
+      const size_t bin = size_t(bv) * binCols + size_t(bu);
+      for (uint32_t e = binStart[bin]; e < binStart[bin + 1]; ++e) {
+        const size_t k = binBoxes[e];
+        const double a0 = pu - lo[k].x(), b0 = pv - lo[k].y();
+        if (a0 >= 0 && a0 <= g.plotLengthM && b0 >= 0 && b0 <= g.plotWidthM) {
+          if (P.used == P.tagged.size()) P.tagged.grow(P.used + 1, P.used);
+          P.tagged[P.used++] = uint64_t(k) << 32 | uint64_t(i);
+          ++P.count[k];
+        }
       }
+    }
+  });
+  Members m;
+  m.start.assign(cells + 1, 0);
+  for (size_t k = 0; k < cells; ++k) {
+    size_t total = 0;
+    for (const Part& P : ps) total += P.count[k];
+    m.start[k + 1] = m.start[k] + total;
   }
-  return members;
+  m.values = detail::ScratchArray<uint32_t>(m.start[cells]);
+  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>&) {
+    std::vector<size_t> at(m.start.begin(), m.start.end() - 1);
+    for (unsigned q = 0; q < part; ++q)
+      for (size_t k = 0; k < cells; ++k) at[k] += ps[q].count[k];
+    const Part& P = ps[part];
+    for (size_t e = 0; e < P.used; ++e) m.values[at[P.tagged[e] >> 32]++] = uint32_t(P.tagged[e]);
+  });
+  return m;
 }
 
 // Least-squares plane z = a x + b y + c through pts (local frame, centred on centre); false when degenerate.
@@ -66,16 +130,16 @@ bool fitPlane(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& abc) {
   return abc.allFinite();
 }
 
-void measureOne(const Map& map, const Indices& idx, const GroundModel& field, const PlotMeasureParams& p,
-                double canopyM, PlotMeasurement& m) {
-  m.nPoints = idx.size();
+void measureOne(const Map& map, const uint32_t* idx, size_t count, const GroundModel& field,
+                const PlotMeasureParams& p, double canopyM, PlotMeasurement& m) {
+  m.nPoints = count;
   const Eigen::Vector2d centreLocal = m.cell.centre - map.offset.head<2>();
-  std::vector<double> h(idx.size());
-  for (size_t k = 0; k < idx.size(); ++k) h[k] = field.heightOf(map.points[idx[k]]);
+  std::vector<double> h(count);
+  for (size_t k = 0; k < count; ++k) h[k] = field.heightOf(map.points[idx[k]]);
   double groundLocalZ = field.groundZAt(centreLocal.x(), centreLocal.y());
   if (p.groundMode == PlotGroundMode::PlotPlane) {
     std::vector<Eigen::Vector3d> gp;
-    for (size_t k = 0; k < idx.size(); ++k)
+    for (size_t k = 0; k < count; ++k)
       if (std::abs(h[k]) < p.groundBandM) {
         const Eigen::Vector3f& q = map.points[idx[k]];
         gp.emplace_back(q.x() - centreLocal.x(), q.y() - centreLocal.y(), q.z());
@@ -86,7 +150,7 @@ void measureOne(const Map& map, const Indices& idx, const GroundModel& field, co
       double ss = 0;
       for (const auto& q : gp) ss += std::pow((q.z() - abc.dot(Eigen::Vector3d(q.x(), q.y(), 1))) / norm, 2);
       m.groundResidualM = std::sqrt(ss / double(gp.size()));
-      for (size_t k = 0; k < idx.size(); ++k) {
+      for (size_t k = 0; k < count; ++k) {
         const Eigen::Vector3f& q = map.points[idx[k]];
         const double x = q.x() - centreLocal.x(), y = q.y() - centreLocal.y();
         h[k] = (q.z() - (abc.x() * x + abc.y() * y + abc.z())) / norm;
@@ -159,19 +223,23 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
   t.canopyThresholdM = p.canopyThresholdM > 0
                            ? p.canopyThresholdM
                            : (map.empty() ? 0.0 : deriveCanopyThreshold(map, field, p.canopyPercentile, p.canopyFraction));
-  const std::vector<Indices> members = assignPoints(map, grid, progress);
+  const Members members = assignPoints(map, grid, p.threads, progress);
   const std::vector<PlotCell> cells = enabledPlots(grid);
   t.plots.resize(cells.size());
-  for (size_t i = 0; i < cells.size(); ++i) {
-    progress.check(0.5 + 0.5 * double(i) / double(cells.size()), "plot heights");
-    PlotMeasurement& m = t.plots[i];
-    m.cell = cells[i];
-    const size_t k = size_t(m.cell.row - 1) * grid.cols + size_t(m.cell.col - 1);
-    measureOne(map, members[k], field, p, t.canopyThresholdM, m);
-    m.densityPerM2 = double(m.nPoints) / (grid.plotLengthM * grid.plotWidthM);
-    m.empty = m.nCanopyPoints == 0;
-    if (!confidence.empty()) m.confidence = confidence[k];
-  }
+  // Plots are independent: each part takes the next plot and writes only its own row.
+  std::atomic<size_t> next{0};
+  detail::runParts(detail::partCount(p.threads, cells.size(), 1), [&](unsigned part, const std::atomic<bool>& stop) {
+    for (size_t i = next++; i < cells.size() && !stop; i = next++) {
+      if (part == 0) progress.check(0.5 + 0.5 * double(i) / double(cells.size()), "plot heights");
+      PlotMeasurement& m = t.plots[i];
+      m.cell = cells[i];
+      const size_t k = size_t(m.cell.row - 1) * grid.cols + size_t(m.cell.col - 1);
+      measureOne(map, members.values.data() + members.start[k], members.size(k), field, p, t.canopyThresholdM, m);
+      m.densityPerM2 = double(m.nPoints) / (grid.plotLengthM * grid.plotWidthM);
+      m.empty = m.nCanopyPoints == 0;
+      if (!confidence.empty()) m.confidence = confidence[k];
+    }
+  });
   std::vector<double> dens;
   for (const auto& m : t.plots)
     if (!m.empty) dens.push_back(m.densityPerM2);
