@@ -45,17 +45,21 @@ Members assignPoints(const Map& map, const PlotGrid& g, unsigned threads, Progre
       const Eigen::Vector2d n = g.nudge(r, c);
       lo[size_t(r) * g.cols + c] = {c * g.colPitchM + n.dot(f.u), r * g.rowPitchM + n.dot(f.v)};
     }
-  // Bins (r0, c0) for r0 in [-reachR, rows - 1 + reachR] (beyond them the search window holds no box).
-  const int binR0 = -reachR, binC0 = -reachC, binRows = g.rows + 2 * reachR, binCols = g.cols + 2 * reachC;
+  // Bins (r0, c0) for r0 in [-reachR, rows - 1 + reachR] (beyond them the search window holds no box), and one
+  // more on each side for points placed there by rounding.
+  const int binR0 = -reachR - 1, binC0 = -reachC - 1;
+  const int binRows = g.rows + 2 * reachR + 2, binCols = g.cols + 2 * reachC + 2;
   const double margin = 1e-6 * (g.colPitchM + g.rowPitchM) + 1e-9;
+  const double invColPitch = 1.0 / g.colPitchM, invRowPitch = 1.0 / g.rowPitchM;
   std::vector<uint32_t> binStart(size_t(binRows) * binCols + 1, 0), binBoxes;
   for (int br = 0; br < binRows; ++br)
     for (int bc = 0; bc < binCols; ++bc) {
       const int r0 = br + binR0, c0 = bc + binC0;
       const double u0 = c0 * g.colPitchM - margin, u1 = (c0 + 1) * g.colPitchM + margin;
       const double v0 = r0 * g.rowPitchM - margin, v1 = (r0 + 1) * g.rowPitchM + margin;
-      for (int r = std::max(0, r0 - reachR); r <= std::min(g.rows - 1, r0 + reachR); ++r)
-        for (int c = std::max(0, c0 - reachC); c <= std::min(g.cols - 1, c0 + reachC); ++c) {
+      // The search window one wider than the exact floor's: a point's bin below may be off by one at a border.
+      for (int r = std::max(0, r0 - reachR - 1); r <= std::min(g.rows - 1, r0 + reachR + 1); ++r)
+        for (int c = std::max(0, c0 - reachC - 1); c <= std::min(g.cols - 1, c0 + reachC + 1); ++c) {
           const size_t k = size_t(r) * g.cols + c;
           if (!g.isEnabled(r, c)) continue;
           if (lo[k].x() > u1 || lo[k].x() + g.plotLengthM < u0 || lo[k].y() > v1 || lo[k].y() + g.plotWidthM < v0)
@@ -82,7 +86,9 @@ Members assignPoints(const Map& map, const PlotGrid& g, unsigned threads, Progre
       if (part == 0 && ((i - a) & 0xFFFFF) == 0) progress.check(0.5 * double(i - a) / double(b - a), "points in plots");
       const Eigen::Vector2d d = Eigen::Vector2d(map.points[i].x(), map.points[i].y()) - f.o;
       const double pu = d.dot(f.u), pv = d.dot(f.v);
-      const double bu = std::floor(pu / g.colPitchM) - binC0, bv = std::floor(pv / g.rowPitchM) - binR0;
+      // Multiplying by the inverse pitch may put a point within rounding of a bin border in the neighbour bin,
+      // whose list holds the same boxes there (bins overlap by the margin).
+      const double bu = pu * invColPitch - binC0, bv = pv * invRowPitch - binR0;
       if (!(bu >= 0 && bv >= 0 && bu < binCols && bv < binRows)) continue;
       const size_t bin = size_t(bv) * binCols + size_t(bu);
       for (uint32_t e = binStart[bin]; e < binStart[bin + 1]; ++e) {
@@ -130,15 +136,24 @@ bool fitPlane(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& abc) {
   return abc.allFinite();
 }
 
+// Buffers one thread reuses from plot to plot: a fresh 300 KB vector per plot costs its page faults each time.
+struct Scratch {
+  std::vector<double> h;
+  std::vector<Eigen::Vector3d> gp;
+  std::vector<float> above;
+};
+
 void measureOne(const Map& map, const uint32_t* idx, size_t count, const GroundModel& field,
-                const PlotMeasureParams& p, double canopyM, PlotMeasurement& m) {
+                const PlotMeasureParams& p, double canopyM, Scratch& scratch, PlotMeasurement& m) {
   m.nPoints = count;
   const Eigen::Vector2d centreLocal = m.cell.centre - map.offset.head<2>();
-  std::vector<double> h(count);
+  std::vector<double>& h = scratch.h;
+  h.resize(count);
   for (size_t k = 0; k < count; ++k) h[k] = field.heightOf(map.points[idx[k]]);
   double groundLocalZ = field.groundZAt(centreLocal.x(), centreLocal.y());
   if (p.groundMode == PlotGroundMode::PlotPlane) {
-    std::vector<Eigen::Vector3d> gp;
+    std::vector<Eigen::Vector3d>& gp = scratch.gp;
+    gp.clear();
     for (size_t k = 0; k < count; ++k)
       if (std::abs(h[k]) < p.groundBandM) {
         const Eigen::Vector3f& q = map.points[idx[k]];
@@ -167,7 +182,8 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const GroundM
   }
   m.groundZ = groundLocalZ + map.offset.z();
   // Seed 000 3.4.3: the heights are those of the points off the ground plane.
-  std::vector<float> above;
+  std::vector<float>& above = scratch.above;
+  above.clear();
   for (double v : h) {
     if (v > p.groundBandM) above.push_back(float(v));
     if (v > canopyM) ++m.nCanopyPoints;
@@ -229,12 +245,14 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
   // Plots are independent: each part takes the next plot and writes only its own row.
   std::atomic<size_t> next{0};
   detail::runParts(detail::partCount(p.threads, cells.size(), 1), [&](unsigned part, const std::atomic<bool>& stop) {
+    Scratch scratch;
     for (size_t i = next++; i < cells.size() && !stop; i = next++) {
       if (part == 0) progress.check(0.5 + 0.5 * double(i) / double(cells.size()), "plot heights");
       PlotMeasurement& m = t.plots[i];
       m.cell = cells[i];
       const size_t k = size_t(m.cell.row - 1) * grid.cols + size_t(m.cell.col - 1);
-      measureOne(map, members.values.data() + members.start[k], members.size(k), field, p, t.canopyThresholdM, m);
+      measureOne(map, members.values.data() + members.start[k], members.size(k), field, p, t.canopyThresholdM,
+                 scratch, m);
       m.densityPerM2 = double(m.nPoints) / (grid.plotLengthM * grid.plotWidthM);
       m.empty = m.nCanopyPoints == 0;
       if (!confidence.empty()) m.confidence = confidence[k];
