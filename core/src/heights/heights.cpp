@@ -118,12 +118,14 @@ HeightStats heightStatsOfSpan(const float* values, size_t n, const HeightStatsPa
   double sum = 0;
   float mn = values[0], mx = values[0];
   bool finite = true;
+  // Plain comparisons rather than std::min/max, which return references and led GCC to keep mn and mx on the
+  // stack: a store-to-load chain through every iteration.
   for (size_t k = 0; k < n; ++k) {
     const float v = values[k];
     finite &= std::isfinite(v);
     sum += v;
-    mx = std::max(mx, v);
-    mn = std::min(mn, v);
+    mx = v > mx ? v : mx;
+    mn = v < mn ? v : mn;
   }
   if (!finite) throwProcessing("heights", "a height above ground is not finite");
   s.maxM = double(mx) - params.potHeightM;
