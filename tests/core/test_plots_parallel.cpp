@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "cropcloud/ground.h"
 #include "cropcloud/plots.h"
 
 namespace cc {
@@ -88,6 +89,36 @@ TEST(PlotsParallel, SameTableForAnyThreadCount) {
       EXPECT_EQ(a.overlapping, b.overlapping);
     }
   }
+}
+
+// A grid field ground (level, z = 80) and a box with no point near the ground: its plot plane cannot be fitted, so
+// the field heights of all its points are needed after all. By hand: heights 0.1 .. 1.0 m, mean 0.55 m.
+TEST(PlotsParallel, PlotWithoutGroundFallsBackToTheFieldGrid) {
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 1; i <= 10; ++i) pts.push_back({1000.2 + 0.15 * i, 2000.5, 80.0 + 0.1 * i});
+  for (int i = 0; i < 20; ++i) pts.push_back({1003.1 + 0.09 * i, 2000.3 + 0.02 * i, 80.0 + (i % 2 ? 0.5 : 0.001)});
+  const Map map = mapFromOriginal(pts);
+  GroundModel g;
+  g.kind = GroundModel::Kind::Grid;
+  g.method = "test grid";
+  g.x0 = 999 - map.offset.x(), g.y0 = 1999 - map.offset.y(), g.cellM = 0.5, g.nx = 14, g.ny = 6;
+  g.gridZ.assign(size_t(g.nx) * g.ny, float(80.0 - map.offset.z()));
+  PlotGrid grid;
+  grid.origin = {1000, 2000};
+  grid.plotLengthM = 2, grid.plotWidthM = 1, grid.colPitchM = 3, grid.rowPitchM = 2;
+  grid.rows = 1, grid.cols = 2;
+  const PlotTable t = measurePlots(map, grid, g);
+  ASSERT_EQ(t.plots.size(), 2u);
+  const PlotMeasurement& a = t.plots[0].cell.col == 1 ? t.plots[0] : t.plots[1];
+  EXPECT_EQ(a.nPoints, 10u);
+  EXPECT_EQ(a.nHeightPoints, 10u);
+  EXPECT_NEAR(a.hMax, 1.0, 1e-4);
+  EXPECT_NEAR(a.hMean, 0.55, 1e-4);
+  EXPECT_NEAR(a.groundZ, 80.0, 1e-4);
+  const PlotMeasurement& b = t.plots[0].cell.col == 1 ? t.plots[1] : t.plots[0];
+  EXPECT_EQ(b.nPoints, 20u);
+  EXPECT_EQ(b.nHeightPoints, 10u);  // the 0.5 m points; the 1 mm ones seed the plot plane
+  EXPECT_NEAR(b.hMax, 0.499, 2e-3);
 }
 
 }  // namespace

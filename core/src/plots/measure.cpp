@@ -136,6 +136,33 @@ bool fitPlane(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& abc) {
   return abc.allFinite();
 }
 
+// Range of the ground z a grid model can give under the points idx: the nodes GroundModel::groundZAt would
+// interpolate for any point in their bounding box (its index arithmetic, which is monotone in x and y), since a
+// bilinear value lies between its four nodes. Unbounded for a plane or an empty grid.
+void groundBounds(const Map& map, const uint32_t* idx, size_t count, const GroundModel& g, double& zLow,
+                  double& zHigh) {
+  zLow = -HUGE_VAL, zHigh = HUGE_VAL;
+  if (g.kind != GroundModel::Kind::Grid || g.nx <= 0 || g.ny <= 0 || g.gridZ.size() < size_t(g.nx) * g.ny) return;
+  float xa = HUGE_VALF, ya = HUGE_VALF, xb = -HUGE_VALF, yb = -HUGE_VALF;
+  for (size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3f& q = map.points[idx[k]];
+    xa = std::min(xa, q.x()), xb = std::max(xb, q.x()), ya = std::min(ya, q.y()), yb = std::max(yb, q.y());
+  }
+  auto node = [](double v, double v0, double cell, int n) {
+    const double f = std::clamp((v - v0) / cell, 0.0, double(n - 1));
+    return std::min(int(f), std::max(n - 2, 0));
+  };
+  const int i0 = node(xa, g.x0, g.cellM, g.nx), i1 = std::min(node(xb, g.x0, g.cellM, g.nx) + 1, g.nx - 1);
+  const int j0 = node(ya, g.y0, g.cellM, g.ny), j1 = std::min(node(yb, g.y0, g.cellM, g.ny) + 1, g.ny - 1);
+  float lo = HUGE_VALF, hi = -HUGE_VALF;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const float z = g.gridZ[size_t(j) * g.nx + i];
+      lo = std::min(lo, z), hi = std::max(hi, z);
+    }
+  if (std::isfinite(lo) && std::isfinite(hi)) zLow = lo, zHigh = hi;
+}
+
 // Buffers one thread reuses from plot to plot: a fresh 300 KB vector per plot costs its page faults each time.
 struct Scratch {
   std::vector<double> h;
@@ -149,9 +176,24 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const GroundM
   const Eigen::Vector2d centreLocal = m.cell.centre - map.offset.head<2>();
   std::vector<double>& h = scratch.h;
   h.resize(count);
-  for (size_t k = 0; k < count; ++k) h[k] = field.heightOf(map.points[idx[k]]);
+  const bool plotPlane = p.groundMode == PlotGroundMode::PlotPlane;
+  // With a plot plane, the field heights only pick the points within the ground band; a point whose z lies
+  // beyond the band around every grid node its box can use is not among them, so its bilinear height (most of
+  // the table's time: most points are canopy) waits until the plane fails, if ever. NaN marks it.
+  double zLow = -HUGE_VAL, zHigh = HUGE_VAL;
+  if (plotPlane && count > 0) groundBounds(map, idx, count, field, zLow, zHigh);
+  const double farBelow = zLow - p.groundBandM - 1e-3, farAbove = zHigh + p.groundBandM + 1e-3;
+  for (size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3f& q = map.points[idx[k]];
+    h[k] = q.z() < farBelow || q.z() > farAbove ? std::numeric_limits<double>::quiet_NaN() : field.heightOf(q);
+  }
+  auto allHeights = [&] {
+    for (size_t k = 0; k < count; ++k)
+      if (std::isnan(h[k])) h[k] = field.heightOf(map.points[idx[k]]);
+  };
   double groundLocalZ = field.groundZAt(centreLocal.x(), centreLocal.y());
-  if (p.groundMode == PlotGroundMode::PlotPlane) {
+  bool planeFitted = false;
+  if (plotPlane) {
     std::vector<Eigen::Vector3d>& gp = scratch.gp;
     gp.clear();
     for (size_t k = 0; k < count; ++k)
@@ -171,8 +213,10 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const GroundM
         h[k] = (q.z() - (abc.x() * x + abc.y() * y + abc.z())) / norm;
       }
       groundLocalZ = abc.z();
+      planeFitted = true;
     }
   }
+  if (!planeFitted) allHeights();
   if (std::isnan(m.groundResidualM)) {
     double ss = 0;
     size_t n = 0;
