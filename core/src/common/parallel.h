@@ -10,11 +10,14 @@
 #include <thread>
 #include <vector>
 
+#include "cropcloud/threads.h"
+
 namespace cc::detail {
 
-// requested (0 = every core) capped so that each part gets at least minPerPart items of n.
+// requested (0 = maxThreads(): --threads, CROPCLOUD_THREADS or every core) capped so that each part gets at
+// least minPerPart items of n.
 inline unsigned partCount(unsigned requested, size_t n, size_t minPerPart) {
-  const unsigned cores = requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = requested > 0 ? requested : maxThreads();
   const size_t byWork = std::max<size_t>(1, n / std::max<size_t>(1, minPerPart));
   return unsigned(std::min<size_t>(cores, byWork));
 }
