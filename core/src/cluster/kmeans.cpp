@@ -17,7 +17,7 @@ double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * (1.0 / 900
 
 template <int D>
 struct Lloyd {
-  const std::vector<double>& x;  // n * D
+  const std::vector<float>& x;  // n * D: the map's floats; every use widens to double, as if stored as double
   size_t n;
   int k;
   std::vector<double> c;  // k * D
@@ -25,7 +25,7 @@ struct Lloyd {
   double dist2(size_t i, int j) const {
     double s = 0;
     for (int d = 0; d < D; ++d) {
-      const double t = x[i * D + d] - c[size_t(j) * D + d];
+      const double t = double(x[i * D + d]) - c[size_t(j) * D + d];
       s += t * t;
     }
     return s;
@@ -38,32 +38,45 @@ struct Lloyd {
     }
     return std::sqrt(s);
   }
-  // Nearest centre of point i and a lower bound on the distance to every other, searching only the centres
-  // that can be nearer than its current centre c: by the triangle inequality a centre q with
-  // |c - q| >= 2 |x - c| cannot be nearer. nbr[c] lists the other centres by ascending distance from c.
-  void boundedSearch(size_t i, int& a, double& u, double& l,
+  // Nearest centre of point i, the runner-up j2 and a lower bound l3 on the distance to every other centre,
+  // searching only the centres that can be nearer than its current centre c: by the triangle
+  // inequality a centre q with |c - q| >= 2 |x - c| cannot be nearer. nbr[c] lists the other centres by ascending
+  // distance from c. The nearest is decided by the same comparisons as with a single lower bound.
+  void boundedSearch(size_t i, int& a, int& j2, double& l3, double slackM,
                      const std::vector<std::vector<std::pair<double, int>>>& nbr) const {
     const int c = a;
     const double dc = std::sqrt(dist2(i, c));
-    double b1 = dc, b2 = HUGE_VAL;
-    int best = c;
+    double b1 = dc, b2 = HUGE_VAL, b3 = HUGE_VAL;
+    int best = c, second = c;
     const auto& list = nbr[c];
     size_t q = 0;
     for (; q < list.size() && list[q].first < 2 * dc; ++q) {
       const double d = std::sqrt(dist2(i, list[q].second));
       if (d < b1) {
-        b2 = b1;
+        b3 = b2, b2 = b1, second = best;
         b1 = d;
         best = list[q].second;
       } else if (d < b2) {
-        b2 = d;
+        b3 = b2, b2 = d, second = list[q].second;
+      } else if (d < b3) {
+        b3 = d;
+      }
+    }
+    // Centres up to slackM farther only tighten the bounds (they cannot be nearer than c), so that l3 outlives a
+    // few rounds of moves.
+    for (; q < list.size() && list[q].first < 2 * dc + slackM; ++q) {
+      const double d = std::sqrt(dist2(i, list[q].second));
+      if (d < b2) {
+        b3 = b2, b2 = d, second = list[q].second;
+      } else if (d < b3) {
+        b3 = d;
       }
     }
     // Centres not visited are at least |c - q| - |x - c| away.
-    if (q < list.size()) b2 = std::min(b2, list[q].first - dc);
+    if (q < list.size()) b3 = std::min(b3, list[q].first - dc);
     a = best;
-    u = b1;
-    l = b2;
+    j2 = second;
+    l3 = b3;
   }
   // Nearest centre of every point without testing all k: over a coarse grid on the first two dimensions, a cell
   // keeps only the centres whose nearest possible distance to the cell is within the smallest farthest one; the
@@ -80,7 +93,8 @@ struct Lloyd {
       lo.assign(D, HUGE_VAL);
       hi.assign(D, -HUGE_VAL);
       for (size_t i = 0; i < n; ++i)
-        for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], x[i * D + d]), hi[d] = std::max(hi[d], x[i * D + d]);
+        for (int d = 0; d < D; ++d)
+          lo[d] = std::min(lo[d], double(x[i * D + d])), hi[d] = std::max(hi[d], double(x[i * D + d]));
     }
     const double w = std::max(hi[0] - lo[0], 1e-9), h = std::max(hi[1] - lo[1], 1e-9);
     gcell = std::max(std::sqrt(w * h / (4.0 * k)), 1e-9);
@@ -117,44 +131,53 @@ struct Lloyd {
       }
     }
   }
-  void gridSearch(size_t i, int& best, double& u, double& l) const {
+  void gridSearch(size_t i, int& best, int& j2, double& l3) const {
     const int cx = std::clamp(int((x[i * D] - gx0) / gcell), 0, gnx - 1);
     const int cy = std::clamp(int((x[i * D + 1] - gy0) / gcell), 0, gny - 1);
     const size_t cell = size_t(cy) * gnx + cx;
-    double b1 = HUGE_VAL, b2 = prunedMin[cell];
-    int a = 0;
+    double b1 = HUGE_VAL, b2 = HUGE_VAL, b3 = HUGE_VAL;
+    int a = 0, second = 0;
     for (int j : cand[cell]) {
       const double d = dist2(i, j);
       if (d < b1) {
-        b2 = std::min(b2, b1);
+        b3 = b2, b2 = b1, second = a;
         b1 = d;
         a = j;
       } else if (d < b2) {
-        b2 = d;
+        b3 = b2, b2 = d, second = j;
+      } else if (d < b3) {
+        b3 = d;
       }
     }
+    b3 = std::min(b3, prunedMin[cell]);
+    if (!(b2 < HUGE_VAL)) second = a;
     best = a;
-    u = std::sqrt(b1);
-    l = std::sqrt(b2);
+    j2 = second;
+    l3 = std::sqrt(b3);
   }
 };
 
 template <int D>
-KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, Progress& progress) {
+KMeansResult run(const std::vector<float>& x, size_t n, const KMeansParams& p, Progress& progress) {
   const int k = p.k;
   Lloyd<D> L{x, n, k, std::vector<double>(size_t(k) * D)};
 
   // ---- k-means++ on a sample
   const size_t m = std::min(n, std::max(p.seedingSample, size_t(4) * size_t(k)));
-  std::vector<size_t> sample(m);
-  for (size_t s = 0; s < m; ++s) sample[s] = size_t((unsigned __int128)s * n / m);
+  // The sample's coordinates copied together: D^2 sampling reads them (2 + ln k) times per centre, and strided
+  // reads from the whole selection missed the cache every time.
+  std::vector<double> sx(m * D);
+  for (size_t s = 0; s < m; ++s) {
+    const size_t i = size_t((unsigned __int128)s * n / m);
+    for (int d = 0; d < D; ++d) sx[s * D + d] = x[i * D + d];
+  }
   std::mt19937_64 rng(p.seed);
   // Greedy k-means++ (as scikit-learn): each step draws 2 + ln k candidates by D^2 sampling and keeps the one that
   // lowers the potential most. Better seeds mean far fewer Lloyd iterations on fields of similar plots.
   auto sampleDist2 = [&](size_t s, const double* c) {
     double t = 0;
     for (int d = 0; d < D; ++d) {
-      const double e = x[sample[s] * D + d] - c[d];
+      const double e = sx[s * D + d] - c[d];
       t += e * e;
     }
     return t;
@@ -162,7 +185,7 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
   const int trials = 2 + int(std::log(double(k)));
   std::vector<double> d2(m), cand(m), bestCand(m);
   const size_t first = std::min(m - 1, size_t(uniform01(rng) * double(m)));
-  for (int d = 0; d < D; ++d) L.c[d] = x[sample[first] * D + d];
+  for (int d = 0; d < D; ++d) L.c[d] = sx[first * D + d];
   double total = 0;
   for (size_t s = 0; s < m; ++s) total += (d2[s] = sampleDist2(s, &L.c[0]));
   for (int j = 1; j < k; ++j) {
@@ -182,7 +205,7 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
       }
       while (d2[pick] == 0 && pick > 0) --pick;
       double c[3];
-      for (int d = 0; d < D; ++d) c[d] = x[sample[pick] * D + d];
+      for (int d = 0; d < D; ++d) c[d] = sx[pick * D + d];
       double pot = 0;
       for (size_t s = 0; s < m; ++s) pot += (cand[s] = std::min(d2[s], sampleDist2(s, c)));
       if (pot < bestPot) {
@@ -191,17 +214,22 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
         bestCand.swap(cand);
       }
     }
-    for (int d = 0; d < D; ++d) L.c[size_t(j) * D + d] = x[sample[bestPick] * D + d];
+    for (int d = 0; d < D; ++d) L.c[size_t(j) * D + d] = sx[bestPick * D + d];
     d2.swap(bestCand);
     total = bestPot;
     progress.check(0.1 * double(j) / double(k), "k-means: seeding");
   }
 
   // ---- Hamerly-accelerated Lloyd
-  std::vector<int> a(n);
-  std::vector<double> u(n), l(n);
-  std::vector<double> s(k), move(k), sum(size_t(k) * D);
+  // Per point: centre a, the runner-up centre j2 and a lower bound l3 on the distance to every other centre. Each
+  // round the distances to a and j2 are measured again (two distances, no branch) and only l3 drops, by the
+  // largest centre move: on a field all centres keep sliding a little, and bounds on a and j2 that drift by
+  // their moves made a third of the points fail every round, each failure a mispredicted branch.
+  std::vector<int> a(n), j2(n);
+  std::vector<double> l3(n);
+  std::vector<double> s(k), s2(k), move(k), sum(size_t(k) * D);
   std::vector<size_t> cnt(k);
+  std::vector<uint32_t> failed(n);
   auto accumulate = [&](size_t i) {
     ++cnt[a[i]];
     for (int d = 0; d < D; ++d) sum[size_t(a[i]) * D + d] += x[i * D + d];
@@ -211,7 +239,7 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
     std::fill(cnt.begin(), cnt.end(), 0);
     L.pruneByGrid(progress);
     for (size_t i = 0; i < n; ++i) {
-      L.gridSearch(i, a[i], u[i], l[i]);
+      L.gridSearch(i, a[i], j2[i], l3[i]);
       accumulate(i);
     }
   };
@@ -286,19 +314,25 @@ KMeansResult run(const std::vector<double>& x, size_t n, const KMeansParams& p, 
       std::sort(list.begin(), list.end());
       s[j] = list.empty() ? HUGE_VAL : 0.5 * list.front().first;
     }
-    // One pass: move the bounds, reassign where they allow a change, and sum the new clusters.
+    // Three passes: list the points whose centre may change, search again for those, then sum the new clusters
+    // in selection order (the order fixes the rounding of the sums, hence the centres). A point keeps its centre
+    // a when within s[a] of it (half the distance from a to the nearest other centre), or when j2 is no nearer
+    // and l3 no nearer either. The squared comparisons shave 1e-12 off s and l3 so that rounding cannot let
+    // through a point that the distances themselves would not.
+    for (int j = 0; j < k; ++j) s2[j] = (s[j] * (1 - 1e-12)) * (s[j] * (1 - 1e-12));
+    size_t nFail = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const int ai = a[i];
+      const double du = L.dist2(i, ai), dj = L.dist2(i, j2[i]), m3 = l3[i] - maxMove, t3 = m3 * (1 - 1e-12);
+      l3[i] = m3;
+      const bool keep = (du <= s2[ai]) | ((du <= dj) & (m3 > 0) & (du <= t3 * t3));
+      failed[nFail] = uint32_t(i);
+      nFail += !keep;
+    }
+    for (size_t f = 0; f < nFail; ++f) L.boundedSearch(failed[f], a[failed[f]], j2[failed[f]], l3[failed[f]], 4 * maxMove, nbr);
     std::fill(sum.begin(), sum.end(), 0.0);
     std::fill(cnt.begin(), cnt.end(), 0);
-    for (size_t i = 0; i < n; ++i) {
-      u[i] += move[a[i]];
-      l[i] -= maxMove;
-      const double bound = std::max(s[a[i]], l[i]);
-      if (u[i] > bound) {
-        u[i] = std::sqrt(L.dist2(i, a[i]));
-        if (u[i] > bound) L.boundedSearch(i, a[i], u[i], l[i], nbr);
-      }
-      accumulate(i);
-    }
+    for (size_t i = 0; i < n; ++i) accumulate(i);
   }
 
   res.labels = std::move(a);
@@ -326,7 +360,8 @@ KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& p, P
   if (!(p.relativeTolerance >= 0)) throwUsage("tolerance", "the k-means relative tolerance must be >= 0");
   const int D = p.useZ ? 3 : 2;
   const size_t n = idx.size();
-  std::vector<double> x(n * D);
+  if (n > size_t(UINT32_MAX)) throwUsage("selection", "too many points for one k-means run");
+  std::vector<float> x(n * D);
   for (size_t i = 0; i < n; ++i) {
     if (idx[i] >= map.size()) throwUsage("selection", "index " + std::to_string(idx[i]) + " is past the map's end");
     for (int d = 0; d < D; ++d) x[i * D + d] = map.points[idx[i]][d];
