@@ -1,93 +1,77 @@
-// k-means: k-means++ seeding on a deterministic sample, then Lloyd iterations with Hamerly's bounds. Each point
-// keeps an upper bound on the distance to its centre and a lower bound on the distance to any other centre; when
-// the upper bound is below max(lower bound, half the distance from its centre to the nearest other centre) the
-// assignment cannot change and the point costs nothing. The result is that of plain Lloyd from the same seeds.
+// k-means: k-means++ seeding on a deterministic sample (kmeans_seed.cpp), then exact Lloyd iterations that skip
+// the points whose centre cannot change. Per point: its centre a, the runner-up centre j2 and a lower bound l3 on
+// the distance to every other centre. Each round the distances to a and j2 are measured again (two distances, no
+// branch) and only l3 drops, by the largest centre move; a point keeps a when within half the distance from a to
+// the nearest other centre, or when j2 is no nearer and l3 no nearer either. The others search again among the
+// centres near a. The result is that of plain Lloyd from the same seeds (ties keep the current centre).
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include <string>
 
-#include "cropcloud/cluster.h"
+#include "cluster/kmeans_detail.h"
 #include "cropcloud/error.h"
+#include "io_formats/huge_pages.h"
 
 namespace cc {
 
 namespace {
 
-double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * (1.0 / 9007199254740992.0); }
+using detail::dist2;
+
+// Per-point arrays on huge pages where the kernel grants them: first touches of 4 KiB pages cost more than the
+// k-means rounds themselves on a virtual machine.
+template <class T>
+std::vector<T> perPoint(size_t n) {
+  std::vector<T> v;
+  formats::reserveHuge(v, n);
+  v.resize(n);
+  return v;
+}
 
 template <int D>
 struct Lloyd {
-  const std::vector<float>& x;  // n * D: the map's floats; every use widens to double, as if stored as double
+  Lloyd(const std::vector<float>& points, size_t count, int centres) : x(points), n(count), k(centres) {}
+  const std::vector<float>& x;  // n * D: the map's floats
   size_t n;
   int k;
   std::vector<double> c;  // k * D
 
-  double dist2(size_t i, int j) const {
-    double s = 0;
-    for (int d = 0; d < D; ++d) {
-      const double t = double(x[i * D + d]) - c[size_t(j) * D + d];
-      s += t * t;
-    }
-    return s;
-  }
-  double centreDist(int a, int b) const {
-    double s = 0;
-    for (int d = 0; d < D; ++d) {
-      const double t = c[size_t(a) * D + d] - c[size_t(b) * D + d];
-      s += t * t;
-    }
-    return std::sqrt(s);
-  }
-  // Nearest centre of point i, the runner-up j2 and a lower bound l3 on the distance to every other centre,
-  // searching only the centres that can be nearer than its current centre c: by the triangle
-  // inequality a centre q with |c - q| >= 2 |x - c| cannot be nearer. nbr[c] lists the other centres by ascending
-  // distance from c. The nearest is decided by the same comparisons as with a single lower bound.
-  void boundedSearch(size_t i, int& a, int& j2, double& l3, double slackM,
-                     const std::vector<std::vector<std::pair<double, int>>>& nbr) const {
-    const int c = a;
-    const double dc = std::sqrt(dist2(i, c));
-    double b1 = dc, b2 = HUGE_VAL, b3 = HUGE_VAL;
-    int best = c, second = c;
-    const auto& list = nbr[c];
-    size_t q = 0;
-    for (; q < list.size() && list[q].first < 2 * dc; ++q) {
-      const double d = std::sqrt(dist2(i, list[q].second));
-      if (d < b1) {
-        b3 = b2, b2 = b1, second = best;
-        b1 = d;
-        best = list[q].second;
-      } else if (d < b2) {
-        b3 = b2, b2 = d, second = list[q].second;
-      } else if (d < b3) {
-        b3 = d;
-      }
-    }
-    // Centres up to slackM farther only tighten the bounds (they cannot be nearer than c), so that l3 outlives a
-    // few rounds of moves.
-    for (; q < list.size() && list[q].first < 2 * dc + slackM; ++q) {
-      const double d = std::sqrt(dist2(i, list[q].second));
-      if (d < b2) {
-        b3 = b2, b2 = d, second = list[q].second;
-      } else if (d < b3) {
-        b3 = d;
-      }
-    }
-    // Centres not visited are at least |c - q| - |x - c| away.
-    if (q < list.size()) b3 = std::min(b3, list[q].first - dc);
-    a = best;
-    j2 = second;
-    l3 = b3;
-  }
-  // Nearest centre of every point without testing all k: over a coarse grid on the first two dimensions, a cell
-  // keeps only the centres whose nearest possible distance to the cell is within the smallest farthest one; the
-  // others cannot be nearest to any point of the cell. The lower bound l takes the pruned centres' nearest
-  // possible distance into account, so the bounds stay valid; the nearest centre (ties to the lowest index) is the
-  // one a full search finds.
+  double d2(size_t i, int j) const { return dist2<D>(&x[i * D], &c[size_t(j) * D]); }
+
+  // ---- nearest centre after a change of the assignment rules: a grid over the first two dimensions
+  // A coarse grid cell keeps only the centres whose nearest possible distance to the cell is within the smallest
+  // farthest one (the others cannot be nearest to any point of it); each cell is then cut 4 x 4 and its pieces
+  // prune the cell's list again. prunedMin bounds the distance to the pruned centres, so the bounds stay valid;
+  // candidates are tried in index order, so the nearest (ties to the lowest index) is the one a full search finds.
   std::vector<double> lo, hi;
   double gx0 = 0, gy0 = 0, gcell = 1;
   int gnx = 1, gny = 1;
-  std::vector<std::vector<int>> cand;
+  std::vector<uint32_t> candStart;  // per fine cell + 1
+  std::vector<int> cand;
   std::vector<double> prunedMin;
+
+  // Centres of `from` kept for the box [blo, bhi]; the nearest possible distance of the others lowers `pruned`.
+  void prune(const double* blo, const double* bhi, const int* from, size_t count, std::vector<int>& keep,
+             double& pruned, std::vector<double>& dmin) const {
+    double best = HUGE_VAL;
+    for (size_t q = 0; q < count; ++q) {
+      const double* cj = &c[size_t(from[q]) * D];
+      double mn = 0, mx = 0;
+      for (int d = 0; d < D; ++d) {
+        const double g = std::max({0.0, blo[d] - cj[d], cj[d] - bhi[d]});
+        const double f = std::max(std::abs(cj[d] - blo[d]), std::abs(cj[d] - bhi[d]));
+        mn += g * g, mx += f * f;
+      }
+      dmin[q] = mn;
+      best = std::min(best, mx);
+    }
+    // A little slack keeps centres on the boundary against rounding of the bounds.
+    const double limit = best * (1 + 1e-9) + 1e-12;
+    keep.clear();
+    for (size_t q = 0; q < count; ++q)
+      if (dmin[q] <= limit) keep.push_back(from[q]);
+      else pruned = std::min(pruned, dmin[q]);
+  }
   void pruneByGrid(Progress& progress) {
     if (lo.empty()) {
       lo.assign(D, HUGE_VAL);
@@ -97,39 +81,50 @@ struct Lloyd {
           lo[d] = std::min(lo[d], double(x[i * D + d])), hi[d] = std::max(hi[d], double(x[i * D + d]));
     }
     const double w = std::max(hi[0] - lo[0], 1e-9), h = std::max(hi[1] - lo[1], 1e-9);
-    gcell = std::max(std::sqrt(w * h / (4.0 * k)), 1e-9);
-    gnx = std::min(512, int(w / gcell) + 1), gny = std::min(512, int(h / gcell) + 1);
+    const double coarse = std::max(std::sqrt(w * h / (4.0 * k)), 1e-9);
+    const int cnx = std::min(512, int(w / coarse) + 1), cny = std::min(512, int(h / coarse) + 1);
+    const int f = 4;
+    gcell = coarse / f;
+    gnx = cnx * f, gny = cny * f;
     gx0 = lo[0], gy0 = lo[1];
-    cand.assign(size_t(gnx) * gny, {});
+    candStart.assign(1, 0);
+    cand.clear();
     prunedMin.assign(size_t(gnx) * gny, HUGE_VAL);
-    std::vector<double> dmin(k), dmax(k);
-    for (int cy = 0; cy < gny; ++cy) {
-      progress.check(0.1 * double(cy) / gny, "k-means: assigning");
-      for (int cx = 0; cx < gnx; ++cx) {
-        double blo[D], bhi[D];
-        for (int d = 0; d < D; ++d) blo[d] = lo[d], bhi[d] = hi[d];
-        blo[0] = gx0 + cx * gcell, bhi[0] = cx == gnx - 1 ? hi[0] : gx0 + (cx + 1) * gcell;
-        blo[1] = gy0 + cy * gcell, bhi[1] = cy == gny - 1 ? hi[1] : gy0 + (cy + 1) * gcell;
-        double best = HUGE_VAL;
-        for (int j = 0; j < k; ++j) {
-          double mn = 0, mx = 0;
-          for (int d = 0; d < D; ++d) {
-            const double cj = c[size_t(j) * D + d];
-            const double g = std::max({0.0, blo[d] - cj, cj - bhi[d]});
-            const double f = std::max(std::abs(cj - blo[d]), std::abs(cj - bhi[d]));
-            mn += g * g, mx += f * f;
-          }
-          dmin[j] = mn, dmax[j] = mx;
-          best = std::min(best, mx);
+    std::vector<int> all(k), coarseKeep, fineKeep;
+    for (int j = 0; j < k; ++j) all[j] = j;
+    std::vector<double> dmin(k);
+    std::vector<std::vector<int>> rowKeep(cnx);
+    std::vector<double> rowPruned(cnx);
+    auto box = [&](int cx, int cy, int nx, int ny, double side, double* blo, double* bhi) {
+      for (int d = 0; d < D; ++d) blo[d] = lo[d], bhi[d] = hi[d];
+      blo[0] = gx0 + cx * side, bhi[0] = cx == nx - 1 ? hi[0] : gx0 + (cx + 1) * side;
+      blo[1] = gy0 + cy * side, bhi[1] = cy == ny - 1 ? hi[1] : gy0 + (cy + 1) * side;
+    };
+    for (int gy = 0; gy < gny; ++gy) {
+      progress.check(0.1 * double(gy) / gny, "k-means: assigning");
+      double blo[D], bhi[D];
+      if (gy % f == 0)
+        for (int cx = 0; cx < cnx; ++cx) {
+          rowPruned[cx] = HUGE_VAL;
+          box(cx, gy / f, cnx, cny, coarse, blo, bhi);
+          prune(blo, bhi, all.data(), all.size(), rowKeep[cx], rowPruned[cx], dmin);
         }
-        const size_t cell = size_t(cy) * gnx + cx;
-        // A little slack keeps centres on the boundary against rounding of the bounds.
-        const double keep = best * (1 + 1e-9) + 1e-12;
-        for (int j = 0; j < k; ++j)
-          if (dmin[j] <= keep) cand[cell].push_back(j);
-          else prunedMin[cell] = std::min(prunedMin[cell], dmin[j]);
+      for (int gx = 0; gx < gnx; ++gx) {
+        const std::vector<int>& parent = rowKeep[gx / f];
+        double& pruned = prunedMin[size_t(gy) * gnx + gx];
+        pruned = rowPruned[gx / f];
+        box(gx, gy, gnx, gny, gcell, blo, bhi);
+        prune(blo, bhi, parent.data(), parent.size(), fineKeep, pruned, dmin);
+        cand.insert(cand.end(), fineKeep.begin(), fineKeep.end());
+        candStart.push_back(uint32_t(cand.size()));
       }
     }
+  }
+  // Diagonal of the points' bounding box: no distance that matters exceeds it by much.
+  double extent() const {
+    double t = 0;
+    for (int d = 0; d < D; ++d) t += (hi[d] - lo[d]) * (hi[d] - lo[d]);
+    return std::sqrt(t);
   }
   void gridSearch(size_t i, int& best, int& j2, double& l3) const {
     const int cx = std::clamp(int((x[i * D] - gx0) / gcell), 0, gnx - 1);
@@ -137,8 +132,9 @@ struct Lloyd {
     const size_t cell = size_t(cy) * gnx + cx;
     double b1 = HUGE_VAL, b2 = HUGE_VAL, b3 = HUGE_VAL;
     int a = 0, second = 0;
-    for (int j : cand[cell]) {
-      const double d = dist2(i, j);
+    for (uint32_t q = candStart[cell]; q < candStart[cell + 1]; ++q) {
+      const int j = cand[q];
+      const double d = d2(i, j);
       if (d < b1) {
         b3 = b2, b2 = b1, second = a;
         b1 = d;
@@ -155,95 +151,113 @@ struct Lloyd {
     j2 = second;
     l3 = std::sqrt(b3);
   }
+
+  // ---- search around the current centre
+  // nbr[c] lists other centres by ascending distance from c. A centre q with |c - q| >= 2 |x - c| cannot be
+  // nearer than c (triangle inequality), so only the closer ones decide; those up to slackM farther only tighten
+  // j2 and l3, so that l3 outlives a few rounds of moves. Centres not visited are at least |c - q| - |x - c| away.
+  // A list holds only the centres that its cluster's searches can visit, then the nearest one left out.
+  std::vector<std::vector<std::pair<double, int>>> nbr;
+  std::vector<double> cc;  // k * k centre-to-centre distances
+  // Nearest centre of point i (currently at c0, at distance dc) and the new j2, l3. A candidate replaces the best
+  // when its distance, rounded as sqrt rounds it, is smaller (the comparison of plain Lloyd over rounded
+  // distances); squares settle most candidates without the square root, since sqrt is monotonic.
+  void boundedSearch(size_t i, double dc, int& a, int& j2, double& l3, double slackM) const {
+    const int c0 = a;
+    double b1 = dc, b1s = d2(i, c0), b2s = HUGE_VAL, b3s = HUGE_VAL;
+    int best = c0, second = c0;
+    const auto& list = nbr[c0];
+    size_t q = 0;
+    for (; q < list.size() && list[q].first < 2 * dc; ++q) {
+      const int j = list[q].second;
+      const double e = d2(i, j);
+      if (e < b1s) {
+        const double d = std::sqrt(e);
+        if (d < b1) {
+          b3s = b2s, b2s = b1s, second = best;
+          b1 = d, b1s = e, best = j;
+          continue;
+        }
+      }
+      if (e < b2s) b3s = b2s, b2s = e, second = j;
+      else b3s = std::min(b3s, e);
+    }
+    for (; q < list.size() && list[q].first < 2 * dc + slackM; ++q) {
+      const int j = list[q].second;
+      const double e = d2(i, j);
+      if (e < b2s) b3s = b2s, b2s = e, second = j;
+      else b3s = std::min(b3s, e);
+    }
+    l3 = std::sqrt(b3s);
+    if (q < list.size()) l3 = std::min(l3, list[q].first - dc);
+    a = best;
+    j2 = second;
+  }
+  // Centre-to-centre distances and s[j] = half the distance from j to its nearest other centre.
+  void centreDistances(std::vector<double>& s) {
+    cc.assign(size_t(k) * k, 0.0);
+    std::fill(s.begin(), s.end(), HUGE_VAL);
+    for (int j = 0; j < k; ++j)
+      for (int q = j + 1; q < k; ++q) {
+        double t = 0;
+        for (int d = 0; d < D; ++d) {
+          const double e = c[size_t(j) * D + d] - c[size_t(q) * D + d];
+          t += e * e;
+        }
+        const double dist = std::sqrt(t);
+        cc[size_t(j) * k + q] = cc[size_t(q) * k + j] = dist;
+        s[j] = std::min(s[j], 0.5 * dist), s[q] = std::min(s[q], 0.5 * dist);
+      }
+  }
+  // nbr[j] for searches from j's members up to radiusM from it (negative: none this round).
+  void neighbours(int j, double radiusM, double slackM) {
+    nbr.resize(size_t(k));
+    auto& list = nbr[j];
+    list.clear();
+    if (radiusM < 0) return;
+    const double reach = 2 * radiusM + slackM;
+    std::pair<double, int> next(HUGE_VAL, k);
+    for (int q = 0; q < k; ++q) {
+      if (q == j) continue;
+      const std::pair<double, int> e(cc[size_t(j) * k + q], q);
+      if (e.first < reach) list.push_back(e);
+      else next = std::min(next, e);
+    }
+    std::sort(list.begin(), list.end());
+    if (next.second < k) list.push_back(next);
+  }
 };
 
 template <int D>
 KMeansResult run(const std::vector<float>& x, size_t n, const KMeansParams& p, Progress& progress) {
   const int k = p.k;
-  Lloyd<D> L{x, n, k, std::vector<double>(size_t(k) * D)};
+  Lloyd<D> L(x, n, k);
+  L.c = detail::kMeansPlusPlus<D>(x, n, p, progress);
 
-  // ---- k-means++ on a sample
-  const size_t m = std::min(n, std::max(p.seedingSample, size_t(4) * size_t(k)));
-  // The sample's coordinates copied together: D^2 sampling reads them (2 + ln k) times per centre, and strided
-  // reads from the whole selection missed the cache every time.
-  std::vector<double> sx(m * D);
-  for (size_t s = 0; s < m; ++s) {
-    const size_t i = size_t((unsigned __int128)s * n / m);
-    for (int d = 0; d < D; ++d) sx[s * D + d] = x[i * D + d];
-  }
-  std::mt19937_64 rng(p.seed);
-  // Greedy k-means++ (as scikit-learn): each step draws 2 + ln k candidates by D^2 sampling and keeps the one that
-  // lowers the potential most. Better seeds mean far fewer Lloyd iterations on fields of similar plots.
-  auto sampleDist2 = [&](size_t s, const double* c) {
-    double t = 0;
-    for (int d = 0; d < D; ++d) {
-      const double e = sx[s * D + d] - c[d];
-      t += e * e;
-    }
-    return t;
-  };
-  const int trials = 2 + int(std::log(double(k)));
-  std::vector<double> d2(m), cand(m), bestCand(m);
-  const size_t first = std::min(m - 1, size_t(uniform01(rng) * double(m)));
-  for (int d = 0; d < D; ++d) L.c[d] = sx[first * D + d];
-  double total = 0;
-  for (size_t s = 0; s < m; ++s) total += (d2[s] = sampleDist2(s, &L.c[0]));
-  for (int j = 1; j < k; ++j) {
-    if (!(total > 0))
-      throwUsage("k", "the selection has fewer than k = " + std::to_string(k) + " distinct points", "lower k");
-    double bestPot = HUGE_VAL;
-    size_t bestPick = 0;
-    for (int t = 0; t < trials; ++t) {
-      double r = uniform01(rng) * total;
-      size_t pick = m - 1;
-      for (size_t s = 0; s < m; ++s) {
-        r -= d2[s];
-        if (r < 0 && d2[s] > 0) {
-          pick = s;
-          break;
-        }
-      }
-      while (d2[pick] == 0 && pick > 0) --pick;
-      double c[3];
-      for (int d = 0; d < D; ++d) c[d] = sx[pick * D + d];
-      double pot = 0;
-      for (size_t s = 0; s < m; ++s) pot += (cand[s] = std::min(d2[s], sampleDist2(s, c)));
-      if (pot < bestPot) {
-        bestPot = pot;
-        bestPick = pick;
-        bestCand.swap(cand);
-      }
-    }
-    for (int d = 0; d < D; ++d) L.c[size_t(j) * D + d] = sx[bestPick * D + d];
-    d2.swap(bestCand);
-    total = bestPot;
-    progress.check(0.1 * double(j) / double(k), "k-means: seeding");
-  }
-
-  // ---- Hamerly-accelerated Lloyd
-  // Per point: centre a, the runner-up centre j2 and a lower bound l3 on the distance to every other centre. Each
-  // round the distances to a and j2 are measured again (two distances, no branch) and only l3 drops, by the
-  // largest centre move: on a field all centres keep sliding a little, and bounds on a and j2 that drift by
-  // their moves made a third of the points fail every round, each failure a mispredicted branch.
-  std::vector<int> a(n), j2(n);
-  std::vector<double> l3(n);
+  std::vector<int> a = perPoint<int>(n), j2 = perPoint<int>(n);
+  std::vector<double> l3 = perPoint<double>(n);
+  std::vector<uint32_t> failed = perPoint<uint32_t>(n);
   std::vector<double> s(k), s2(k), move(k), sum(size_t(k) * D);
   std::vector<size_t> cnt(k);
-  std::vector<uint32_t> failed(n);
-  auto accumulate = [&](size_t i) {
+  std::vector<double> reach(k);
+  double drop = 0;  // l3[i] - drop bounds the distance from point i to every centre but a[i] and j2[i]
+  auto add = [&](size_t i) {
     ++cnt[a[i]];
-    for (int d = 0; d < D; ++d) sum[size_t(a[i]) * D + d] += x[i * D + d];
+    detail::addPoint<D>(&sum[size_t(a[i]) * D], &x[i * D]);
   };
+  // Sums in selection order: the order fixes their rounding, hence the centres.
   auto assignAll = [&] {
+    L.pruneByGrid(progress);
     std::fill(sum.begin(), sum.end(), 0.0);
     std::fill(cnt.begin(), cnt.end(), 0);
-    L.pruneByGrid(progress);
     for (size_t i = 0; i < n; ++i) {
       L.gridSearch(i, a[i], j2[i], l3[i]);
-      accumulate(i);
+      l3[i] += drop;
+      add(i);
     }
   };
   assignAll();
+  const double extentM = L.extent();
   // scikit-learn's rule next to the absolute one: the summed squared centre shifts below relativeTolerance times
   // the mean per-dimension variance of the data. On adjacent elongated plots the SSE optimum is not one centre
   // per plot, so centres keep sliding by centimetres for hundreds of iterations while the partition barely moves.
@@ -257,7 +271,6 @@ KMeansResult run(const std::vector<float>& x, size_t n, const KMeansParams& p, P
       for (int d = 0; d < D; ++d) m2[d] += (x[i * D + d] - mu[d]) * (x[i * D + d] - mu[d]);
     for (int d = 0; d < D; ++d) meanVar += m2[d] / double(n) / D;
   }
-  std::vector<std::vector<std::pair<double, int>>> nbr(k);
   KMeansResult res;
   for (int it = 1; it <= p.maxIterations; ++it) {
     res.iterations = it;
@@ -270,7 +283,7 @@ KMeansResult run(const std::vector<float>& x, size_t n, const KMeansParams& p, P
       double fd = -1;
       for (size_t i = 0; i < n; ++i) {
         if (cnt[a[i]] <= 1) continue;
-        const double d = L.dist2(i, a[i]);
+        const double d = L.d2(i, a[i]);
         if (d > fd) {
           fd = d;
           far = i;
@@ -306,33 +319,45 @@ KMeansResult run(const std::vector<float>& x, size_t n, const KMeansParams& p, P
       assignAll();
       continue;
     }
-    for (int j = 0; j < k; ++j) {
-      auto& list = nbr[j];
-      list.clear();
-      for (int q = 0; q < k; ++q)
-        if (q != j) list.emplace_back(L.centreDist(j, q), q);
-      std::sort(list.begin(), list.end());
-      s[j] = list.empty() ? HUGE_VAL : 0.5 * list.front().first;
-    }
-    // Three passes: list the points whose centre may change, search again for those, then sum the new clusters
-    // in selection order (the order fixes the rounding of the sums, hence the centres). A point keeps its centre
-    // a when within s[a] of it (half the distance from a to the nearest other centre), or when j2 is no nearer
-    // and l3 no nearer either. The squared comparisons shave 1e-12 off s and l3 so that rounding cannot let
-    // through a point that the distances themselves would not.
+    L.centreDistances(s);
+    // List the points whose centre may change (no branch: which ones is close to random, and a branch per point
+    // mispredicted). l3 is kept as l3 + drop, drop being the summed largest moves so far, so this pass only
+    // reads; dropEps covers the rounding of that sum and of the stored values. The squared comparisons shave
+    // 1e-12 off s and l3 so that rounding cannot let through a point that the distances themselves would not.
+    drop += maxMove;
+    const double dropEps = 1e-12 * (extentM + drop);
     for (int j = 0; j < k; ++j) s2[j] = (s[j] * (1 - 1e-12)) * (s[j] * (1 - 1e-12));
     size_t nFail = 0;
     for (size_t i = 0; i < n; ++i) {
       const int ai = a[i];
-      const double du = L.dist2(i, ai), dj = L.dist2(i, j2[i]), m3 = l3[i] - maxMove, t3 = m3 * (1 - 1e-12);
-      l3[i] = m3;
-      const bool keep = (du <= s2[ai]) | ((du <= dj) & (m3 > 0) & (du <= t3 * t3));
+      const double du = L.d2(i, ai), dj = L.d2(i, j2[i]), m3 = (l3[i] - drop - dropEps) * (1 - 1e-12);
+      const bool keep = (du <= s2[ai]) | ((du <= dj) & (m3 > 0) & (du <= m3 * m3));
       failed[nFail] = uint32_t(i);
       nFail += !keep;
     }
-    for (size_t f = 0; f < nFail; ++f) L.boundedSearch(failed[f], a[failed[f]], j2[failed[f]], l3[failed[f]], 4 * maxMove, nbr);
+    // Neighbour lists as far as this round's searches reach: the farthest failing member of each cluster. Its
+    // distance waits in l3, which the search replaces. Bounds are made to last about four rounds of the current
+    // moves: fewer failures later for a little more search.
+    const double slackM = 4 * maxMove;
+    std::fill(reach.begin(), reach.end(), -1.0);
+    for (size_t f = 0; f < nFail; ++f) {
+      const uint32_t i = failed[f];
+      l3[i] = std::sqrt(L.d2(i, a[i]));
+      reach[a[i]] = std::max(reach[a[i]], l3[i]);
+    }
+    for (int j = 0; j < k; ++j) L.neighbours(j, reach[j], slackM);
+    // Search and sum in one sweep (sums in selection order: it fixes their rounding, hence the centres).
     std::fill(sum.begin(), sum.end(), 0.0);
     std::fill(cnt.begin(), cnt.end(), 0);
-    for (size_t i = 0; i < n; ++i) accumulate(i);
+    size_t i = 0;
+    for (size_t f = 0; f <= nFail; ++f) {
+      const size_t stop = f < nFail ? failed[f] : n;
+      for (; i < stop; ++i) add(i);
+      if (f == nFail) break;
+      L.boundedSearch(i, l3[i], a[i], j2[i], l3[i], slackM);
+      l3[i] += drop;
+      add(i++);
+    }
   }
 
   res.labels = std::move(a);
@@ -340,7 +365,7 @@ KMeansResult run(const std::vector<float>& x, size_t n, const KMeansParams& p, P
   res.centres.assign(k, Eigen::Vector3d::Zero());
   for (size_t i = 0; i < n; ++i) {
     ++res.sizes[res.labels[i]];
-    res.inertia += L.dist2(i, res.labels[i]);
+    res.inertia += L.d2(i, res.labels[i]);
   }
   for (int j = 0; j < k; ++j)
     for (int d = 0; d < D; ++d) res.centres[j][d] = L.c[size_t(j) * D + d];
@@ -361,10 +386,13 @@ KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& p, P
   const int D = p.useZ ? 3 : 2;
   const size_t n = idx.size();
   if (n > size_t(UINT32_MAX)) throwUsage("selection", "too many points for one k-means run");
-  std::vector<float> x(n * D);
+  // One spare float: the SSE2 loads read two coordinates at a time.
+  std::vector<float> x = perPoint<float>(n * D + 1);
   for (size_t i = 0; i < n; ++i) {
     if (idx[i] >= map.size()) throwUsage("selection", "index " + std::to_string(idx[i]) + " is past the map's end");
-    for (int d = 0; d < D; ++d) x[i * D + d] = map.points[idx[i]][d];
+    const Eigen::Vector3f& q = map.points[idx[i]];
+    if (!q.allFinite()) throwInput(map.sourcePath, "a point has a NaN or infinite coordinate");
+    for (int d = 0; d < D; ++d) x[i * D + d] = q[d];
   }
   KMeansResult r = D == 3 ? run<3>(x, n, p, progress) : run<2>(x, n, p, progress);
   if (!p.useZ) {
