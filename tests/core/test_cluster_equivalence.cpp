@@ -93,6 +93,60 @@ TEST(EuclideanEquivalence, DenseBlobIsOneCluster) {
   EXPECT_EQ(cs.clusters, bruteForce(m, allIndices(m), 0.01, 1));
 }
 
+// A sparse canopy-like layer (well under one point per tol / sqrt(3) cell, so the column layout runs), with exact
+// duplicates, pairs a hair inside / outside tol across column edges, and z spread so windows matter.
+Map sparseLayer(uint32_t seed, size_t n, double tol, double widthM) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  Map m;
+  while (m.points.size() < n) {
+    const float t = u(rng);
+    const Eigen::Vector3f o(float(widthM) * u(rng), float(widthM) * u(rng), float(8 * tol) * u(rng) * u(rng));
+    if (t < 0.8f) {
+      m.points.push_back(o);
+    } else if (t < 0.85f && !m.points.empty()) {
+      m.points.push_back(m.points[size_t(u(rng) * float(m.points.size() - 1))]);
+    } else {
+      Eigen::Vector3f d(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f);
+      d.normalize();
+      m.points.push_back(o);
+      m.points.push_back(o + d * float(tol) * (u(rng) < 0.5f ? 0.99999f : 1.00001f));
+    }
+  }
+  return m;
+}
+
+TEST(EuclideanEquivalence, SparseColumnsMatchBruteForce) {
+  for (uint32_t seed : {5u, 6u})
+    for (double tol : {0.02, 0.075}) {
+      const Map m = sparseLayer(seed, 3000, tol, 40 * tol);
+      Indices idx = allIndices(m);
+      std::mt19937 rng(seed);
+      std::shuffle(idx.begin(), idx.end(), rng);
+      EuclideanClusterParams p;
+      p.toleranceM = tol;
+      p.minPoints = 1;
+      EXPECT_EQ(euclideanClusters(m, idx, p).clusters, bruteForce(m, idx, tol, 1)) << "seed " << seed << " tol " << tol;
+    }
+}
+
+TEST(EuclideanEquivalence, WideSparseExtentMatchesBruteForce) {
+  // Groups of points kilometres apart at a 1 cm tolerance: a table of every column would hold ~10^11 entries, so
+  // the occupied columns come from the sort instead; same clusters either way.
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  std::vector<Eigen::Vector3d> pts;
+  for (int g = 0; g < 40; ++g) {
+    const Eigen::Vector3d o(5000.0 * u(rng), 5000.0 * u(rng), 10.0 * u(rng));
+    for (int i = 0; i < 30; ++i) pts.push_back(o + Eigen::Vector3d(0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)));
+  }
+  const Map m = mapFromOriginal(pts);
+  EuclideanClusterParams p;
+  p.toleranceM = 0.01;
+  p.minPoints = 1;
+  EXPECT_EQ(euclideanClusters(m, allIndices(m), p).clusters, bruteForce(m, allIndices(m), 0.01, 1));
+}
+
 }  // namespace
 }  // namespace cc
 

@@ -6,8 +6,12 @@
 //   when the cells' bounding boxes do not settle the question;
 // - sparse selections (a field canopy at 7.5 cm, about one point per such cell): XY columns of side tol, points
 //   of a column sorted by z; a point is compared with later points of its column and with the z-window
-//   [z - tol, z + tol] of the four "forward" neighbour columns.
+//   [z - tol, z + tol] of the four "forward" neighbour columns, four points at a time. Columns come from a
+//   direct table and a counting sort; only when that table would dwarf the selection (a wide extent at a small
+//   tolerance) do occupied columns come from a radix sort instead.
 // The partition is unique, so both give the same clusters.
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -17,6 +21,7 @@
 #include "cropcloud/error.h"
 #include "filters/knn_grid.h"
 #include "filters/radix_sort.h"
+#include "io_formats/huge_pages.h"
 
 namespace cc {
 
@@ -101,6 +106,129 @@ Cells buildCells(const Map& map, const Indices& idx, double side) {
   return g;
 }
 
+
+// Per-point scratch on huge pages where the kernel grants them: on a virtual machine first touches of 4 KiB
+// pages cost as much as the clustering.
+template <class T>
+std::vector<T> perPoint(size_t n, T value = T()) {
+  std::vector<T> v;
+  formats::reserveHuge(v, n);
+  v.resize(n, value);
+  return v;
+}
+
+// The column layout over a direct table of columns: a counting sort by column (selection order kept within a
+// column, then z order), no hashing or radix passes. Columns of side a hair over tol, so points within tol lie in
+// the same or adjacent columns despite rounding; z windows are widened the same way. The table has a spare
+// column on each side so neighbours never wrap. Returns an empty vector when the table would be too large for
+// the selection (a wide extent at a small tolerance); otherwise the union-find root of every selection position.
+struct ColumnPoint {
+  float x, y, z;
+  uint32_t pos;  // position in the selection
+};
+
+std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, double tol, const Eigen::Vector3f& lo,
+                                         const Eigen::Vector3f& hi, Progress& progress) {
+  const size_t n = idx.size();
+  const double side = tol * (1 + 1e-6), wtol = tol * (1 + 1e-6), tol2 = tol * tol;
+  const double ex = double(hi.x()) - lo.x(), ey = double(hi.y()) - lo.y();
+  if ((ex / side + 2) * (ey / side + 3) > 4.0 * double(n) + 65536) return {};
+  const uint64_t nx = uint64_t(ex / side) + 1, ny = uint64_t(ey / side) + 1;
+  const uint64_t rowLen = ny + 2;
+  const size_t ncol = size_t((nx + 1) * rowLen);
+  std::vector<uint32_t> colOf = perPoint<uint32_t>(n), start = perPoint<uint32_t>(ncol + 2, 0);
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3f& p = map.points[idx[k]];
+    const uint64_t ix = std::min(uint64_t((double(p.x()) - lo.x()) / side), nx - 1);
+    const uint64_t iy = std::min(uint64_t((double(p.y()) - lo.y()) / side), ny - 1);
+    const uint32_t col = uint32_t(ix * rowLen + iy + 1);
+    colOf[k] = col;
+    ++start[col + 2];
+  }
+  for (size_t c = 2; c < ncol + 2; ++c) start[c] += start[c - 1];
+  std::vector<ColumnPoint> pts = perPoint<ColumnPoint>(n);
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3f& p = map.points[idx[k]];
+    pts[start[colOf[k] + 1]++] = {p.x(), p.y(), p.z(), uint32_t(k)};
+  }
+  // Now start[c] .. start[c + 1] is column c.
+  auto byZ = [](const ColumnPoint& a, const ColumnPoint& b) { return a.z < b.z; };
+  for (size_t c = 0; c < ncol; ++c) {
+    ColumnPoint* b = pts.data() + start[c];
+    ColumnPoint* e = pts.data() + start[c + 1];
+    if (e - b > 24) {
+      std::sort(b, e, byZ);
+    } else {
+      for (ColumnPoint* i = b + 1; i < e; ++i) {
+        const ColumnPoint t = *i;
+        ColumnPoint* j = i;
+        for (; j > b && t.z < (j - 1)->z; --j) *j = *(j - 1);
+        *j = t;
+      }
+    }
+  }
+  progress.check(0.3, "clustering: linking");
+  // Coordinates again as separate arrays for four-wide tests (three spare slots: a test may read past the end).
+  std::vector<float> xs = perPoint<float>(n + 3), ys = perPoint<float>(n + 3), zs = perPoint<float>(n + 3);
+  for (size_t q = 0; q < n; ++q) xs[q] = pts[q].x, ys[q] = pts[q].y, zs[q] = pts[q].z;
+
+  std::vector<uint32_t> parent = perPoint<uint32_t>(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  auto unite = [&](uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a < b) parent[b] = a; else if (b < a) parent[a] = b;
+  };
+  // Pairs are linked when their distance in double is within tol, as everywhere else. Four pairs at a time in
+  // float decide all but the pairs within a relative 4e-6 of tol (float rounding stays below 3e-7 of the squared
+  // distance), which the double test settles; below 10 um of tolerance every pair takes the double test.
+  const bool floatTest = tol >= 1e-5;
+  const __m128 sure4 = _mm_set1_ps(floatTest ? float(tol2 * (1 - 4e-6)) : -1.f);
+  const __m128 maybe4 = _mm_set1_ps(floatTest ? float(tol2 * (1 + 4e-6)) : INFINITY);
+  auto exact = [&](uint32_t a, uint32_t b) {
+    const double dx = double(xs[a]) - xs[b], dy = double(ys[a]) - ys[b], dz = double(zs[a]) - zs[b];
+    return dx * dx + dy * dy + dz * dz <= tol2;
+  };
+  // Point a against b, b + 1, ... up to end, while the first of each four is at most zhi high.
+  auto window = [&](uint32_t a, uint32_t b, uint32_t end, double zhi) {
+    const __m128 ax = _mm_set1_ps(xs[a]), ay = _mm_set1_ps(ys[a]), az = _mm_set1_ps(zs[a]);
+    for (; b < end && double(zs[b]) <= zhi; b += 4) {
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&xs[b]), ax), dy = _mm_sub_ps(_mm_loadu_ps(&ys[b]), ay);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(&zs[b]), az);
+      const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      const int valid = end - b >= 4 ? 15 : (1 << (end - b)) - 1;
+      int sure = _mm_movemask_ps(_mm_cmple_ps(d2, sure4)) & valid;
+      int maybe = _mm_movemask_ps(_mm_cmple_ps(d2, maybe4)) & valid & ~sure;
+      for (; sure; sure &= sure - 1) unite(a, b + uint32_t(__builtin_ctz(unsigned(sure))));
+      for (; maybe; maybe &= maybe - 1) {
+        const uint32_t q = b + uint32_t(__builtin_ctz(unsigned(maybe)));
+        if (exact(a, q)) unite(a, q);
+      }
+    }
+  };
+  const uint32_t fwdOffset[4] = {1, uint32_t(rowLen - 1), uint32_t(rowLen), uint32_t(rowLen + 1)};
+  for (size_t c = 0; c + rowLen + 1 < ncol; ++c) {
+    if ((c & 0xffff) == 0) progress.check(0.3 + 0.6 * double(c) / double(ncol), "clustering: linking");
+    const uint32_t a0 = start[c], a1 = start[c + 1];
+    if (a0 == a1) continue;
+    for (uint32_t a = a0; a < a1; ++a) window(a, a + 1, a1, double(zs[a]) + wtol);
+    for (uint32_t off : fwdOffset) {
+      const uint32_t b0 = start[c + off], b1 = start[c + off + 1];
+      uint32_t j = b0;
+      for (uint32_t a = a0; a < a1 && j < b1; ++a) {
+        const double za = zs[a];
+        while (j < b1 && double(zs[j]) < za - wtol) ++j;
+        window(a, j, b1, za + wtol);
+      }
+    }
+  }
+  // colOf is free again: it takes the roots.
+  for (size_t q = 0; q < n; ++q) colOf[pts[q].pos] = find(uint32_t(q));
+  return colOf;
+}
 
 // The column layout; returns the union-find root of every selection position.
 struct Item {
@@ -303,19 +431,24 @@ ClusterSet euclideanClusters(const Map& map, const Indices& idx, const Euclidean
   const size_t n = idx.size();
   if (n > size_t(UINT32_MAX)) throwUsage("selection", "too many points for one clustering run");
   progress.check(0.0, "clustering: grid");
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = Eigen::Vector3f::Constant(-INFINITY);
   for (uint32_t i : idx) {
     if (i >= map.size()) throwUsage("selection", "index " + std::to_string(i) + " is past the map's end");
-    if (!map.points[i].allFinite()) throwInput(map.sourcePath, "a point has a NaN or infinite coordinate");
+    const Eigen::Vector3f& p = map.points[i];
+    if (!p.allFinite()) throwInput(map.sourcePath, "a point has a NaN or infinite coordinate");
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   }
   // Whole cells pay off once a typical point shares its tol / sqrt(3) cell with a few others.
   const bool dense = detail::sampledOccupancy(map, idx, tol / std::sqrt(3.0)) >= 3;
-  const std::vector<uint32_t> rootOfPos =
-      dense ? rootsByCells(map, idx, tol, progress) : rootsByColumns(map, idx, tol, progress);
+  std::vector<uint32_t> rootOfPos;
+  if (dense) rootOfPos = rootsByCells(map, idx, tol, progress);
+  else rootOfPos = rootsByColumnTable(map, idx, tol, lo, hi, progress);
+  if (rootOfPos.empty()) rootOfPos = rootsByColumns(map, idx, tol, progress);
   progress.check(0.9, "clustering: labelling");
   // Label by root, then order clusters by their first member in selection order (deterministic).
-  std::vector<uint32_t> label(n, UINT32_MAX);
+  std::vector<uint32_t> label = perPoint<uint32_t>(n, UINT32_MAX);
   std::vector<size_t> sizes;
-  std::vector<uint32_t> labelOfPos(n);
+  std::vector<uint32_t>& labelOfPos = rootOfPos;  // each root is read once, before its slot takes the label
   for (size_t k = 0; k < n; ++k) {
     uint32_t& l = label[rootOfPos[k]];
     if (l == UINT32_MAX) {
