@@ -45,6 +45,16 @@ struct UnionFind {
   }
 };
 
+// Per-point scratch on huge pages where the kernel grants them: on a virtual machine first touches of 4 KiB
+// pages cost as much as the clustering.
+template <class T>
+std::vector<T> perPoint(size_t n, T value = T()) {
+  std::vector<T> v;
+  formats::reserveHuge(v, n);
+  v.resize(n, value);
+  return v;
+}
+
 struct Cells {
   uint64_t nx = 1, ny = 1, nz = 1;
   std::vector<float> x, y, z;       // points sorted by cell, selection order within a cell
@@ -70,8 +80,8 @@ Cells buildCells(const Map& map, const Indices& idx, double side) {
   g.nx = uint64_t(ext.x() / side) + 1, g.ny = uint64_t(ext.y() / side) + 1, g.nz = uint64_t(ext.z() / side) + 1;
   if (double(g.nx) * double(g.ny) * double(g.nz) > 9e18)
     throwUsage("tolerance", "the cluster tolerance is too small for the selection's extent");
-  std::vector<uint64_t> keys(n);
-  std::vector<uint32_t> order(n);
+  std::vector<uint64_t> keys = perPoint<uint64_t>(n);
+  std::vector<uint32_t> order = perPoint<uint32_t>(n);
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3f& p = map.points[idx[k]];
     const uint64_t ix = std::min(uint64_t((double(p.x()) - lo.x()) / side), g.nx - 1);
@@ -81,7 +91,7 @@ Cells buildCells(const Map& map, const Indices& idx, double side) {
     order[k] = uint32_t(k);
   }
   detail::radixSortPairs(keys, order, detail::bitsFor(g.nx * g.ny * g.nz - 1));
-  g.x.resize(n), g.y.resize(n), g.z.resize(n);
+  g.x = perPoint<float>(n), g.y = perPoint<float>(n), g.z = perPoint<float>(n);
   for (size_t q = 0; q < n; ++q) {
     const Eigen::Vector3f& p = map.points[idx[order[q]]];
     g.x[q] = p.x(), g.y[q] = p.y(), g.z[q] = p.z();
@@ -106,16 +116,6 @@ Cells buildCells(const Map& map, const Indices& idx, double side) {
   return g;
 }
 
-
-// Per-point scratch on huge pages where the kernel grants them: on a virtual machine first touches of 4 KiB
-// pages cost as much as the clustering.
-template <class T>
-std::vector<T> perPoint(size_t n, T value = T()) {
-  std::vector<T> v;
-  formats::reserveHuge(v, n);
-  v.resize(n, value);
-  return v;
-}
 
 // The column layout over a direct table of columns: a counting sort by column (selection order kept within a
 // column, then z order), no hashing or radix passes. Columns of side a hair over tol, so points within tol lie in
@@ -178,9 +178,11 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  auto unite = [&](uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a < b) parent[b] = a; else if (b < a) parent[a] = b;
+  // ra is the root of a and stays so: the smaller root wins.
+  auto unite = [&](uint32_t& ra, uint32_t b) {
+    b = find(b);
+    if (ra < b) parent[b] = ra;
+    else if (b < ra) parent[ra] = b, ra = b;
   };
   // Pairs are linked when their distance in double is within tol, as everywhere else. Four pairs at a time in
   // float decide all but the pairs within a relative 4e-6 of tol (float rounding stays below 3e-7 of the squared
@@ -195,6 +197,7 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
   // Point a against b, b + 1, ... up to end, while the first of each four is at most zhi high.
   auto window = [&](uint32_t a, uint32_t b, uint32_t end, double zhi) {
     const __m128 ax = _mm_set1_ps(xs[a]), ay = _mm_set1_ps(ys[a]), az = _mm_set1_ps(zs[a]);
+    uint32_t ra = find(a);
     for (; b < end && double(zs[b]) <= zhi; b += 4) {
       const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&xs[b]), ax), dy = _mm_sub_ps(_mm_loadu_ps(&ys[b]), ay);
       const __m128 dz = _mm_sub_ps(_mm_loadu_ps(&zs[b]), az);
@@ -202,10 +205,10 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
       const int valid = end - b >= 4 ? 15 : (1 << (end - b)) - 1;
       int sure = _mm_movemask_ps(_mm_cmple_ps(d2, sure4)) & valid;
       int maybe = _mm_movemask_ps(_mm_cmple_ps(d2, maybe4)) & valid & ~sure;
-      for (; sure; sure &= sure - 1) unite(a, b + uint32_t(__builtin_ctz(unsigned(sure))));
+      for (; sure; sure &= sure - 1) unite(ra, b + uint32_t(__builtin_ctz(unsigned(sure))));
       for (; maybe; maybe &= maybe - 1) {
         const uint32_t q = b + uint32_t(__builtin_ctz(unsigned(maybe)));
-        if (exact(a, q)) unite(a, q);
+        if (exact(a, q)) unite(ra, q);
       }
     }
   };
@@ -411,7 +414,7 @@ std::vector<uint32_t> rootsByCells(const Map& map, const Indices& idx, double to
       }
     }
   }
-  std::vector<uint32_t> rootOfPos(n);
+  std::vector<uint32_t> rootOfPos = perPoint<uint32_t>(n);
   for (size_t c = 0; c < cells; ++c) {
     const uint32_t r = uf.find(uint32_t(c));
     for (uint32_t q = g.start[c]; q < g.start[c + 1]; ++q) rootOfPos[g.pos[q]] = r;
