@@ -194,10 +194,10 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
     const double dx = double(xs[a]) - xs[b], dy = double(ys[a]) - ys[b], dz = double(zs[a]) - zs[b];
     return dx * dx + dy * dy + dz * dz <= tol2;
   };
-  // Point a against b, b + 1, ... up to end, while the first of each four is at most zhi high.
-  auto window = [&](uint32_t a, uint32_t b, uint32_t end, double zhi) {
-    const __m128 ax = _mm_set1_ps(xs[a]), ay = _mm_set1_ps(ys[a]), az = _mm_set1_ps(zs[a]);
-    uint32_t ra = find(a);
+  // Point a (at ax, ay, az, root ra) against b, b + 1, ... up to end, while the first of each four is at most
+  // zhi high.
+  auto window = [&](uint32_t a, __m128 ax, __m128 ay, __m128 az, uint32_t& ra, uint32_t b, uint32_t end,
+                    double zhi) {
     for (; b < end && double(zs[b]) <= zhi; b += 4) {
       const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&xs[b]), ax), dy = _mm_sub_ps(_mm_loadu_ps(&ys[b]), ay);
       const __m128 dz = _mm_sub_ps(_mm_loadu_ps(&zs[b]), az);
@@ -217,14 +217,17 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
     if ((c & 0xffff) == 0) progress.check(0.3 + 0.6 * double(c) / double(ncol), "clustering: linking");
     const uint32_t a0 = start[c], a1 = start[c + 1];
     if (a0 == a1) continue;
-    for (uint32_t a = a0; a < a1; ++a) window(a, a + 1, a1, double(zs[a]) + wtol);
-    for (uint32_t off : fwdOffset) {
-      const uint32_t b0 = start[c + off], b1 = start[c + off + 1];
-      uint32_t j = b0;
-      for (uint32_t a = a0; a < a1 && j < b1; ++a) {
-        const double za = zs[a];
-        while (j < b1 && double(zs[j]) < za - wtol) ++j;
-        window(a, j, b1, za + wtol);
+    // Each forward column is swept once: its window start only rises with z.
+    uint32_t j[4], e[4];
+    for (int o = 0; o < 4; ++o) j[o] = start[c + fwdOffset[o]], e[o] = start[c + fwdOffset[o] + 1];
+    for (uint32_t a = a0; a < a1; ++a) {
+      const double za = zs[a], zlo = za - wtol, zhi = za + wtol;
+      const __m128 ax = _mm_set1_ps(xs[a]), ay = _mm_set1_ps(ys[a]), az = _mm_set1_ps(zs[a]);
+      uint32_t ra = find(a);
+      window(a, ax, ay, az, ra, a + 1, a1, zhi);
+      for (int o = 0; o < 4; ++o) {
+        while (j[o] < e[o] && double(zs[j[o]]) < zlo) ++j[o];
+        window(a, ax, ay, az, ra, j[o], e[o], zhi);
       }
     }
   }
