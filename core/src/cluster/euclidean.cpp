@@ -122,11 +122,6 @@ Cells buildCells(const Map& map, const Indices& idx, double side) {
 // the same or adjacent columns despite rounding; z windows are widened the same way. The table has a spare
 // column on each side so neighbours never wrap. Returns an empty vector when the table would be too large for
 // the selection (a wide extent at a small tolerance); otherwise the union-find root of every selection position.
-struct ColumnPoint {
-  float x, y, z;
-  uint32_t pos;  // position in the selection
-};
-
 std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, double tol, const Eigen::Vector3f& lo,
                                          const Eigen::Vector3f& hi, Progress& progress) {
   const size_t n = idx.size();
@@ -146,31 +141,43 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
     ++start[col + 2];
   }
   for (size_t c = 2; c < ncol + 2; ++c) start[c] += start[c - 1];
-  std::vector<ColumnPoint> pts = perPoint<ColumnPoint>(n);
+  // Sorted coordinates as separate arrays for four-wide tests (three spare slots: a test may read past the end)
+  // and the selection position of each.
+  std::vector<float> xs = perPoint<float>(n + 3), ys = perPoint<float>(n + 3), zs = perPoint<float>(n + 3);
+  std::vector<uint32_t> pos = perPoint<uint32_t>(n);
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3f& p = map.points[idx[k]];
-    pts[start[colOf[k] + 1]++] = {p.x(), p.y(), p.z(), uint32_t(k)};
+    const uint32_t q = start[colOf[k] + 1]++;
+    xs[q] = p.x(), ys[q] = p.y(), zs[q] = p.z(), pos[q] = uint32_t(k);
   }
-  // Now start[c] .. start[c + 1] is column c.
-  auto byZ = [](const ColumnPoint& a, const ColumnPoint& b) { return a.z < b.z; };
+  // Now start[c] .. start[c + 1] is column c; each column goes in z order.
+  std::vector<uint32_t> perm, posTmp;
+  std::vector<float> tmp;
   for (size_t c = 0; c < ncol; ++c) {
-    ColumnPoint* b = pts.data() + start[c];
-    ColumnPoint* e = pts.data() + start[c + 1];
+    const uint32_t b = start[c], e = start[c + 1];
     if (e - b > 24) {
-      std::sort(b, e, byZ);
+      perm.resize(e - b);
+      std::iota(perm.begin(), perm.end(), b);
+      std::sort(perm.begin(), perm.end(), [&](uint32_t i, uint32_t j) { return zs[i] < zs[j]; });
+      for (std::vector<float>* v : {&xs, &ys, &zs}) {
+        tmp.resize(e - b);
+        for (uint32_t i = 0; i < e - b; ++i) tmp[i] = (*v)[perm[i]];
+        std::copy(tmp.begin(), tmp.end(), v->begin() + b);
+      }
+      posTmp.resize(e - b);
+      for (uint32_t i = 0; i < e - b; ++i) posTmp[i] = pos[perm[i]];
+      std::copy(posTmp.begin(), posTmp.end(), pos.begin() + b);
     } else {
-      for (ColumnPoint* i = b + 1; i < e; ++i) {
-        const ColumnPoint t = *i;
-        ColumnPoint* j = i;
-        for (; j > b && t.z < (j - 1)->z; --j) *j = *(j - 1);
-        *j = t;
+      for (uint32_t i = b + 1; i < e; ++i) {
+        const float tx = xs[i], ty = ys[i], tz = zs[i];
+        const uint32_t tp = pos[i];
+        uint32_t j = i;
+        for (; j > b && tz < zs[j - 1]; --j) xs[j] = xs[j - 1], ys[j] = ys[j - 1], zs[j] = zs[j - 1], pos[j] = pos[j - 1];
+        xs[j] = tx, ys[j] = ty, zs[j] = tz, pos[j] = tp;
       }
     }
   }
   progress.check(0.3, "clustering: linking");
-  // Coordinates again as separate arrays for four-wide tests (three spare slots: a test may read past the end).
-  std::vector<float> xs = perPoint<float>(n + 3), ys = perPoint<float>(n + 3), zs = perPoint<float>(n + 3);
-  for (size_t q = 0; q < n; ++q) xs[q] = pts[q].x, ys[q] = pts[q].y, zs[q] = pts[q].z;
 
   std::vector<uint32_t> parent = perPoint<uint32_t>(n);
   std::iota(parent.begin(), parent.end(), 0u);
@@ -232,7 +239,7 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
     }
   }
   // colOf is free again: it takes the roots.
-  for (size_t q = 0; q < n; ++q) colOf[pts[q].pos] = find(uint32_t(q));
+  for (size_t q = 0; q < n; ++q) colOf[pos[q]] = find(uint32_t(q));
   return colOf;
 }
 
