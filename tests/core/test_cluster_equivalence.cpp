@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -175,6 +176,19 @@ TEST(KMeansConvergence, AdjacentElongatedPlotsConvergeByTheRelativeRule) {
   strict.maxIterations = 1000;
   const KMeansResult fixedPoint = kMeans(m, allIndices(m), strict);
   EXPECT_LT(r.inertia, fixedPoint.inertia * 1.05);
+}
+
+TEST(KMeansConvergence, NonFiniteCoordinateIsAnInputError) {
+  Map m = mapFromOriginal({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}});
+  m.points[2].y() = std::numeric_limits<float>::quiet_NaN();
+  KMeansParams p;
+  p.k = 2;
+  try {
+    kMeans(m, allIndices(m), p);
+    ADD_FAILURE() << "no error on a NaN coordinate";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+  }
 }
 
 TEST(KMeansConvergence, NegativeRelativeToleranceThrows) {

@@ -26,8 +26,8 @@ struct ClusterSet {
 };
 
 // Single-linkage clusters of idx: two points are linked when their 3D distance is <= toleranceM. Union-find over
-// a grid sorted by radix sort: dense selections join whole cubic cells of side toleranceM / sqrt(3), sparse ones
-// compare points in XY columns of side toleranceM sorted by z; near O(n) either way.
+// a sorted grid: dense selections join whole cubic cells of side toleranceM / sqrt(3), sparse ones compare points
+// in XY columns of side toleranceM sorted by z; near O(n) either way.
 // Throws Usage on toleranceM <= 0 (or not finite), empty idx, maxPoints != 0 && maxPoints < minPoints; Input on
 // a NaN or infinite coordinate.
 ClusterSet euclideanClusters(const Map& map, const Indices& idx, const EuclideanClusterParams& params = {},
@@ -54,8 +54,9 @@ struct KMeansResult {
   double inertia = 0;  // sum of squared distances to the assigned centre (in the clustered dimensions)
 };
 
-// Greedy k-means++ seeding (2 + ln k candidates per step), then exact Lloyd iterations accelerated with Hamerly's bounds (the same result as plain
-// Lloyd, far fewer distance computations). An emptied cluster is re-seeded at the point farthest from its centre.
+// Greedy k-means++ seeding (2 + ln k candidates per step), then exact Lloyd iterations accelerated with Hamerly-style
+// bounds (the same result as plain Lloyd, far fewer distance computations). An emptied cluster is re-seeded at the
+// point farthest from its centre. Throws Input on a NaN or infinite coordinate.
 // Throws Usage on k <= 0, k > idx.size(), empty idx, maxIterations < 1, toleranceM < 0, relativeTolerance < 0.
 KMeansResult kMeans(const Map& map, const Indices& idx, const KMeansParams& params,
                     Progress& progress = noProgress());
