@@ -6,13 +6,16 @@
 //   when the cells' bounding boxes do not settle the question;
 // - sparse selections (a field canopy at 7.5 cm, about one point per such cell): XY columns of side tol, points
 //   of a column sorted by z; a point is compared with later points of its column and with the z-window
-//   [z - tol, z + tol] of the four "forward" neighbour columns.
+//   [z - tol, z + tol] of the four "forward" neighbour columns, four points at a time. Columns come from a
+//   direct table and a counting sort; only when that table would dwarf the selection (a wide extent at a small
+//   tolerance) do occupied columns come from a radix sort instead.
 // The partition is unique, so both give the same clusters.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numeric>
 
+#include "cluster/euclidean_columns.h"
 #include "cropcloud/cluster.h"
 #include "cropcloud/error.h"
 #include "filters/knn_grid.h"
@@ -21,6 +24,8 @@
 namespace cc {
 
 namespace {
+
+using detail::clusterScratch;
 
 struct UnionFind {
   std::vector<uint32_t> parent;
@@ -65,8 +70,8 @@ Cells buildCells(const Map& map, const Indices& idx, double side) {
   g.nx = uint64_t(ext.x() / side) + 1, g.ny = uint64_t(ext.y() / side) + 1, g.nz = uint64_t(ext.z() / side) + 1;
   if (double(g.nx) * double(g.ny) * double(g.nz) > 9e18)
     throwUsage("tolerance", "the cluster tolerance is too small for the selection's extent");
-  std::vector<uint64_t> keys(n);
-  std::vector<uint32_t> order(n);
+  std::vector<uint64_t> keys = clusterScratch<uint64_t>(n);
+  std::vector<uint32_t> order = clusterScratch<uint32_t>(n);
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector3f& p = map.points[idx[k]];
     const uint64_t ix = std::min(uint64_t((double(p.x()) - lo.x()) / side), g.nx - 1);
@@ -76,7 +81,7 @@ Cells buildCells(const Map& map, const Indices& idx, double side) {
     order[k] = uint32_t(k);
   }
   detail::radixSortPairs(keys, order, detail::bitsFor(g.nx * g.ny * g.nz - 1));
-  g.x.resize(n), g.y.resize(n), g.z.resize(n);
+  g.x = clusterScratch<float>(n), g.y = clusterScratch<float>(n), g.z = clusterScratch<float>(n);
   for (size_t q = 0; q < n; ++q) {
     const Eigen::Vector3f& p = map.points[idx[order[q]]];
     g.x[q] = p.x(), g.y[q] = p.y(), g.z[q] = p.z();
@@ -283,7 +288,7 @@ std::vector<uint32_t> rootsByCells(const Map& map, const Indices& idx, double to
       }
     }
   }
-  std::vector<uint32_t> rootOfPos(n);
+  std::vector<uint32_t> rootOfPos = clusterScratch<uint32_t>(n);
   for (size_t c = 0; c < cells; ++c) {
     const uint32_t r = uf.find(uint32_t(c));
     for (uint32_t q = g.start[c]; q < g.start[c + 1]; ++q) rootOfPos[g.pos[q]] = r;
@@ -303,19 +308,24 @@ ClusterSet euclideanClusters(const Map& map, const Indices& idx, const Euclidean
   const size_t n = idx.size();
   if (n > size_t(UINT32_MAX)) throwUsage("selection", "too many points for one clustering run");
   progress.check(0.0, "clustering: grid");
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = Eigen::Vector3f::Constant(-INFINITY);
   for (uint32_t i : idx) {
     if (i >= map.size()) throwUsage("selection", "index " + std::to_string(i) + " is past the map's end");
-    if (!map.points[i].allFinite()) throwInput(map.sourcePath, "a point has a NaN or infinite coordinate");
+    const Eigen::Vector3f& p = map.points[i];
+    if (!p.allFinite()) throwInput(map.sourcePath, "a point has a NaN or infinite coordinate");
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   }
   // Whole cells pay off once a typical point shares its tol / sqrt(3) cell with a few others.
   const bool dense = detail::sampledOccupancy(map, idx, tol / std::sqrt(3.0)) >= 3;
-  const std::vector<uint32_t> rootOfPos =
-      dense ? rootsByCells(map, idx, tol, progress) : rootsByColumns(map, idx, tol, progress);
+  std::vector<uint32_t> rootOfPos;
+  if (dense) rootOfPos = rootsByCells(map, idx, tol, progress);
+  else rootOfPos = detail::rootsByColumnTable(map, idx, tol, lo, hi, progress);
+  if (rootOfPos.empty()) rootOfPos = rootsByColumns(map, idx, tol, progress);
   progress.check(0.9, "clustering: labelling");
   // Label by root, then order clusters by their first member in selection order (deterministic).
-  std::vector<uint32_t> label(n, UINT32_MAX);
+  std::vector<uint32_t> label = clusterScratch<uint32_t>(n, UINT32_MAX);
   std::vector<size_t> sizes;
-  std::vector<uint32_t> labelOfPos(n);
+  std::vector<uint32_t>& labelOfPos = rootOfPos;  // each root is read once, before its slot takes the label
   for (size_t k = 0; k < n; ++k) {
     uint32_t& l = label[rootOfPos[k]];
     if (l == UINT32_MAX) {
