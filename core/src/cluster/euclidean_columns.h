@@ -7,7 +7,7 @@
 
 #include "cropcloud/map.h"
 #include "cropcloud/progress.h"
-#include "io_formats/huge_pages.h"
+#include "common/huge_pages.h"
 
 namespace cc::detail {
 
@@ -16,7 +16,7 @@ namespace cc::detail {
 template <class T>
 inline std::vector<T> clusterScratch(size_t n, T value = T()) {
   std::vector<T> v;
-  formats::reserveHuge(v, n);
+  detail::reserveHuge(v, n);
   v.resize(n, value);
   return v;
 }

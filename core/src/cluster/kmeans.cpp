@@ -10,7 +10,7 @@
 
 #include "cluster/kmeans_detail.h"
 #include "cropcloud/error.h"
-#include "io_formats/huge_pages.h"
+#include "common/huge_pages.h"
 
 namespace cc {
 
@@ -23,7 +23,7 @@ using detail::dist2;
 template <class T>
 std::vector<T> perPoint(size_t n) {
   std::vector<T> v;
-  formats::reserveHuge(v, n);
+  detail::reserveHuge(v, n);
   v.resize(n);
   return v;
 }

@@ -9,7 +9,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
-#include "filters/huge_pages.h"
+#include "common/huge_pages.h"
 #include "filters/point_grid.h"
 #include "filters/radix_sort.h"
 
@@ -174,7 +174,7 @@ Voxels voxelsPacked(const Map& map, const Indices& idx, const CellKey& keyOf, in
   std::vector<size_t> firstVoxel(tasks + 1, 0);
   for (size_t t = 0; t < tasks; ++t) firstVoxel[t + 1] = firstVoxel[t] + voxelsIn[t];
   Voxels out;
-  detail::reserveFresh(out.points, firstVoxel[tasks]);
+  detail::reserveHuge(out.points, firstVoxel[tasks]);
   out.points.resize(firstVoxel[tasks]);
   if (wantFirst) out.first = detail::freshArray<uint32_t>(firstVoxel[tasks]);
   const uint64_t* w = words.get();
@@ -224,7 +224,7 @@ Voxels voxelsWide(const Map& map, const Indices& idx, const CellKey& keyOf, int 
 template <class T>
 void pickFirst(const std::vector<T>& src, const uint32_t* first, size_t voxels, std::vector<T>& dst) {
   if (src.empty()) return;
-  detail::reserveFresh(dst, voxels);
+  detail::reserveHuge(dst, voxels);
   dst.resize(voxels);
   detail::parallelFor(voxels, [&](size_t a, size_t e) {
     for (size_t v = a; v < e; ++v) {

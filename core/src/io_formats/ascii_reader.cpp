@@ -38,7 +38,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
 #include "io_formats/attribute_columns.h"
-#include "io_formats/huge_pages.h"
+#include "common/huge_pages.h"
 
 namespace cc {
 namespace formats {
@@ -255,13 +255,13 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
   const size_t ncols = roles.size();
 
   std::vector<double> values;
-  reserveHuge(values, ncols * (size / (line.size() + 1) + 16));
+  detail::reserveHuge(values, ncols * (size / (line.size() + 1) + 16));
   size_t rows = 0;
   // Spreadsheets in many European locales write "1,5;2,5;3,5": with ';' separators a comma can only be a decimal.
   const bool decimalComma = sep == ';' && line.find(',') != std::string_view::npos;
   std::string withPoints;
   do {
-    if (values.size() + ncols > values.capacity()) reserveHuge(values, 2 * values.capacity());
+    if (values.size() + ncols > values.capacity()) detail::reserveHuge(values, 2 * values.capacity());
     if (decimalComma) {
       withPoints.assign(line);
       std::replace(withPoints.begin(), withPoints.end(), ',', '.');
@@ -296,7 +296,7 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
   if (kept == 0)
     throwInput(name, "no valid points: all " + std::to_string(rows) + " rows have NaN or infinite coordinates");
   m.offset = chooseOffset(lo);
-  reserveHuge(m.points, kept);
+  detail::reserveHuge(m.points, kept);
   for (size_t r = 0; r < rows; ++r) {
     if (!keep[r]) continue;
     const double* row = &values[r * ncols];
@@ -309,7 +309,7 @@ Map parseAscii(const char* data, size_t size, const std::string& name, const std
   for (size_t c = 0; c < ncols; ++c) {
     if (c == xyz[0] || c == xyz[1] || c == xyz[2]) continue;
     Column col{names[c], roles[c], {}, 0};
-    reserveHuge(col.values, kept);
+    detail::reserveHuge(col.values, kept);
     for (size_t r = 0; r < rows; ++r)
       if (keep[r]) col.values.push_back(values[r * ncols + c]);
     cols.push_back(std::move(col));

@@ -15,7 +15,7 @@
 #include "cropcloud/io.h"
 #include "io_formats/attribute_columns.h"
 #include "io_formats/header_check.h"
-#include "io_formats/huge_pages.h"
+#include "common/huge_pages.h"
 
 namespace cc {
 namespace {
@@ -104,7 +104,7 @@ void readXyz(Source& s, const size_t off[3], Map& m) {
       if (get(i).allFinite()) s.keep.push_back(i);
   }
   m.offset = chooseOffset(lo);
-  formats::reserveHuge(m.points, s.kept());
+  detail::reserveHuge(m.points, s.kept());
   m.points.resize(s.kept());
   for (size_t j = 0; j < m.points.size(); ++j) m.points[j] = (get(s.index(j)) - m.offset).template cast<float>();
 }
@@ -112,7 +112,7 @@ void readXyz(Source& s, const size_t off[3], Map& m) {
 template <class Get>
 std::vector<double> gather(const Source& s, size_t off, Get get) {
   std::vector<double> v;
-  formats::reserveHuge(v, s.kept());
+  detail::reserveHuge(v, s.kept());
   for (size_t j = 0; j < s.kept(); ++j) v.push_back(get(s.data + s.index(j) * s.step + off));
   return v;
 }

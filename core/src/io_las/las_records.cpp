@@ -1,10 +1,10 @@
 // Decoding raw LAS point records into a cc::Map. One tight loop over the records of a block; the format's layout
 // is resolved once per block, so there is no per-point dispatch beyond predictable branches.
-#include <sys/mman.h>
 
 #include <cmath>
 #include <cstdint>
 
+#include "common/huge_pages.h"
 #include "io_las/las_bytes.h"
 #include "io_las/las_format.h"
 
@@ -52,21 +52,7 @@ Eigen::Vector3d chooseMapOffset(const uint8_t* first, const Header& h) {
   return chooseOffset(p);
 }
 
-// Freshly reserved memory is paged in 4 KB at a time on first write, which costs more than decoding on some
-// virtual machines; asking for transparent huge pages on the aligned interior of a large buffer cuts the faults
-// 512-fold. Purely advisory: nothing changes if the kernel says no.
-template <class T>
-void adviseHugePages(const std::vector<T>& v) {
-  constexpr uintptr_t huge = uintptr_t{2} << 20;
-  const auto begin = reinterpret_cast<uintptr_t>(v.data());
-  const uintptr_t end = begin + v.capacity() * sizeof(T);
-  const uintptr_t lo = (begin + huge - 1) & ~(huge - 1), hi = end & ~(huge - 1);
-#ifdef MADV_HUGEPAGE
-  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-#else
-  (void)lo, (void)hi;
-#endif
-}
+using detail::adviseHugePages;  // common/huge_pages.h: decoded columns are written once, tens of MB each
 
 }  // namespace
 
