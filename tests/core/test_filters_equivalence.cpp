@@ -10,6 +10,7 @@
 
 #include "cropcloud/filters.h"
 #include "filters/knn_grid.h"
+#include "filters/sort_network.h"
 
 namespace cc {
 namespace {
@@ -136,6 +137,43 @@ TEST(StatisticalOutlierEquivalence, SmallestSelectionAndAllDuplicates) {
   m.points = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {5, 5, 5}};
   EXPECT_EQ(statisticalOutlierRemoval(m, allIndices(m), {3, 0.5}), bruteForceSor(m, allIndices(m), 3, 0.5));
   EXPECT_EQ(statisticalOutlierRemoval(m, allIndices(m), {1, 0.5}), (Indices{0, 1, 2}));
+}
+
+TEST(StatisticalOutlierEquivalence, LargeKMatchesAllPairs) {
+  // k above the sorting networks' 32 lanes takes the general selection; every query is checked.
+  const Map m = mixedCloud(700, 8);
+  const Indices idx = shuffledSubset(m, 9);
+  for (int k : {33, 70}) {
+    std::vector<std::vector<float>> got(idx.size());
+    detail::forEachKnn(m, idx, k, noProgress(), "test",
+                       [&](size_t p, const float* d2) { got[p].assign(d2, d2 + k); });
+    for (size_t a = 0; a < idx.size(); ++a) {
+      std::vector<float> d2;
+      for (size_t b = 0; b < idx.size(); ++b)
+        if (b != a) d2.push_back((m.points[idx[a]] - m.points[idx[b]]).squaredNorm());
+      std::partial_sort(d2.begin(), d2.begin() + k, d2.end());
+      d2.resize(k);
+      ASSERT_EQ(got[a], d2) << "k " << k << " point " << a;
+    }
+  }
+}
+
+TEST(SortNetwork, SortsUpTo32AndKeepsTheSmallest32OfUpTo64) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> small(0, 5);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = trial % 65;
+    std::vector<float> a(64);
+    // Few distinct values (ties) in a third of the trials, infinities now and then.
+    for (int i = 0; i < n; ++i) a[i] = trial % 3 == 0 ? float(small(rng)) : (u(rng) < 0.03f ? INFINITY : u(rng));
+    std::vector<float> ref(a.begin(), a.begin() + n);
+    std::sort(ref.begin(), ref.end());
+    if (n <= 32) detail::sortnet::sortUpTo32(a.data(), n);
+    else detail::sortnet::smallest32Of64(a.data(), n);
+    ref.resize(std::min(n, 32));
+    ASSERT_EQ(std::vector<float>(a.begin(), a.begin() + ref.size()), ref) << "trial " << trial << " n " << n;
+  }
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // Exact k-nearest-neighbour distances of every point of a selection, on a uniform 3D grid of cubic cells. The
 // points of one cell share their candidates (the 3 x 3 x 3 block of cells around it, gathered once into
-// contiguous arrays), so a query costs a vectorised distance loop and a small selection. A point whose k-th
-// distance is not provably inside the block (farther than the block's nearest face) retries with the 5 x 5 x 5
-// block, and so on: the answer is always exact. Used by the statistical outlier removal (seed 001).
+// contiguous arrays), so a query costs a vectorised distance loop over them and a small sorting network. A query
+// keeps every candidate within a radius that it grows until k are inside; the radius is first guessed from the
+// previous query's k-th distance, and once it passes the block's nearest outside face the query searches the
+// cells the ball touches instead: the answer is always exact. Used by the statistical outlier removal (seed 001).
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -13,15 +14,21 @@
 
 namespace cc::detail {
 
-// Calls done(position, d2) for each position p of idx (0..idx.size()-1) with the k smallest squared 3D
-// distances from point idx[p] to the other points of idx, ascending (d2.size() == k; k < idx.size()). Squared
-// distances are computed in float as dx*dx + (dy*dy + dz*dz), as Eigen's squaredNorm does. Runs in parallel in
-// fixed chunks: done must only write to slots of its own position. Throws Usage on bad indices, Input on NaN.
 // Point-weighted mean number of points per occupied cubic cell of side cellM (how many points share a typical
 // point's cell), estimated on at most ~65,000 evenly spaced points of idx. Indices must be valid.
 double sampledOccupancy(const Map& map, const Indices& idx, double cellM);
 
+// Calls done(position, d2) for each position p of idx (0..idx.size()-1) with the k smallest squared 3D
+// distances from point idx[p] to the other points of idx, ascending (d2.size() == k; k < idx.size()). Squared
+// distances are computed in float as dx*dx + (dy*dy + dz*dz), as Eigen's squaredNorm does. Runs in parallel in
+// fixed chunks: done must only write to slots of its own position. Throws Usage on bad indices or k, Input on NaN.
 void forEachKnn(const Map& map, const Indices& idx, int k, Progress& progress, const char* stage,
                 const std::function<void(size_t position, const float* d2)>& done);
+
+// For each position p of idx, the mean of the square roots (in double) of the k smallest squared distances of
+// forEachKnn, summed in ascending order: the statistical outlier removal's per-point statistic, without a call
+// through std::function per point.
+std::vector<double> meanKnnDistances(const Map& map, const Indices& idx, int k, Progress& progress,
+                                     const char* stage);
 
 }  // namespace cc::detail

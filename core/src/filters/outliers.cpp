@@ -30,13 +30,8 @@ Indices statisticalOutlierRemoval(const Map& map, const Indices& idx, const Stat
                           std::to_string(idx.size()) + " points", "use a smaller k");
   if (!(params.stdMultiplier >= 0) || !std::isfinite(params.stdMultiplier))
     throwUsage("--std", "the standard-deviation multiplier must be a finite number >= 0");
-  std::vector<double> meanDist(idx.size());
-  detail::forEachKnn(map, idx, params.k, progress, "statistical outlier removal",
-                     [&](size_t position, const float* d2) {
-                       double sum = 0;
-                       for (int q = 0; q < params.k; ++q) sum += std::sqrt(double(d2[q]));
-                       meanDist[position] = sum / params.k;
-                     });
+  const std::vector<double> meanDist =
+      detail::meanKnnDistances(map, idx, params.k, progress, "statistical outlier removal");
   // Serial sums in selection order: the same on any number of threads.
   double sum = 0, sum2 = 0;
   for (double m : meanDist) sum += m;
