@@ -164,7 +164,7 @@ TEST(SortNetwork, SortsUpTo32AndKeepsTheSmallest32OfUpTo64) {
   std::uniform_real_distribution<float> u(0.f, 1.f);
   for (int trial = 0; trial < 3000; ++trial) {
     const int n = trial % 65;
-    std::vector<float> a(64);
+    std::vector<float> a(68);
     // Few distinct values (ties) in a third of the trials, infinities now and then.
     for (int i = 0; i < n; ++i) a[i] = trial % 3 == 0 ? float(small(rng)) : (u(rng) < 0.03f ? INFINITY : u(rng));
     std::vector<float> ref(a.begin(), a.begin() + n);

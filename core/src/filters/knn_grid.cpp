@@ -50,11 +50,13 @@ struct Grid {
   std::vector<uint32_t> cellStart; // cells + 1 offsets into the sorted points
 };
 
-// Cell side for about 0.3 k points per cell for a typical point: the ball of one cell's radius then holds about
-// k points on a surface (pi * 0.3 k) or in a volume (4.2 * 0.3 k), so most queries finish in the first block.
+// Cell side for about k points per cell for a typical point: a query's k nearest then nearly always lie inside the
+// 3 x 3 x 3 block (searching past it costs binary searches per query), and the block's cells that the query's ball cannot
+// reach are skipped, so bigger cells cost less than their volume. Measured on a field and a potted plant: 0.3 k
+// scans 40 % more, 1.5 k about the same.
 // The occupancy grows as s^e with e = 2 on surfaces and 3 in volumes: e is measured from occupancies at s and 2 s.
 double cellSide(const Map& map, const Indices& idx, int k, const Eigen::Vector3d& ext) {
-  const double n = double(idx.size()), target = 0.3 * k;
+  const double n = double(idx.size()), target = 1.0 * k;
   double s = std::max(std::sqrt(ext.x() * ext.y() * k / n), 1e-6);
   for (int it = 0; it < 3; ++it) {
     const double m1 = sampledOccupancy(map, idx, s), m2 = sampledOccupancy(map, idx, 2 * s);
@@ -97,7 +99,8 @@ void fillGrid(const Map& map, const Indices& idx, Grid& g) {
   g.cellStart.push_back(uint32_t(n));
   for (size_t c = 0; c < cols; ++c) g.colStart[c + 1] += g.colStart[c];
   std::vector<Key>().swap(keys);
-  g.xs.resize(n), g.ys.resize(n), g.zs.resize(n);
+  // Three spare floats let a scan load four at a time up to the last point.
+  g.xs.resize(n + 3), g.ys.resize(n + 3), g.zs.resize(n + 3);
   for (size_t q = 0; q < n; ++q) {
     const Eigen::Vector3f& p = map.points[idx[order[q]]];
     g.xs[q] = p.x(), g.ys[q] = p.y(), g.zs[q] = p.z();
@@ -125,74 +128,109 @@ Grid buildGrid(const Map& map, const Indices& idx, int k) {
   return g;
 }
 
-// Candidate coordinates in contiguous arrays, padded to whole SSE lanes.
-struct Candidates {
-  std::vector<float> x, y, z;
-  size_t m = 0;
-  size_t self = SIZE_MAX;  // candidate index of the query point itself
-  void clear() { m = 0, self = SIZE_MAX; }
-  void append(const Grid& g, uint32_t p0, uint32_t p1, uint32_t query) {
-    const size_t need = m + (p1 - p0) + 4;
-    if (x.size() < need) x.resize(2 * need), y.resize(2 * need), z.resize(2 * need);
-    if (query >= p0 && query < p1) self = m + (query - p0);
-    std::memcpy(x.data() + m, g.xs.data() + p0, (p1 - p0) * sizeof(float));
-    std::memcpy(y.data() + m, g.ys.data() + p0, (p1 - p0) * sizeof(float));
-    std::memcpy(z.data() + m, g.zs.data() + p0, (p1 - p0) * sizeof(float));
-    m += p1 - p0;
-  }
+// The 3 x 3 x 3 cells around one cell, as ranges of the grid's sorted points: the cells of one column are
+// contiguous there, so column (b * 3 + a) (cells ix + a - 1, iy + b - 1) holds cell iz + c - 1 in
+// [p[col][c], p[col][c + 1]), and any run of its cells is one range. Nothing is copied.
+struct Block {
+  uint32_t p[9][4];
+  uint32_t count;  // points in the block
 };
 
-// Gathers the points of the cells [jx0, jx1] x [jy0, jy1] x [z0, z1] (the query's sorted index is `query`).
-void gatherBox(const Grid& g, int jx0, int jx1, int jy0, int jy1, uint32_t z0, uint32_t z1, uint32_t query,
-               Candidates& c) {
-  c.clear();
-  for (int jy = jy0; jy <= jy1; ++jy)
-    for (int jx = jx0; jx <= jx1; ++jx) {
-      const size_t col = size_t(jy) * size_t(g.nx) + size_t(jx);
-      const uint32_t* a0 = g.cellZ.data() + g.colStart[col];
-      const uint32_t* a1 = g.cellZ.data() + g.colStart[col + 1];
-      if (a0 == a1) continue;
-      const uint32_t* a = std::lower_bound(a0, a1, z0);
-      const uint32_t* b = std::upper_bound(a, a1, z1);
-      if (a != b) c.append(g, g.cellStart[size_t(a - g.cellZ.data())], g.cellStart[size_t(b - g.cellZ.data())], query);
+// Sorted-point offsets where the cells >= z0 of column col begin, for z0 ... z0 + count - 1 (cells without
+// points are empty ranges). z0 may be -1.
+inline void cellBounds(const Grid& g, size_t col, int64_t z0, int count, uint32_t* out) {
+  const uint32_t* base = g.cellZ.data();
+  const uint32_t* end = base + g.colStart[col + 1];
+  const uint32_t* cur = std::lower_bound(base + g.colStart[col], end, uint32_t(std::max<int64_t>(z0, 0)));
+  for (int c = 0; c < count; ++c) {
+    while (cur != end && int64_t(*cur) < z0 + c) ++cur;
+    out[c] = g.cellStart[size_t(cur - base)];
+  }
+}
+
+void findBlock(const Grid& g, int ix, int iy, uint32_t iz, Block& blk) {
+  blk.count = 0;
+  for (int b = 0; b < 3; ++b)
+    for (int a = 0; a < 3; ++a) {
+      const int jx = ix + a - 1, jy = iy + b - 1;
+      uint32_t* p = blk.p[b * 3 + a];
+      if (jx < 0 || jx >= g.nx || jy < 0 || jy >= g.ny) p[0] = p[1] = p[2] = p[3] = 0;
+      else cellBounds(g, size_t(jy) * size_t(g.nx) + size_t(jx), int64_t(iz) - 1, 4, p);
+      blk.count += p[3] - p[0];
     }
 }
 
-// Writes to sel the squared distances from q to the candidates that are <= limit2, skipping the query itself, and
-// returns their count. The distance arithmetic is exactly dx*dx + (dy*dy + dz*dz) in single precision, four
-// candidates at a time; lanes past the last candidate are masked off.
-size_t within(const Candidates& c, float qx, float qy, float qz, float limit2, float* sel) {
-  const __m128 vx = _mm_set1_ps(qx), vy = _mm_set1_ps(qy), vz = _mm_set1_ps(qz), vl = _mm_set1_ps(limit2);
-  size_t found = 0;
-  for (size_t j = 0; j < c.m; j += 4) {
-    const __m128 dx = _mm_sub_ps(_mm_loadu_ps(c.x.data() + j), vx);
-    const __m128 dy = _mm_sub_ps(_mm_loadu_ps(c.y.data() + j), vy);
-    const __m128 dz = _mm_sub_ps(_mm_loadu_ps(c.z.data() + j), vz);
+// Appends to sel the squared distances from q to sorted points [j0, j1) that are <= limit2. The distance
+// arithmetic is exactly dx*dx + (dy*dy + dz*dz) in single precision, four points at a time (the arrays are padded
+// so the last load stays inside; lanes past j1 are masked off). The query point itself is not skipped: its 0 is
+// dropped from the sorted result instead, which leaves the same values (a duplicate's 0 is a 0 too).
+inline size_t scan(const Grid& g, uint32_t j0, uint32_t j1, __m128 vx, __m128 vy, __m128 vz, __m128 vl, float* sel,
+                   size_t found) {
+  const float *xs = g.xs.data(), *ys = g.ys.data(), *zs = g.zs.data();
+  for (uint32_t j = j0; j < j1; j += 4) {
+    const __m128 dx = _mm_sub_ps(_mm_loadu_ps(xs + j), vx);
+    const __m128 dy = _mm_sub_ps(_mm_loadu_ps(ys + j), vy);
+    const __m128 dz = _mm_sub_ps(_mm_loadu_ps(zs + j), vz);
     const __m128 d = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_add_ps(_mm_mul_ps(dy, dy), _mm_mul_ps(dz, dz)));
     int mask = _mm_movemask_ps(_mm_cmple_ps(d, vl));
-    if (j + 4 > c.m) mask &= (1 << (c.m - j)) - 1;
-    if (c.self - j < 4) mask &= ~(1 << (c.self - j));
+    if (j1 - j < 4) mask &= (1 << (j1 - j)) - 1;
     if (mask == 0) continue;
     alignas(16) float t[4];
     _mm_store_ps(t, d);
-    while (mask) {
-      const int bit = __builtin_ctz(unsigned(mask));
+    do {
+      sel[found++] = t[__builtin_ctz(unsigned(mask))];
       mask &= mask - 1;
-      sel[found++] = t[bit];
+    } while (mask);
+  }
+  return found;
+}
+
+// The block's points within limit2 of q, scanning only the cells whose box can hold such a point: d2x[a] is a
+// lower bound on the squared x distance from q to the points of cell column a (0 for its own), and so on.
+size_t withinBlock(const Grid& g, const Block& blk, float qx, float qy, float qz, const float* d2x,
+                   const float* d2y, const float* d2z, float limit2, float* sel) {
+  const __m128 vx = _mm_set1_ps(qx), vy = _mm_set1_ps(qy), vz = _mm_set1_ps(qz), vl = _mm_set1_ps(limit2);
+  size_t found = 0;
+  for (int b = 0; b < 3; ++b) {
+    if (d2y[b] > limit2) continue;
+    for (int a = 0; a < 3; ++a) {
+      const float xy = d2x[a] + d2y[b];
+      if (xy > limit2) continue;
+      const uint32_t* p = blk.p[b * 3 + a];
+      const uint32_t j0 = xy + d2z[0] <= limit2 ? p[0] : p[1];
+      const uint32_t j1 = xy + d2z[2] <= limit2 ? p[3] : p[2];
+      found = scan(g, j0, j1, vx, vy, vz, vl, sel, found);
     }
   }
   return found;
 }
 
+// Every point within limit2 of q, from the cells [jx0, jx1] x [jy0, jy1] x [z0, z1] (the ball's bounding box).
+size_t withinBox(const Grid& g, int jx0, int jx1, int jy0, int jy1, uint32_t z0, uint32_t z1, float qx, float qy,
+                 float qz, float limit2, std::vector<float>& sel) {
+  const __m128 vx = _mm_set1_ps(qx), vy = _mm_set1_ps(qy), vz = _mm_set1_ps(qz), vl = _mm_set1_ps(limit2);
+  size_t found = 0;
+  for (int jy = jy0; jy <= jy1; ++jy)
+    for (int jx = jx0; jx <= jx1; ++jx) {
+      uint32_t p[2];
+      const size_t col = size_t(jy) * size_t(g.nx) + size_t(jx);
+      cellBounds(g, col, z0, 1, p);
+      cellBounds(g, col, int64_t(z1) + 1, 1, p + 1);
+      if (sel.size() < found + (p[1] - p[0]) + 72) sel.resize(2 * (found + (p[1] - p[0]) + 72));
+      found = scan(g, p[0], p[1], vx, vy, vz, vl, sel.data(), found);
+    }
+  return found;
+}
+
 // The next radius to try when only `found` of k candidates were within limit2: counts grow with the squared
 // radius on surfaces and faster in volumes, so scaling by the shortfall overshoots a little, as it should.
-float grown(float limit2, size_t found, int k, double cellSide) {
+float grown(float limit2, size_t found, size_t k, double cellSide) {
   const double f = found == 0 ? 4.0 : std::clamp(1.3 * double(k) / double(found), 1.3, 4.0);
   return float(std::min(std::max(double(limit2) * f, cellSide * cellSide * 1e-4), double(FLT_MAX)));
 }
 
 struct Scratch {
-  Candidates block, ball;
+  Block block;
   std::vector<float> sel;
   float guess2 = 0;  // squared radius tried first: a little over the last query's k-th squared distance
 };
@@ -200,7 +238,7 @@ struct Scratch {
 // The cells the ball of squared radius limit2 around q can touch; false when they are the whole grid.
 bool ballCells(const Grid& g, float qx, float qy, float qz, float limit2, int& jx0, int& jx1, int& jy0, int& jy1,
                uint32_t& z0, uint32_t& z1) {
-  const double r = std::sqrt(double(limit2)) * (1 + 1e-5);
+  const double r = std::sqrt(double(limit2)) * (1 + 1e-5) + g.s * 1e-6;
   auto cell = [&](double v, double origin, double n) { return std::clamp(std::floor((v - origin) / g.s), 0.0, n - 1); };
   jx0 = int(cell(qx - r, g.x0, g.nx)), jx1 = int(cell(qx + r, g.x0, g.nx));
   jy0 = int(cell(qy - r, g.y0, g.ny)), jy1 = int(cell(qy + r, g.y0, g.ny));
@@ -220,50 +258,54 @@ void smallestSorted(float* sel, size_t found, int k) {
   }
 }
 
+// Squared distance lower bounds from coordinate v of a point of the cell [lo, lo + s) to the cells below, its
+// own and above, shrunk a little: cell numbers come from rounded divisions, and float distances are rounded too.
+void sideBounds(double v, double lo, double s, float* d2) {
+  const double below = std::max(0.0, v - lo - s * 1e-6), above = std::max(0.0, lo + s - v - s * 1e-6);
+  d2[0] = float(below * below * (1 - 1e-5)), d2[1] = 0, d2[2] = float(above * above * (1 - 1e-5));
+}
+
 // Answers every point of one cell; done(sortedIndex, d2) receives the k smallest squared distances ascending.
 template <class Done>
 void queryCell(const Grid& g, size_t cell, int ix, int iy, int k, Scratch& s, Done& done) {
   const uint32_t iz = g.cellZ[cell];
   const uint32_t first = g.cellStart[cell], last = g.cellStart[cell + 1];
-  gatherBox(g, std::max(ix - 1, 0), std::min(ix + 1, g.nx - 1), std::max(iy - 1, 0), std::min(iy + 1, g.ny - 1),
-            iz == 0 ? 0 : iz - 1, std::min(iz + 1, g.nz - 1), first, s.block);
-  const size_t self0 = s.block.self;
-  const size_t selSize = std::max<size_t>(s.block.m, 64) + 4;
+  findBlock(g, ix, iy, iz, s.block);
+  const size_t selSize = size_t(s.block.count) + 72;
   if (s.sel.size() < selSize) s.sel.resize(2 * selSize);
+  const double cx = g.x0 + ix * g.s, cy = g.y0 + iy * g.s, cz = g.z0 + double(iz) * g.s;
   // Distance from a point to the outside of the block, per side; +inf where the block reaches the grid's edge.
-  const double bx0 = ix - 1 <= 0 ? -INFINITY : g.x0 + (ix - 1) * g.s;
-  const double bx1 = ix + 1 >= g.nx - 1 ? INFINITY : g.x0 + (ix + 2) * g.s;
-  const double by0 = iy - 1 <= 0 ? -INFINITY : g.y0 + (iy - 1) * g.s;
-  const double by1 = iy + 1 >= g.ny - 1 ? INFINITY : g.y0 + (iy + 2) * g.s;
-  const double bz0 = iz <= 1 ? -INFINITY : g.z0 + (double(iz) - 1) * g.s;
-  const double bz1 = iz + 1 >= g.nz - 1 ? INFINITY : g.z0 + (double(iz) + 2) * g.s;
+  const double bx0 = ix - 1 <= 0 ? -INFINITY : cx - g.s, bx1 = ix + 1 >= g.nx - 1 ? INFINITY : cx + 2 * g.s;
+  const double by0 = iy - 1 <= 0 ? -INFINITY : cy - g.s, by1 = iy + 1 >= g.ny - 1 ? INFINITY : cy + 2 * g.s;
+  const double bz0 = iz <= 1 ? -INFINITY : cz - g.s, bz1 = iz + 1 >= g.nz - 1 ? INFINITY : cz + 2 * g.s;
   for (uint32_t q = first; q < last; ++q) {
     const float qx = g.xs[q], qy = g.ys[q], qz = g.zs[q];
-    s.block.self = self0 + (q - first);
     const double reach = std::min({qx - bx0, bx1 - qx, qy - by0, by1 - qy, qz - bz0, bz1 - qz});
     // Every point outside the block is farther than reach; the margin covers float rounding of the distances.
     const float blockLimit2 = float(std::min(reach * reach * (1 - 1e-5), double(FLT_MAX)));
+    float d2x[3], d2y[3], d2z[3];
+    sideBounds(qx, cx, g.s, d2x), sideBounds(qy, cy, g.s, d2y), sideBounds(qz, cz, g.s, d2z);
     float* sel = s.sel.data();
     float limit2 = std::min(s.guess2, blockLimit2);
-    size_t found = within(s.block, qx, qy, qz, limit2, sel);
-    while (found < size_t(k) && limit2 < blockLimit2) {
-      limit2 = std::min(grown(limit2, found, k, g.s), blockLimit2);
-      found = within(s.block, qx, qy, qz, limit2, sel);
+    size_t found = withinBlock(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+    // k + 1 values: the query's own 0 is among them.
+    const size_t want = size_t(k) + 1;
+    while (found < want && limit2 < blockLimit2) {
+      limit2 = std::min(grown(limit2, found, want, g.s), blockLimit2);
+      found = withinBlock(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
     }
     // Past the block's reach: every cell the grown ball touches, until k points are inside it.
-    while (found < size_t(k)) {
-      limit2 = grown(limit2, found, k, g.s);
+    while (found < want) {
+      limit2 = grown(limit2, found, want, g.s);
       int jx0, jx1, jy0, jy1;
       uint32_t z0, z1;
       const bool part = ballCells(g, qx, qy, qz, limit2, jx0, jx1, jy0, jy1, z0, z1);
-      gatherBox(g, jx0, jx1, jy0, jy1, z0, z1, q, s.ball);
-      if (s.sel.size() < s.ball.m + 68) s.sel.resize(2 * (s.ball.m + 68));
+      found = withinBox(g, jx0, jx1, jy0, jy1, z0, z1, qx, qy, qz, part ? limit2 : INFINITY, s.sel);
       sel = s.sel.data();
-      found = within(s.ball, qx, qy, qz, part ? limit2 : INFINITY, sel);
     }
-    smallestSorted(sel, found, k);
-    s.guess2 = sel[k - 1] * 1.2f;
-    done(q, sel);
+    smallestSorted(sel, found, int(want));
+    s.guess2 = sel[k] * 1.2f;
+    done(q, sel + 1);
   }
 }
 

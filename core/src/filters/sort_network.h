@@ -29,19 +29,25 @@ inline __m128 mergeLanes(__m128 v) {
 // Sorts r[0..N) as one sequence of 4N floats, given that it is bitonic.
 template <int N>
 inline void mergeBitonic(__m128* r) {
-  for (int half = N / 2; half > 0; half /= 2)
-    for (int base = 0; base < N; base += 2 * half)
-      for (int i = 0; i < half; ++i) ce(r[base + i], r[base + half + i]);
-  for (int i = 0; i < N; ++i) r[i] = mergeLanes(r[i]);
+  if constexpr (N > 1) {
+#pragma GCC unroll 8
+    for (int i = 0; i < N / 2; ++i) ce(r[i], r[N / 2 + i]);
+    mergeBitonic<N / 2>(r);
+    mergeBitonic<N / 2>(r + N / 2);
+  } else {
+    r[0] = mergeLanes(r[0]);
+  }
 }
 
 // r[0..N) and r[N..2N) are each sorted ascending: afterwards r[0..2N) is.
 template <int N>
 inline void mergeSorted(__m128* r) {
+#pragma GCC unroll 8
   for (int i = 0; i < N / 2; ++i) {
     const __m128 a = reversed(r[N + i]), b = reversed(r[2 * N - 1 - i]);
     r[N + i] = b, r[2 * N - 1 - i] = a;
   }
+#pragma GCC unroll 8
   for (int i = 0; i < N; ++i) ce(r[i], r[N + i]);
   mergeBitonic<N>(r);
   mergeBitonic<N>(r + N);
@@ -50,9 +56,12 @@ inline void mergeSorted(__m128* r) {
 // Sorts 32 floats held in r[0..8).
 inline void sort32(__m128* r) {
   // Each lane across the eight registers: the optimal 19-comparator network for 8 inputs.
-  static constexpr int net[19][2] = {{0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}, {0, 1}, {2, 3},
-                                     {4, 5}, {6, 7}, {2, 4}, {3, 5}, {1, 4}, {3, 6}, {1, 2}, {3, 4}, {5, 6}};
-  for (const auto& c : net) ce(r[c[0]], r[c[1]]);
+  ce(r[0], r[2]), ce(r[1], r[3]), ce(r[4], r[6]), ce(r[5], r[7]);
+  ce(r[0], r[4]), ce(r[1], r[5]), ce(r[2], r[6]), ce(r[3], r[7]);
+  ce(r[0], r[1]), ce(r[2], r[3]), ce(r[4], r[5]), ce(r[6], r[7]);
+  ce(r[2], r[4]), ce(r[3], r[5]);
+  ce(r[1], r[4]), ce(r[3], r[6]);
+  ce(r[1], r[2]), ce(r[3], r[4]), ce(r[5], r[6]);
   // Transpose so that lane j's sorted column of eight becomes registers (j, j + 4)... then interleave into runs.
   _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]);
   _MM_TRANSPOSE4_PS(r[4], r[5], r[6], r[7]);
@@ -60,28 +69,34 @@ inline void sort32(__m128* r) {
   mergeSorted<2>(s);
   mergeSorted<2>(s + 4);
   mergeSorted<4>(s);
+#pragma GCC unroll 8
   for (int i = 0; i < 8; ++i) r[i] = s[i];
 }
 
-// a[0..n) sorted ascending, for n in [0, 32] (a must hold 32 floats; a[n..32) are overwritten with +inf first).
+// a[0..n) sorted ascending, for n in [0, 32] (a must hold 36 floats; a[n..32) are overwritten with +inf first).
 inline void sortUpTo32(float* a, int n) {
-  for (int i = n; i < 32; ++i) a[i] = __builtin_inff();
+  for (int i = n; i < 32; i += 4) _mm_storeu_ps(a + i, _mm_set1_ps(__builtin_inff()));
   __m128 r[8];
+#pragma GCC unroll 8
   for (int i = 0; i < 8; ++i) r[i] = _mm_loadu_ps(a + 4 * i);
   sort32(r);
+#pragma GCC unroll 8
   for (int i = 0; i < 8; ++i) _mm_storeu_ps(a + 4 * i, r[i]);
 }
 
-// The 32 smallest of a[0..n) sorted ascending into a[0..32), for n in [33, 64] (a must hold 64 floats).
+// The 32 smallest of a[0..n) sorted ascending into a[0..32), for n in [33, 64] (a must hold 68 floats).
 inline void smallest32Of64(float* a, int n) {
-  for (int i = n; i < 64; ++i) a[i] = __builtin_inff();
+  for (int i = n; i < 64; i += 4) _mm_storeu_ps(a + i, _mm_set1_ps(__builtin_inff()));
   __m128 r[8], t[8];
+#pragma GCC unroll 8
   for (int i = 0; i < 8; ++i) r[i] = _mm_loadu_ps(a + 4 * i), t[i] = _mm_loadu_ps(a + 32 + 4 * i);
   sort32(r);
   sort32(t);
   // min(x_i, y_(31-i)) over two ascending runs is the 32 smallest as a bitonic sequence.
+#pragma GCC unroll 8
   for (int i = 0; i < 8; ++i) r[i] = _mm_min_ps(r[i], reversed(t[7 - i]));
   mergeBitonic<8>(r);
+#pragma GCC unroll 8
   for (int i = 0; i < 8; ++i) _mm_storeu_ps(a + 4 * i, r[i]);
 }
 
