@@ -13,8 +13,8 @@
 
 namespace cc::detail {
 
-double sampledOccupancy(const Map& map, const Indices& idx, double cellM) {
-  const size_t stride = std::max<size_t>(1, idx.size() / 65536);
+double sampledOccupancy(const Map& map, const Indices& idx, double cellM, size_t maxSamples) {
+  const size_t stride = std::max<size_t>(1, idx.size() / std::max<size_t>(maxSamples, 1));
   std::vector<uint64_t> keys;
   keys.reserve(idx.size() / stride + 1);
   for (size_t i = 0; i < idx.size(); i += stride) {
@@ -58,8 +58,10 @@ struct Grid {
 double cellSide(const Map& map, const Indices& idx, int k, const Eigen::Vector3d& ext) {
   const double n = double(idx.size()), target = 1.0 * k;
   double s = std::max(std::sqrt(ext.x() * ext.y() * k / n), 1e-6);
+  // 16,000 samples pin the occupancy to a few per cent, plenty for a speed-only choice; the sorts of 65,000 took
+  // a tenth of a potted plant's whole search.
   for (int it = 0; it < 3; ++it) {
-    const double m1 = sampledOccupancy(map, idx, s), m2 = sampledOccupancy(map, idx, 2 * s);
+    const double m1 = sampledOccupancy(map, idx, s, 16384), m2 = sampledOccupancy(map, idx, 2 * s, 16384);
     const double e = std::clamp(std::log2(std::max(m2, 1e-9) / std::max(m1, 1e-9)), 1.0, 3.0);
     const double ratio = std::clamp(target / m1, 1.0 / 64, 64.0);
     s = std::max(s * std::pow(ratio, 1 / e), 1e-6);
@@ -175,12 +177,13 @@ inline size_t scan(const Grid& g, uint32_t j0, uint32_t j1, __m128 vx, __m128 vy
     int mask = _mm_movemask_ps(_mm_cmple_ps(d, vl));
     if (j1 - j < 4) mask &= (1 << (j1 - j)) - 1;
     if (mask == 0) continue;
+    // Every lane is stored and only the passing ones kept: no branch on how many pass.
     alignas(16) float t[4];
     _mm_store_ps(t, d);
-    do {
-      sel[found++] = t[__builtin_ctz(unsigned(mask))];
-      mask &= mask - 1;
-    } while (mask);
+    sel[found] = t[0], found += mask & 1;
+    sel[found] = t[1], found += (mask >> 1) & 1;
+    sel[found] = t[2], found += (mask >> 2) & 1;
+    sel[found] = t[3], found += (mask >> 3) & 1;
   }
   return found;
 }
@@ -246,8 +249,23 @@ bool ballCells(const Grid& g, float qx, float qy, float qz, float limit2, int& j
   return !(jx0 == 0 && jy0 == 0 && z0 == 0 && jx1 == g.nx - 1 && jy1 == g.ny - 1 && z1 == g.nz - 1);
 }
 
-// The k smallest of sel[0..found) ascending in sel[0..k).
-void smallestSorted(float* sel, size_t found, int k) {
+// The k smallest of sel[0..found) ascending, written to the start of the returned pointer. sel must have room
+// for 2 * found + 80 floats. limit2 bounds every value (they all passed it).
+const float* smallestSorted(float* sel, size_t found, int k, float limit2) {
+  if (k <= 32 && found > 32) {
+    // Sorting 64 costs two 32-sorts and a merge: first try keeping only the values below a limit that, for counts
+    // growing as the radius to the power 2.5, leaves about 27 (a cheap pass over the few dozen values).
+    const float t2 = limit2 * float(std::pow(27.0 / double(found), 0.8));
+    float* out = sel + found + 4;
+    const __m128 vt = _mm_set1_ps(t2);
+    size_t kept = 0;
+    for (size_t j = 0; j < found; j += 4) {
+      int mask = _mm_movemask_ps(_mm_cmple_ps(_mm_loadu_ps(sel + j), vt));
+      if (found - j < 4) mask &= (1 << (found - j)) - 1;
+      for (int b = 0; b < 4; ++b) out[kept] = sel[j + size_t(b)], kept += (mask >> b) & 1;
+    }
+    if (kept >= size_t(k) && kept <= 64) sel = out, found = kept;
+  }
   if (k <= 32 && found <= 32) {
     sortnet::sortUpTo32(sel, int(found));
   } else if (k <= 32 && found <= 64) {
@@ -256,6 +274,7 @@ void smallestSorted(float* sel, size_t found, int k) {
     std::nth_element(sel, sel + (k - 1), sel + found);
     std::sort(sel, sel + (k - 1));
   }
+  return sel;
 }
 
 // Squared distance lower bounds from coordinate v of a point of the cell [lo, lo + s) to the cells below, its
@@ -303,9 +322,13 @@ void queryCell(const Grid& g, size_t cell, int ix, int iy, int k, Scratch& s, Do
       found = withinBox(g, jx0, jx1, jy0, jy1, z0, z1, qx, qy, qz, part ? limit2 : INFINITY, s.sel);
       sel = s.sel.data();
     }
-    smallestSorted(sel, found, int(want));
-    s.guess2 = sel[k] * 1.2f;
-    done(q, sel + 1);
+    if (s.sel.size() < 2 * found + 80) {
+      s.sel.resize(2 * found + 80);
+      sel = s.sel.data();
+    }
+    const float* best = smallestSorted(sel, found, int(want), limit2);
+    s.guess2 = best[k] * 1.2f;
+    done(q, best + 1);
   }
 }
 
@@ -346,8 +369,15 @@ std::vector<double> meanKnnDistances(const Map& map, const Indices& idx, int k, 
                                      const char* stage) {
   std::vector<double> mean(idx.size());
   knnAll(map, idx, k, progress, stage, [&](size_t position, const float* d2) {
+    // Square roots two at a time (the same correctly rounded values as std::sqrt), summed in the same order.
     double sum = 0;
-    for (int q = 0; q < k; ++q) sum += std::sqrt(double(d2[q]));
+    int q = 0;
+    for (; q + 1 < k; q += 2) {
+      const __m128d r = _mm_sqrt_pd(_mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(d2 + q)))));
+      sum += _mm_cvtsd_f64(r);
+      sum += _mm_cvtsd_f64(_mm_unpackhi_pd(r, r));
+    }
+    if (q < k) sum += std::sqrt(double(d2[q]));
     mean[position] = sum / k;
   });
   return mean;

@@ -15,8 +15,8 @@
 namespace cc::detail {
 
 // Point-weighted mean number of points per occupied cubic cell of side cellM (how many points share a typical
-// point's cell), estimated on at most ~65,000 evenly spaced points of idx. Indices must be valid.
-double sampledOccupancy(const Map& map, const Indices& idx, double cellM);
+// point's cell), estimated on at most ~maxSamples evenly spaced points of idx. Indices must be valid.
+double sampledOccupancy(const Map& map, const Indices& idx, double cellM, size_t maxSamples = 65536);
 
 // Calls done(position, d2) for each position p of idx (0..idx.size()-1) with the k smallest squared 3D
 // distances from point idx[p] to the other points of idx, ascending (d2.size() == k; k < idx.size()). Squared
