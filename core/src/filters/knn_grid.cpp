@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 #include <emmintrin.h>
 
 #include "cropcloud/error.h"
@@ -250,7 +249,7 @@ bool ballCells(const Grid& g, float qx, float qy, float qz, float limit2, int& j
 }
 
 // The k smallest of sel[0..found) ascending, written to the start of the returned pointer. sel must have room
-// for 2 * found + 80 floats. limit2 bounds every value (they all passed it).
+// for 2 * found + 80 floats. limit2 is the limit the values passed; it only guides a cheaper cut.
 const float* smallestSorted(float* sel, size_t found, int k, float limit2) {
   if (k <= 32 && found > 32) {
     // Sorting 64 costs two 32-sorts and a merge: first try keeping only the values below a limit that, for counts

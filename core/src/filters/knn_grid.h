@@ -1,9 +1,10 @@
-// Exact k-nearest-neighbour distances of every point of a selection, on a uniform 3D grid of cubic cells. The
-// points of one cell share their candidates (the 3 x 3 x 3 block of cells around it, gathered once into
-// contiguous arrays), so a query costs a vectorised distance loop over them and a small sorting network. A query
-// keeps every candidate within a radius that it grows until k are inside; the radius is first guessed from the
-// previous query's k-th distance, and once it passes the block's nearest outside face the query searches the
-// cells the ball touches instead: the answer is always exact. Used by the statistical outlier removal (seed 001).
+// Exact k-nearest-neighbour distances of every point of a selection, on a uniform 3D grid of cubic cells holding
+// about k points each. The points are sorted by cell so that the 3 x 3 x 3 block around a cell is nine contiguous
+// column ranges, scanned in place by a vectorised distance loop that skips the cells the query's ball cannot
+// reach; a small sorting network orders what is kept. A query keeps every point within a radius that it grows
+// until k are inside, starting from the previous query's k-th distance; once the radius passes the block's
+// nearest outside face it searches every cell the ball touches instead: the answer is always exact. Used by the
+// statistical outlier removal (seed 001).
 #pragma once
 #include <cstdint>
 #include <functional>
