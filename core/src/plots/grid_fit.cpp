@@ -9,6 +9,9 @@
 namespace cc::plots_detail {
 namespace {
 
+// A folded profile whose emptiest part holds more than this share of its plateau has no gap between plots.
+constexpr double kGapShare = 0.35;
+
 // Pulse width at half its plateau around the centre bin of a folded profile, with linear interpolation at the edges.
 double halfMaxWidth(const std::vector<double>& prof, size_t centre, double binM) {
   const size_t n = prof.size();
@@ -46,77 +49,98 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
   std::vector<double> z(nb);
   for (size_t i = 0; i < nb; ++i) z[i] = h[i] - mean;
 
-  // Unbiased autocorrelation; the first peak after the first trough that reaches 60 % of the highest is the pitch
-  // (the highest can be a multiple of the pitch).
-  const size_t maxLag = nb / 2;
+  // Unbiased autocorrelation up to lags leaving a quarter of the profile overlapping: two plots along the axis
+  // (pitch + extent long) overlap by their extent, at least a quarter for gaps up to twice the plot's size.
+  const size_t maxLag = nb >= 8 ? nb - std::max<size_t>(4, nb / 4) : 0;
   std::vector<double> r(maxLag + 2, 0.0);
   for (size_t L = 0; L <= maxLag + 1 && L < nb; ++L) {
     double s = 0;
     for (size_t i = 0; i + L < nb; ++i) s += z[i] * z[i + L];
     r[L] = s / double(nb - L);
   }
-  size_t start = 1;
-  while (start < maxLag && r[start] > 0) ++start;
-  size_t best = 0;
-  for (size_t L = start; L <= maxLag; ++L)
-    if (r[L] > r[L - 1] && r[L] >= r[L + 1] && (best == 0 || r[L] > r[best])) best = L;
-  const bool periodic = best > 0 && r[best] > 0.15 * r[0] && maxLag >= 4;
   std::vector<double> pos(nb);
   for (size_t i = 0; i < nb; ++i) pos[i] = (double(i) + 0.5) * binM;  // relative to lo
-  if (!periodic) {
-    // One plot along this axis: its extent is the half-maximum width of the whole profile.
-    size_t peak = size_t(std::max_element(h.begin(), h.end()) - h.begin());
-    std::vector<double> padded(h);
-    padded.resize(nb * 2, 0.0);  // zero padding so the walk does not wrap into the other side
-    f.extentM = halfMaxWidth(padded, peak, binM);
-    double sw = 0, sx = 0;
-    for (size_t i = 0; i < nb; ++i) sw += h[i], sx += h[i] * pos[i];
-    f.centre0 = f.lo + sx / sw;
-    f.pitchM = std::max(f.extentM, binM) * 1.5;
-    return f;
-  }
-  for (size_t L = start; L < best; ++L)
-    if (r[L] > r[L - 1] && r[L] >= r[L + 1] && r[L] >= 0.6 * r[best]) {
-      best = L;
-      break;
-    }
-  const double den = r[best - 1] - 2 * r[best] + r[best + 1];
-  const double delta = den < 0 ? 0.5 * (r[best - 1] - r[best + 1]) / den : 0.0;
-  const double p0 = (double(best) + std::clamp(delta, -0.5, 0.5)) * binM;
 
-  // The pitch where the profile's fundamental is strongest, then the phase: a symmetric pulse centred at c has its
-  // fundamental's argument at 2 pi c / P.
-  auto fundamental = [&](double P) {
-    std::complex<double> s = 0;
-    for (size_t i = 0; i < nb; ++i) s += z[i] * std::polar(1.0, 2 * M_PI * pos[i] / P);
-    return s;
+  // A candidate pitch (autocorrelation peak at lag L): refined where the profile's fundamental is strongest, then
+  // the phase (a symmetric pulse centred at c has its fundamental's argument at 2 pi c / P) and the profile folded
+  // on it. It is the plots' pitch only when the folded profile has a gap: the drill rows inside a plot repeat too,
+  // but the ear layer fills the spaces between them.
+  auto tryPitch = [&](size_t L, AxisFit& out) {
+    const double den = r[L - 1] - 2 * r[L] + r[L + 1];
+    const double delta = den < 0 ? 0.5 * (r[L - 1] - r[L + 1]) / den : 0.0;
+    const double p0 = (double(L) + std::clamp(delta, -0.5, 0.5)) * binM;
+    auto fundamental = [&](double P) {
+      std::complex<double> s = 0;
+      for (size_t i = 0; i < nb; ++i) s += z[i] * std::polar(1.0, 2 * M_PI * pos[i] / P);
+      return s;
+    };
+    double bestP = p0, bestMag = std::abs(fundamental(p0));
+    for (double step : {0.05 * binM, 0.005 * binM}) {
+      const double c = bestP;
+      for (int s = -30; s <= 30; ++s) {
+        const double P = c + s * step;
+        const double m = std::abs(fundamental(P));
+        if (m > bestMag) bestMag = m, bestP = P;
+      }
+    }
+    double c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
+    if (c < 0) c += bestP;
+    const size_t nf = std::max<size_t>(4, size_t(std::round(bestP / binM)));
+    const double fb = bestP / double(nf);
+    std::vector<double> fsum(nf, 0.0), fcnt(nf, 0.0);
+    for (size_t i = 0; i < nb; ++i) {
+      double d = pos[i] - c + 0.5 * fb;
+      d -= bestP * std::floor(d / bestP);
+      const size_t k = std::min(nf - 1, size_t(d / fb));
+      fsum[k] += h[i];
+      fcnt[k] += 1;
+    }
+    for (size_t k = 0; k < nf; ++k) fsum[k] = fcnt[k] > 0 ? fsum[k] / fcnt[k] : 0.0;
+    double lowest = 1e300, plateau = 0;
+    for (size_t k = 0; k < nf; ++k) {
+      const double s = (fsum[(k + nf - 1) % nf] + fsum[k] + fsum[(k + 1) % nf]) / 3;
+      lowest = std::min(lowest, s), plateau = std::max(plateau, s);
+    }
+    if (!(plateau > 0) || lowest > kGapShare * plateau) return false;
+    out.pitchM = bestP;
+    out.extentM = std::min(halfMaxWidth(fsum, 0, fb), bestP);
+    out.centre0 = f.lo + c;
+    return true;
   };
-  double bestP = p0, bestMag = std::abs(fundamental(p0));
-  for (double step : {0.05 * binM, 0.005 * binM}) {
-    const double c = bestP;
-    for (int s = -30; s <= 30; ++s) {
-      const double P = c + s * step;
-      const double m = std::abs(fundamental(P));
-      if (m > bestMag) bestMag = m, bestP = P;
-    }
-  }
-  f.pitchM = bestP;
-  double c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
-  if (c < 0) c += bestP;
 
-  const size_t nf = std::max<size_t>(4, size_t(std::round(bestP / binM)));
-  const double fb = bestP / double(nf);
-  std::vector<double> fsum(nf, 0.0), fcnt(nf, 0.0);
-  for (size_t i = 0; i < nb; ++i) {
-    double d = pos[i] - c + 0.5 * fb;
-    d -= bestP * std::floor(d / bestP);
-    const size_t k = std::min(nf - 1, size_t(d / fb));
-    fsum[k] += h[i];
-    fcnt[k] += 1;
+  // Candidates: autocorrelation peaks after the first trough holding 15 % of r(0). The first reaching 60 % of the
+  // highest is tried first (the highest can be a multiple of the pitch), then the others by lag.
+  size_t start = 1;
+  while (start < maxLag && r[start] > 0) ++start;
+  std::vector<size_t> peaks;
+  size_t best = 0;
+  for (size_t L = start; L <= maxLag; ++L)
+    if (L >= 1 && r[L] > r[L - 1] && r[L] >= r[L + 1] && r[L] > 0.15 * r[0]) {
+      peaks.push_back(L);
+      if (best == 0 || r[L] > r[best]) best = L;
+    }
+  if (best > 0) {
+    for (size_t L : peaks)
+      if (r[L] >= 0.6 * r[best]) {
+        best = L;
+        break;
+      }
+    std::vector<size_t> order{best};
+    for (size_t L : peaks)
+      if (L != best) order.push_back(L);
+    for (size_t L : order)
+      if (tryPitch(L, f)) return f;
   }
-  for (size_t k = 0; k < nf; ++k) fsum[k] = fcnt[k] > 0 ? fsum[k] / fcnt[k] : 0.0;
-  f.extentM = std::min(halfMaxWidth(fsum, 0, fb), bestP);
-  f.centre0 = f.lo + c;
+  // One plot along this axis: its extent is the half-maximum width of the whole profile.
+  size_t peak = size_t(std::max_element(h.begin(), h.end()) - h.begin());
+  std::vector<double> padded(h);
+  padded.resize(nb * 2, 0.0);  // zero padding so the walk does not wrap into the other side
+  f.extentM = halfMaxWidth(padded, peak, binM);
+  double sw = 0, sx = 0;
+  for (size_t i = 0; i < nb; ++i) sw += h[i], sx += h[i] * pos[i];
+  f.centre0 = f.lo + sx / sw;
+  f.pitchM = std::max(f.extentM, binM) * 1.5;
+  f.periodic = false;
   return f;
 }
 

@@ -10,6 +10,7 @@ namespace cc::plots_detail {
 struct AxisFit {
   double pitchM = 0, centre0 = 0, extentM = 0;
   double lo = 0, hi = 0;  // range of the projected points
+  bool periodic = true;   // false: one plot along this axis, pitchM is a stand-in (1.5 x the extent)
 };
 // Throws Processing when the profile has no periodicity.
 AxisFit fitAxis(const std::vector<double>& coords, double binM, const char* axisName);
