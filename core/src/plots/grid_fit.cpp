@@ -61,7 +61,7 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
   std::vector<double> pos(nb);
   for (size_t i = 0; i < nb; ++i) pos[i] = (double(i) + 0.5) * binM;  // relative to lo
 
-  // A candidate pitch (autocorrelation peak at lag L): refined where the profile's fundamental is strongest, then
+  // A candidate pitch (autocorrelation peak at lag L): refined where the profile's first harmonics are strongest, then
   // the phase (a symmetric pulse centred at c has its fundamental's argument at 2 pi c / P) and the profile folded
   // on it. It is the plots' pitch only when the folded profile has a gap: the drill rows inside a plot repeat too,
   // but the ear layer fills the spaces between them.
@@ -74,12 +74,28 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
       for (size_t i = 0; i < nb; ++i) s += z[i] * std::polar(1.0, 2 * M_PI * pos[i] / P);
       return s;
     };
-    double bestP = p0, bestMag = std::abs(fundamental(p0));
+    // The fundamental alone peaks broadly when the gaps are narrow (a 0.2 m alley between 4 m plots puts little
+    // power in it), which on six plots moved the pitch 7 cm; the first harmonics together peak where the gaps line
+    // up.
+    const int harmonics = int(std::clamp(std::floor(p0 / (4 * binM)), 1.0, 8.0));
+    std::vector<std::complex<double>> acc(static_cast<size_t>(harmonics));
+    auto power = [&](double P) {
+      std::fill(acc.begin(), acc.end(), std::complex<double>(0));
+      for (size_t i = 0; i < nb; ++i) {
+        const std::complex<double> w = std::polar(1.0, 2 * M_PI * pos[i] / P);
+        std::complex<double> wm = w;
+        for (int m = 0; m < harmonics; ++m, wm *= w) acc[size_t(m)] += z[i] * wm;
+      }
+      double s = 0;
+      for (const auto& a : acc) s += std::norm(a);
+      return s;
+    };
+    double bestP = p0, bestMag = power(p0);
     for (double step : {0.05 * binM, 0.005 * binM}) {
       const double c = bestP;
       for (int s = -30; s <= 30; ++s) {
         const double P = c + s * step;
-        const double m = std::abs(fundamental(P));
+        const double m = power(P);
         if (m > bestMag) bestMag = m, bestP = P;
       }
     }
