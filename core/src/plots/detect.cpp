@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "cropcloud/cluster.h"
 #include "cropcloud/error.h"
@@ -94,6 +95,45 @@ std::vector<double> cellConfidence(const GridFit& f, const std::vector<Eigen::Ve
     a = b;
   }
   return conf;
+}
+
+std::string metres(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f m", v);
+  return b;
+}
+
+// An axis without a repeating gap holds one plot, or plots that touch: the canopy alone cannot tell. Given rows and
+// cols, or a count that is a multiple of the plots along the other axis, the canopy there is divided evenly into
+// touching plots; either way the user is told what was assumed.
+void layoutNotes(GridFit& f, const std::vector<Eigen::Vector2d>& pts, double angle, const PlotDetectParams& p,
+                 std::vector<std::string>& notes) {
+  const bool oneU = !f.u.periodic, oneV = !f.v.periodic;
+  if (oneU && oneV) {
+    notes.push_back("no gap repeats along or across the rows: the canopy is read as a single plot (" +
+                    metres(f.u.extentM) + " x " + metres(f.v.extentM) +
+                    "); if plots touch, the grid cannot be read from the canopy: give --rows and --cols");
+    return;
+  }
+  if (!oneU && !oneV) return;
+  const char* axis = oneU ? "along the rows" : "across the rows";
+  const double extent = oneU ? f.u.extentM : f.v.extentM;
+  const int other = int(std::count(f.occupied.begin(), f.occupied.end(), 1));
+  int n = 1;
+  if (p.rows > 0) n = oneU ? p.cols : p.rows;
+  else if (p.expectedCount > other && other > 0 && p.expectedCount % other == 0) n = p.expectedCount / other;
+  if (n > 1) {
+    f = plots_detail::fitGrid(pts, angle, p.profileBinM, p.occupancyFraction, p.rows, p.cols, n);
+    notes.push_back(std::string("no gap repeats ") + axis + ": the plots there seem to touch; the canopy's " +
+                    metres(extent) + " was divided evenly into " + std::to_string(n) + " plots of " +
+                    metres(extent / n) + (p.rows > 0 ? " as --rows/--cols say" : " to match --count") +
+                    ": check the boxes");
+    return;
+  }
+  notes.push_back(std::string("no gap repeats ") + axis + ": read as " +
+                  (oneU ? "one plot per row, " : "a single row of plots, ") + metres(extent) +
+                  (oneU ? " long" : " wide") + " (no pitch to read there); if plots touch " + axis +
+                  ", give --count or --rows/--cols");
 }
 
 }  // namespace
@@ -195,7 +235,8 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
   // The grid decides the boxes: the voted angle refined on the canopy profile, pitches and sizes from the profiles.
   progress.check(0.8, "grid fit");
   const double angle = plots_detail::refineAngle(pts, d.votedAngleRad, 2 * degree, 0.25 * degree, p.profileBinM);
-  const GridFit f = plots_detail::fitGrid(pts, angle, p.profileBinM, p.occupancyFraction, p.rows, p.cols);
+  GridFit f = plots_detail::fitGrid(pts, angle, p.profileBinM, p.occupancyFraction, p.rows, p.cols);
+  layoutNotes(f, pts, angle, p, d.notes);
   d.grid = toPlotGrid(f, map, p);
   d.occupiedCells = int(std::count(f.occupied.begin(), f.occupied.end(), 1));
   d.cellConfidence = cellConfidence(f, pts, label, d.k);

@@ -221,8 +221,16 @@ int cellOfPoint(const GridFit& g, const Eigen::Vector2d& p) {
   return int(r * g.cols + c);
 }
 
+void splitAxis(AxisFit& a, int n) {
+  if (a.periodic || n <= 1) return;
+  const double lo = a.centre0 - 0.5 * a.extentM;
+  a.pitchM = a.extentM / n;
+  a.extentM = a.pitchM;
+  a.centre0 = lo + 0.5 * a.pitchM;
+}
+
 GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double binM, double occupancyFraction,
-                int rowsFixed, int colsFixed) {
+                int rowsFixed, int colsFixed, int plotsPerUnsplitAxis) {
   GridFit g;
   g.angleRad = canonicalAngle(angleRad);
   fitAxes(pts, g.angleRad, binM, g.u, g.v);
@@ -230,6 +238,7 @@ GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double
     g.angleRad = canonicalAngle(g.angleRad + M_PI / 2);
     fitAxes(pts, g.angleRad, binM, g.u, g.v);
   }
+  if (g.u.periodic != g.v.periodic) splitAxis(g.u.periodic ? g.v : g.u, plotsPerUnsplitAxis);
   // Lattice indices covering every point.
   const long c0 = long(std::floor((g.u.lo - g.u.centre0) / g.u.pitchM)) - 1;
   const long c1 = long(std::ceil((g.u.hi - g.u.centre0) / g.u.pitchM)) + 1;

@@ -30,8 +30,12 @@ struct GridFit {
   std::vector<size_t> counts;      // sampled canopy points in each cell's box
 };
 // The lattice and its occupied cells; rows/cols > 0 fix the window (the one with the most canopy is chosen).
+// plotsPerUnsplitAxis > 1: when one axis has no gap that repeats (plots touching along it, or a single plot), its
+// canopy is divided evenly into that many touching plots (what the caller's count says is there).
 GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double binM, double occupancyFraction,
-                int rowsFixed, int colsFixed);
+                int rowsFixed, int colsFixed, int plotsPerUnsplitAxis = 1);
+// A non-periodic axis divided evenly into n touching plots over its extent.
+void splitAxis(AxisFit& axis, int n);
 // Whether the grid's box size is doubtful: more than 15 % of the canopy points fall outside every box. k-means
 // clusters cannot judge it: on 4 x 1.5 m plots with 0.4 m alleys their SSE optimum is squarish blobs spanning two
 // rows, so their voted size is off by more than 25 % on correct fits.
