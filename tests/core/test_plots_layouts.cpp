@@ -105,7 +105,7 @@ TEST(PlotsLayouts, AnglesOverTheHalfTurn) {
   }
 }
 
-// No alley along the rows: plots touch there. With the count the rows are divided evenly (the boxes include the
+// No alley along the rows: plots touch there. With the count (or rows and cols) the rows are divided evenly (the boxes include the
 // neighbours' edge returns, so p99 is not held to the bar); without it one long plot per row, and a note.
 TEST(PlotsLayouts, TouchingPlotsAreDividedByTheCountOrReported) {
   WheatPlotsParams wp = layout(2, 4, 4, -5.0, 30000);
@@ -114,6 +114,12 @@ TEST(PlotsLayouts, TouchingPlotsAreDividedByTheCountOrReported) {
   EXPECT_EQ(s.plots, 16u);
   EXPECT_LE(s.worstCentreM, 0.2);
   EXPECT_TRUE(hasNote(s.det, "divided evenly into 4 plots"));
+  PlotDetectParams fixed = detectParams(16);
+  fixed.rows = 4, fixed.cols = 4;
+  const test::LayoutScore f = test::scoreLayout(wp, fixed);
+  EXPECT_EQ(f.plots, 16u);
+  EXPECT_LE(f.worstCentreM, 0.2);
+  EXPECT_TRUE(hasNote(f.det, "as --rows/--cols say"));
   const test::LayoutScore e = test::scoreLayout(wp, detectParams(0));
   EXPECT_EQ(e.plots, 4u);
   EXPECT_TRUE(hasNote(e.det, "no gap repeats along the rows")) << "an unreadable layout must be reported";

@@ -120,8 +120,9 @@ void layoutNotes(GridFit& f, const std::vector<Eigen::Vector2d>& pts, double ang
   const double extent = oneU ? f.u.extentM : f.v.extentM;
   const int other = int(std::count(f.occupied.begin(), f.occupied.end(), 1));
   int n = 1;
-  if (p.rows > 0) n = oneU ? p.cols : p.rows;
-  else if (p.expectedCount > other && other > 0 && p.expectedCount % other == 0) n = p.expectedCount / other;
+  if (p.rows > 0) {
+    if ((oneU ? p.rows : p.cols) == other) n = oneU ? p.cols : p.rows;  // the other axis agrees with the user's
+  } else if (p.expectedCount > other && other > 0 && p.expectedCount % other == 0) n = p.expectedCount / other;
   if (n > 1) {
     f = plots_detail::fitGrid(pts, angle, p.profileBinM, p.occupancyFraction, p.rows, p.cols, n);
     notes.push_back(std::string("no gap repeats ") + axis + ": the plots there seem to touch; the canopy's " +
