@@ -115,10 +115,8 @@ TEST(StatisticalOutlierEquivalence, KeptSetMatchesAllPairsKnn) {
   }
 }
 
-TEST(StatisticalOutlierEquivalence, EveryNeighbourDistanceMatchesAllPairs) {
-  const Map m = mixedCloud(1500, 6);
-  const Indices idx = shuffledSubset(m, 7);
-  const int k = 12;
+// forEachKnn's k distances of every query against all pairs, sorted.
+void expectKnnMatchesAllPairs(const Map& m, const Indices& idx, int k) {
   std::vector<std::vector<float>> got(idx.size());
   detail::forEachKnn(m, idx, k, noProgress(), "test",
                      [&](size_t p, const float* d2) { got[p].assign(d2, d2 + k); });
@@ -128,8 +126,14 @@ TEST(StatisticalOutlierEquivalence, EveryNeighbourDistanceMatchesAllPairs) {
       if (b != a) d2.push_back((m.points[idx[a]] - m.points[idx[b]]).squaredNorm());
     std::partial_sort(d2.begin(), d2.begin() + k, d2.end());
     d2.resize(k);
-    ASSERT_EQ(got[a], d2) << "point " << a;
+    ASSERT_EQ(got[a], d2) << "k " << k << " point " << a;
   }
+}
+
+TEST(StatisticalOutlierEquivalence, EveryNeighbourDistanceMatchesAllPairs) {
+  const Map m = mixedCloud(1500, 6);
+  const Indices idx = shuffledSubset(m, 7);
+  expectKnnMatchesAllPairs(m, idx, 12);
 }
 
 TEST(StatisticalOutlierEquivalence, SmallestSelectionAndAllDuplicates) {
@@ -143,19 +147,7 @@ TEST(StatisticalOutlierEquivalence, LargeKMatchesAllPairs) {
   // k above the sorting networks' 32 lanes takes the general selection; every query is checked.
   const Map m = mixedCloud(700, 8);
   const Indices idx = shuffledSubset(m, 9);
-  for (int k : {33, 70}) {
-    std::vector<std::vector<float>> got(idx.size());
-    detail::forEachKnn(m, idx, k, noProgress(), "test",
-                       [&](size_t p, const float* d2) { got[p].assign(d2, d2 + k); });
-    for (size_t a = 0; a < idx.size(); ++a) {
-      std::vector<float> d2;
-      for (size_t b = 0; b < idx.size(); ++b)
-        if (b != a) d2.push_back((m.points[idx[a]] - m.points[idx[b]]).squaredNorm());
-      std::partial_sort(d2.begin(), d2.begin() + k, d2.end());
-      d2.resize(k);
-      ASSERT_EQ(got[a], d2) << "k " << k << " point " << a;
-    }
-  }
+  for (int k : {33, 70}) expectKnnMatchesAllPairs(m, idx, k);
 }
 
 TEST(SortNetwork, SortsUpTo32AndKeepsTheSmallest32OfUpTo64) {

@@ -9,6 +9,19 @@
 
 namespace cc::detail {
 
+// Turns one radix pass's digit counts into the start offset of each digit value. False when every key has the
+// same digit: that pass would copy the arrays unchanged and is skipped.
+inline bool countsToOffsets(uint32_t* c, size_t buckets, size_t n) {
+  if (*std::max_element(c, c + buckets) == n) return false;
+  uint32_t sum = 0;
+  for (size_t b = 0; b < buckets; ++b) {
+    const uint32_t t = c[b];
+    c[b] = sum;
+    sum += t;
+  }
+  return true;
+}
+
 // Sorts keys ascending (stable), permuting payload alongside. Only the low `bits` bits of the keys are looked at
 // (they must be zero above). Digits of at most 11 bits, as few passes as the bits need.
 template <class Key>
@@ -27,14 +40,7 @@ void radixSortPairs(std::vector<Key>& keys, std::vector<uint32_t>& payload, int 
   std::vector<uint32_t> p2(n);
   for (int p = 0; p < passes; ++p) {
     uint32_t* c = count.data() + size_t(p) * buckets;
-    // A pass whose digit is the same for every key would copy the arrays unchanged.
-    if (*std::max_element(c, c + buckets) == n) continue;
-    uint32_t sum = 0;
-    for (size_t b = 0; b < buckets; ++b) {
-      const uint32_t t = c[b];
-      c[b] = sum;
-      sum += t;
-    }
+    if (!countsToOffsets(c, buckets, n)) continue;
     const int shift = p * digit;
     for (size_t i = 0; i < n; ++i) {
       const uint32_t pos = c[(keys[i] >> shift) & mask]++;
@@ -97,13 +103,7 @@ inline void radixSortWords(uint64_t* words, size_t n, int shift, RadixScratch& s
   uint64_t* dst = scratch.words.data();
   for (int p = 0; p < passes; ++p) {
     uint32_t* c = count + size_t(p) * buckets;
-    if (*std::max_element(c, c + buckets) == n) continue;
-    uint32_t sum = 0;
-    for (size_t b = 0; b < buckets; ++b) {
-      const uint32_t t = c[b];
-      c[b] = sum;
-      sum += t;
-    }
+    if (!countsToOffsets(c, buckets, n)) continue;
     const int at = p * digit;
     for (size_t i = 0; i < n; ++i) {
       const uint64_t w = src[i];
