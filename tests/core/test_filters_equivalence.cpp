@@ -136,6 +136,20 @@ TEST(StatisticalOutlierEquivalence, EveryNeighbourDistanceMatchesAllPairs) {
   expectKnnMatchesAllPairs(m, idx, 12);
 }
 
+TEST(StatisticalOutlierEquivalence, FourAndEightWideScansGiveTheSameDistances) {
+  // Machines without AVX2 take the four-wide scan: both must match all pairs and each other.
+  const Map m = mixedCloud(1200, 11);
+  const Indices idx = shuffledSubset(m, 12);
+  const bool wide = detail::setWideKnnScan(true);
+  expectKnnMatchesAllPairs(m, idx, 20);
+  const Indices keptWide = statisticalOutlierRemoval(m, idx);
+  detail::setWideKnnScan(false);
+  expectKnnMatchesAllPairs(m, idx, 20);
+  EXPECT_EQ(statisticalOutlierRemoval(m, idx), keptWide);
+  detail::setWideKnnScan(true);
+  if (!wide) GTEST_SKIP() << "no AVX2 here: only the four-wide scan was checked";
+}
+
 TEST(StatisticalOutlierEquivalence, SmallestSelectionAndAllDuplicates) {
   Map m;
   m.points = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {5, 5, 5}};

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <atomic>
 #include <emmintrin.h>
+#include <immintrin.h>
 
 #include "cropcloud/error.h"
 #include "filters/point_grid.h"
@@ -100,8 +102,8 @@ void fillGrid(const Map& map, const Indices& idx, Grid& g) {
   g.cellStart.push_back(uint32_t(n));
   for (size_t c = 0; c < cols; ++c) g.colStart[c + 1] += g.colStart[c];
   std::vector<Key>().swap(keys);
-  // Three spare floats let a scan load four at a time up to the last point.
-  g.xs.resize(n + 3), g.ys.resize(n + 3), g.zs.resize(n + 3);
+  // Seven spare floats let a scan load four or eight at a time up to the last point.
+  g.xs.resize(n + 7), g.ys.resize(n + 7), g.zs.resize(n + 7);
   for (size_t q = 0; q < n; ++q) {
     const Eigen::Vector3f& p = map.points[idx[order[q]]];
     g.xs[q] = p.x(), g.ys[q] = p.y(), g.zs[q] = p.z();
@@ -187,24 +189,79 @@ inline size_t scan(const Grid& g, uint32_t j0, uint32_t j1, __m128 vx, __m128 vy
   return found;
 }
 
-// The block's points within limit2 of q, scanning only the cells whose box can hold such a point: d2x[a] is a
+// The ranges of sorted points of the block's cells whose box can hold a point within limit2 of q: d2x[a] is a
 // lower bound on the squared x distance from q to the points of cell column a (0 for its own), and so on.
-size_t withinBlock(const Grid& g, const Block& blk, float qx, float qy, float qz, const float* d2x,
-                   const float* d2y, const float* d2z, float limit2, float* sel) {
-  const __m128 vx = _mm_set1_ps(qx), vy = _mm_set1_ps(qy), vz = _mm_set1_ps(qz), vl = _mm_set1_ps(limit2);
-  size_t found = 0;
+int blockRanges(const Block& blk, const float* d2x, const float* d2y, const float* d2z, float limit2,
+                uint32_t (&range)[9][2]) {
+  int n = 0;
   for (int b = 0; b < 3; ++b) {
     if (d2y[b] > limit2) continue;
     for (int a = 0; a < 3; ++a) {
       const float xy = d2x[a] + d2y[b];
       if (xy > limit2) continue;
       const uint32_t* p = blk.p[b * 3 + a];
-      const uint32_t j0 = xy + d2z[0] <= limit2 ? p[0] : p[1];
-      const uint32_t j1 = xy + d2z[2] <= limit2 ? p[3] : p[2];
-      found = scan(g, j0, j1, vx, vy, vz, vl, sel, found);
+      range[n][0] = xy + d2z[0] <= limit2 ? p[0] : p[1];
+      range[n][1] = xy + d2z[2] <= limit2 ? p[3] : p[2];
+      ++n;
     }
   }
+  return n;
+}
+
+size_t withinBlock(const Grid& g, const Block& blk, float qx, float qy, float qz, const float* d2x,
+                   const float* d2y, const float* d2z, float limit2, float* sel) {
+  const __m128 vx = _mm_set1_ps(qx), vy = _mm_set1_ps(qy), vz = _mm_set1_ps(qz), vl = _mm_set1_ps(limit2);
+  uint32_t range[9][2];
+  const int n = blockRanges(blk, d2x, d2y, d2z, limit2, range);
+  size_t found = 0;
+  for (int r = 0; r < n; ++r) found = scan(g, range[r][0], range[r][1], vx, vy, vz, vl, sel, found);
   return found;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same scan eight points at a time where the processor has AVX2 (chosen at run time; the package targets
+// every x86-64). Without FMA enabled the compiler cannot fuse the multiply-adds, so every distance is the same
+// float as the four-wide scan's and the results are identical.
+__attribute__((target("avx2"))) size_t withinBlockAvx2(const Grid& g, const Block& blk, float qx, float qy, float qz,
+                                                        const float* d2x, const float* d2y, const float* d2z,
+                                                        float limit2, float* sel) {
+  const __m256 vx = _mm256_set1_ps(qx), vy = _mm256_set1_ps(qy), vz = _mm256_set1_ps(qz), vl = _mm256_set1_ps(limit2);
+  const float *xs = g.xs.data(), *ys = g.ys.data(), *zs = g.zs.data();
+  uint32_t range[9][2];
+  const int n = blockRanges(blk, d2x, d2y, d2z, limit2, range);
+  size_t found = 0;
+  for (int r = 0; r < n; ++r)
+    for (uint32_t j = range[r][0], j1 = range[r][1]; j < j1; j += 8) {
+      const __m256 dx = _mm256_sub_ps(_mm256_loadu_ps(xs + j), vx);
+      const __m256 dy = _mm256_sub_ps(_mm256_loadu_ps(ys + j), vy);
+      const __m256 dz = _mm256_sub_ps(_mm256_loadu_ps(zs + j), vz);
+      const __m256 d = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_add_ps(_mm256_mul_ps(dy, dy), _mm256_mul_ps(dz, dz)));
+      int mask = _mm256_movemask_ps(_mm256_cmp_ps(d, vl, _CMP_LE_OS));
+      if (j1 - j < 8) mask &= (1 << (j1 - j)) - 1;
+      if (mask == 0) continue;
+      alignas(32) float t[8];
+      _mm256_store_ps(t, d);
+      for (int b = 0; b < 8; ++b) sel[found] = t[b], found += (mask >> b) & 1;
+    }
+  return found;
+}
+
+bool cpuHasAvx2() {
+  __builtin_cpu_init();  // this runs in a static initialiser, possibly before libgcc's own
+  return __builtin_cpu_supports("avx2") != 0;
+}
+std::atomic<bool> gWideScan{cpuHasAvx2()};
+#else
+std::atomic<bool> gWideScan{false};
+#endif
+
+size_t withinBlockBest(const Grid& g, const Block& blk, float qx, float qy, float qz, const float* d2x,
+                       const float* d2y, const float* d2z, float limit2, float* sel) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (gWideScan.load(std::memory_order_relaxed))
+    return withinBlockAvx2(g, blk, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+#endif
+  return withinBlock(g, blk, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
 }
 
 // Every point within limit2 of q, from the cells [jx0, jx1] x [jy0, jy1] x [z0, z1] (the ball's bounding box).
@@ -305,12 +362,12 @@ void queryCell(const Grid& g, size_t cell, int ix, int iy, int k, Scratch& s, Do
     sideBounds(qx, cx, g.s, d2x), sideBounds(qy, cy, g.s, d2y), sideBounds(qz, cz, g.s, d2z);
     float* sel = s.sel.data();
     float limit2 = std::min(s.guess2, blockLimit2);
-    size_t found = withinBlock(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+    size_t found = withinBlockBest(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
     // k + 1 values: the query's own 0 is among them.
     const size_t want = size_t(k) + 1;
     while (found < want && limit2 < blockLimit2) {
       limit2 = std::min(grown(limit2, found, want, g.s), blockLimit2);
-      found = withinBlock(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+      found = withinBlockBest(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
     }
     // Past the block's reach: every cell the grown ball touches, until k points are inside it.
     while (found < want) {
@@ -358,6 +415,16 @@ void knnAll(const Map& map, const Indices& idx, int k, Progress& progress, const
 }
 
 }  // namespace
+
+bool setWideKnnScan(bool wide) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  const bool can = cpuHasAvx2();
+#else
+  const bool can = false;
+#endif
+  gWideScan.store(wide && can);
+  return wide && can;
+}
 
 void forEachKnn(const Map& map, const Indices& idx, int k, Progress& progress, const char* stage,
                 const std::function<void(size_t, const float*)>& done) {

@@ -23,6 +23,10 @@ double sampledOccupancy(const Map& map, const Indices& idx, double cellM, size_t
 // distances from point idx[p] to the other points of idx, ascending (d2.size() == k; k < idx.size()). Squared
 // distances are computed in float as dx*dx + (dy*dy + dz*dz), as Eigen's squaredNorm does. Runs in parallel in
 // fixed chunks: done must only write to slots of its own position. Throws Usage on bad indices or k, Input on NaN.
+// Whether the eight-wide (AVX2) distance scan is used where the processor has it (the default); the answers are
+// the same either way. Returns whether it is now in use. For tests that check both scans.
+bool setWideKnnScan(bool wide);
+
 void forEachKnn(const Map& map, const Indices& idx, int k, Progress& progress, const char* stage,
                 const std::function<void(size_t position, const float* d2)>& done);
 
