@@ -1,6 +1,7 @@
 // End-to-end: cropcloud-cli growth on the synthetic pasture at weeks 1-4 (seed 000's method, truth from the
 // generator's truth CSV), on a plot grid written by `plots`, and bad input giving exit codes and clear messages.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,7 +44,8 @@ struct Pasture {
 const Pasture& pasture() {
   static const Pasture p = [] {
     Pasture out;
-    out.dir = cc::test::scratchDir("cli_growth_pasture");
+    // One folder per process: ctest runs the tests sharing this fixture at the same time, in separate processes.
+    out.dir = cc::test::scratchDir("cli_growth_pasture_" + std::to_string(getpid()));
     std::string ignored;
     for (int w = 1; w <= 4; ++w) {
       const std::string m = out.dir + "/week" + std::to_string(w) + ".las";

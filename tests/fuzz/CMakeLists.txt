@@ -10,7 +10,8 @@ get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(CORE ${ROOT}/core/src)
 set(SAN -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g -O1)
 
-add_library(fuzz_common STATIC ${CORE}/common/error.cpp ${CORE}/common/progress.cpp ${CORE}/common/map.cpp)
+add_library(fuzz_common STATIC ${CORE}/common/error.cpp ${CORE}/common/progress.cpp ${CORE}/common/map.cpp
+            ${CORE}/common/threads.cpp)
 # The LAZ codec (io_laz): the LAS reader decodes LAZ through it, and fuzz_laz drives it directly.
 set(LAZ_CODEC arith_models arith_encoder int_codec item_common items_point10 items_point10_v1 items_point14 items_wavepacket
               item_common_enc items_point10_enc items_point14_enc chunk_table laz_source laz_vlr laz_decoder
