@@ -1,12 +1,23 @@
-// Test-side geometry for the plot tests, written independently of core's: area of the intersection of two convex
-// quadrilaterals by half-plane clipping, and the IoU built on it.
+// Test-side helpers for the plot tests: trial layouts, and geometry written independently of core's (area of the
+// intersection of two convex quadrilaterals by half-plane clipping, and the IoU built on it).
 #pragma once
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <vector>
 
+#include "cropcloud/synth.h"
+
 namespace cc::test {
+
+// A wheat-plots trial of rows x cols plots rotated by angleDeg, with the given seed and point count.
+inline WheatPlotsParams wheatLayout(uint64_t seed, int rows, int cols, double angleDeg, size_t points) {
+  WheatPlotsParams p;
+  p.common.seed = seed;
+  p.common.points = points;
+  p.rows = rows, p.cols = cols, p.angleDeg = angleDeg;
+  return p;
+}
 
 inline double shoelace(const std::vector<Eigen::Vector2d>& p) {
   double a = 0;

@@ -81,14 +81,6 @@ void expectGood(const Outcome& o, const WheatPlotsParams& wp) {
   EXPECT_LT(o.meanRelP99Error, 0.03);
 }
 
-WheatPlotsParams scene(uint64_t seed, int rows, int cols, double angleDeg, size_t points) {
-  WheatPlotsParams p;
-  p.common.seed = seed;
-  p.common.points = points;
-  p.rows = rows, p.cols = cols, p.angleDeg = angleDeg;
-  return p;
-}
-
 PlotDetectParams withCount(int n) {
   PlotDetectParams d;
   d.expectedCount = n;
@@ -97,7 +89,7 @@ PlotDetectParams withCount(int n) {
 }
 
 TEST(PlotsDetect, KentlandLike112PlotsMatchTruth) {
-  const WheatPlotsParams wp = scene(1, 14, 8, 4.0, 120000);
+  const WheatPlotsParams wp = test::wheatLayout(1, 14, 8, 4.0, 120000);
   const Outcome o = runScene(wp, withCount(112));
   expectGood(o, wp);
   EXPECT_EQ(o.det.grid.rows, 14);
@@ -111,35 +103,35 @@ TEST(PlotsDetect, KentlandLike112PlotsMatchTruth) {
 
 // The whole pipeline as the CLI runs it: the field's local ground model fitted to the map.
 TEST(PlotsDetect, WithTheFittedLocalGround) {
-  const WheatPlotsParams wp = scene(12, 8, 6, 6.0, 80000);
+  const WheatPlotsParams wp = test::wheatLayout(12, 8, 6, 6.0, 80000);
   expectGood(runScene(wp, withCount(48), "local"), wp);
 }
 
 TEST(PlotsDetect, TwentyPlotsUnrotatedNarrowGaps) {
-  WheatPlotsParams wp = scene(2, 4, 5, 0.0, 40000);
+  WheatPlotsParams wp = test::wheatLayout(2, 4, 5, 0.0, 40000);
   wp.gapLengthM = 0.5, wp.gapWidthM = 0.3;
   expectGood(runScene(wp, withCount(20)), wp);
 }
 
 TEST(PlotsDetect, Rotated45WideGaps) {
-  WheatPlotsParams wp = scene(3, 6, 6, 45.0, 60000);
+  WheatPlotsParams wp = test::wheatLayout(3, 6, 6, 45.0, 60000);
   wp.gapLengthM = 1.6, wp.gapWidthM = 1.0;
   expectGood(runScene(wp, withCount(36)), wp);
 }
 
 TEST(PlotsDetect, Rotated30SmallPlots) {
-  WheatPlotsParams wp = scene(4, 8, 6, 30.0, 60000);
+  WheatPlotsParams wp = test::wheatLayout(4, 8, 6, 30.0, 60000);
   wp.plotLengthM = 3.0, wp.plotWidthM = 1.2, wp.gapLengthM = 0.6, wp.gapWidthM = 0.25;
   expectGood(runScene(wp, withCount(48)), wp);
 }
 
 TEST(PlotsDetect, ThreeHundredPlotsRotated12) {
-  const WheatPlotsParams wp = scene(5, 20, 15, 12.0, 240000);
+  const WheatPlotsParams wp = test::wheatLayout(5, 20, 15, 12.0, 240000);
   expectGood(runScene(wp, withCount(300)), wp);
 }
 
 TEST(PlotsDetect, NegativeAngleAndCountEstimated) {
-  const WheatPlotsParams wp = scene(6, 7, 5, -17.0, 60000);
+  const WheatPlotsParams wp = test::wheatLayout(6, 7, 5, -17.0, 60000);
   PlotDetectParams dp;
   dp.kmeansSamplePoints = 30000;
   const Outcome o = runScene(wp, dp);
@@ -152,7 +144,7 @@ TEST(PlotsDetect, NegativeAngleAndCountEstimated) {
 // k below the plot count forces k-means to merge plots (pigeonhole: at least 8 clusters hold two plots), k above it
 // to split them; the grid must still find every plot.
 TEST(PlotsDetect, KMeansForcedToMergePlots) {
-  const WheatPlotsParams wp = scene(7, 10, 8, 8.0, 90000);
+  const WheatPlotsParams wp = test::wheatLayout(7, 10, 8, 8.0, 90000);
   PlotDetectParams dp = withCount(72);
   dp.kmeansSeed = 99;
   const Outcome o = runScene(wp, dp);
@@ -162,7 +154,7 @@ TEST(PlotsDetect, KMeansForcedToMergePlots) {
 }
 
 TEST(PlotsDetect, KMeansForcedToSplitPlots) {
-  const WheatPlotsParams wp = scene(8, 10, 8, 21.0, 90000);
+  const WheatPlotsParams wp = test::wheatLayout(8, 10, 8, 21.0, 90000);
   PlotDetectParams dp = withCount(95);
   dp.kmeansSeed = 12345;
   const Outcome o = runScene(wp, dp);
@@ -172,7 +164,7 @@ TEST(PlotsDetect, KMeansForcedToSplitPlots) {
 }
 
 TEST(PlotsDetect, LowNoiseP99MatchesNoiselessTruth) {
-  WheatPlotsParams wp = scene(9, 6, 5, 10.0, 60000);
+  WheatPlotsParams wp = test::wheatLayout(9, 6, 5, 10.0, 60000);
   wp.common.noiseM = 0.005;
   const Outcome o = runScene(wp, withCount(30));
   expectGood(o, wp);
@@ -180,7 +172,7 @@ TEST(PlotsDetect, LowNoiseP99MatchesNoiselessTruth) {
 }
 
 TEST(PlotsDetect, FixedRowsAndCols) {
-  const WheatPlotsParams wp = scene(10, 5, 6, 3.0, 50000);
+  const WheatPlotsParams wp = test::wheatLayout(10, 5, 6, 3.0, 50000);
   PlotDetectParams dp = withCount(30);
   dp.rows = 5, dp.cols = 6;
   const Outcome o = runScene(wp, dp);
@@ -190,7 +182,7 @@ TEST(PlotsDetect, FixedRowsAndCols) {
 }
 
 TEST(PlotsDetect, BadParametersAreClearErrors) {
-  const WheatPlotsScene s = makeWheatPlots(scene(11, 3, 4, 0.0, 20000));
+  const WheatPlotsScene s = makeWheatPlots(test::wheatLayout(11, 3, 4, 0.0, 20000));
   const GroundModel g = fitGroundByName(s.map, allIndices(s.map), "ransac-plane");
   PlotDetectParams dp;
   dp.expectedCount = 12;
@@ -258,7 +250,7 @@ TEST(PlotsDetectNote, BoxesMissingTheCanopyAreDoubtful) {
 TEST(PlotsDetectNote, CorrectDetectionOfLongPlotsCarriesNoSizeNote) {
   // 4 x 1.5 m plots (the Kentland trial): the detection is right, so no note may say the box size is doubtful.
   for (uint64_t seed : {1u, 2u}) {
-    WheatPlotsParams wp = scene(seed, 14, 8, 4.0, 120000);
+    WheatPlotsParams wp = test::wheatLayout(seed, 14, 8, 4.0, 120000);
     const WheatPlotsScene sc = makeWheatPlots(wp);
     const Eigen::Vector4d& gp = sc.groundPlane;
     const PlotDetection d = detectPlots(sc.map, planeModel(gp.head<3>(), gp.w(), "truth"), withCount(112));

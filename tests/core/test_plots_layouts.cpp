@@ -8,17 +8,10 @@
 #include <string>
 
 #include "plots_layout_util.h"
+#include "plots_test_util.h"
 
 namespace cc {
 namespace {
-
-WheatPlotsParams layout(uint64_t seed, int rows, int cols, double angleDeg, size_t points) {
-  WheatPlotsParams p;
-  p.common.seed = seed;
-  p.common.points = points;
-  p.rows = rows, p.cols = cols, p.angleDeg = angleDeg;
-  return p;
-}
 
 PlotDetectParams detectParams(int count) {
   PlotDetectParams d;
@@ -41,7 +34,7 @@ void expectTruth(const test::LayoutScore& s, const WheatPlotsParams& wp) {
 }
 
 TEST(PlotsLayouts, SingleRowOfTenPlots) {
-  const WheatPlotsParams wp = layout(3, 1, 10, 0.0, 30000);
+  const WheatPlotsParams wp = test::wheatLayout(3, 1, 10, 0.0, 30000);
   const test::LayoutScore s = test::scoreLayout(wp, detectParams(10));
   expectTruth(s, wp);
   EXPECT_EQ(s.det.grid.rows, 1);
@@ -49,14 +42,14 @@ TEST(PlotsLayouts, SingleRowOfTenPlots) {
 }
 
 TEST(PlotsLayouts, TwoRowsRotatedMinus60) {
-  const WheatPlotsParams wp = layout(3, 2, 12, -60.0, 40000);
+  const WheatPlotsParams wp = test::wheatLayout(3, 2, 12, -60.0, 40000);
   const test::LayoutScore s = test::scoreLayout(wp, detectParams(24));
   expectTruth(s, wp);
   EXPECT_NEAR(s.det.grid.rowPitchM, 1.9, 0.05);
 }
 
 TEST(PlotsLayouts, OnePlotPerRowCountEstimated) {
-  const WheatPlotsParams wp = layout(5, 12, 1, 15.0, 30000);
+  const WheatPlotsParams wp = test::wheatLayout(5, 12, 1, 15.0, 30000);
   const test::LayoutScore s = test::scoreLayout(wp, detectParams(0));
   expectTruth(s, wp);
   EXPECT_TRUE(s.det.countEstimated);
@@ -65,32 +58,32 @@ TEST(PlotsLayouts, OnePlotPerRowCountEstimated) {
 }
 
 TEST(PlotsLayouts, TwoByTwoCountEstimated) {
-  const WheatPlotsParams wp = layout(1, 2, 2, -45.0, 20000);
+  const WheatPlotsParams wp = test::wheatLayout(1, 2, 2, -45.0, 20000);
   const test::LayoutScore s = test::scoreLayout(wp, detectParams(0));
   expectTruth(s, wp);
   EXPECT_EQ(s.det.k, 4);
 }
 
 TEST(PlotsLayouts, NarrowAlleyOnOneRow) {
-  WheatPlotsParams wp = layout(3, 1, 6, 45.0, 30000);
+  WheatPlotsParams wp = test::wheatLayout(3, 1, 6, 45.0, 30000);
   wp.gapLengthM = 0.2;
   expectTruth(test::scoreLayout(wp, detectParams(6)), wp);
 }
 
 TEST(PlotsLayouts, SquarePlots) {
-  WheatPlotsParams wp = layout(2, 4, 6, 20.0, 40000);
+  WheatPlotsParams wp = test::wheatLayout(2, 4, 6, 20.0, 40000);
   wp.plotLengthM = 2.0, wp.plotWidthM = 2.0, wp.gapLengthM = 0.5, wp.gapWidthM = 0.5;
   expectTruth(test::scoreLayout(wp, detectParams(24)), wp);
 }
 
 TEST(PlotsLayouts, GapWiderThanThePlotsAcrossTwoRows) {
-  WheatPlotsParams wp = layout(2, 2, 6, 15.0, 30000);
+  WheatPlotsParams wp = test::wheatLayout(2, 2, 6, 15.0, 30000);
   wp.plotWidthM = 1.0, wp.gapWidthM = 2.0;
   expectTruth(test::scoreLayout(wp, detectParams(0)), wp);
 }
 
 TEST(PlotsLayouts, LongNarrowPlotsAcrossTheAxis) {
-  WheatPlotsParams wp = layout(3, 2, 8, -40.0, 40000);
+  WheatPlotsParams wp = test::wheatLayout(3, 2, 8, -40.0, 40000);
   wp.plotLengthM = 6.0, wp.plotWidthM = 1.0, wp.gapLengthM = 1.0, wp.gapWidthM = 0.3;
   expectTruth(test::scoreLayout(wp, detectParams(16)), wp);
 }
@@ -99,7 +92,7 @@ TEST(PlotsLayouts, AnglesOverTheHalfTurn) {
   int i = 0;
   for (double a : {-90.0, -67.0, -30.0, 0.0, 37.0, 60.0, 89.0}) {
     SCOPED_TRACE("angle " + std::to_string(a));
-    const WheatPlotsParams wp = layout(uint64_t(20 + i), 3, 4, a, 20000);
+    const WheatPlotsParams wp = test::wheatLayout(uint64_t(20 + i), 3, 4, a, 20000);
     expectTruth(test::scoreLayout(wp, detectParams(i % 2 ? 0 : 12)), wp);
     ++i;
   }
@@ -108,7 +101,7 @@ TEST(PlotsLayouts, AnglesOverTheHalfTurn) {
 // No alley along the rows: plots touch there. With the count (or rows and cols) the rows are divided evenly (the boxes include the
 // neighbours' edge returns, so p99 is not held to the bar); without it one long plot per row, and a note.
 TEST(PlotsLayouts, TouchingPlotsAreDividedByTheCountOrReported) {
-  WheatPlotsParams wp = layout(2, 4, 4, -5.0, 30000);
+  WheatPlotsParams wp = test::wheatLayout(2, 4, 4, -5.0, 30000);
   wp.gapLengthM = 0;
   const test::LayoutScore s = test::scoreLayout(wp, detectParams(16));
   EXPECT_EQ(s.plots, 16u);
