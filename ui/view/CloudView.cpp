@@ -5,6 +5,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QTimer>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <vtkAxesActor.h>
@@ -194,8 +195,45 @@ void CloudView::resetView() {
       (1 - legendMargin()) * std::max(1.0, static_cast<double>(width())) / std::max(1, height());
   if (!top_) cam->Zoom(1.5 * std::min(1.0, aspect / 1.6));
   if (top_ && hasMap) cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
+  if (!top_ && hasMap) fitBoundsInView(b);
   renderer_->ResetCameraClippingRange();
   requestRender();
+}
+
+void CloudView::fitBoundsInView(const Bounds& b) {
+  // The zoom above fits the bounding sphere, which leaves a flat field small in the lower half of an oblique
+  // view. Here the 8 corners of the map's box are projected and the camera panned and zoomed until their
+  // outline fills the part of the view the legend leaves free (two rounds: perspective is not linear).
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const int* size = renderWindow()->GetSize();
+  const double W = size[0], H = size[1];
+  if (W < 32 || H < 32) return;  // not laid out yet: keep the sphere fit
+  const double usableW = W * (1 - legendMargin());
+  for (int round = 0; round < 2; ++round) {
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int c = 0; c < 8; ++c) {
+      renderer_->SetWorldPoint(c & 1 ? b.max.x() : b.min.x(), c & 2 ? b.max.y() : b.min.y(),
+                               c & 4 ? b.max.z() : b.min.z(), 1.0);
+      renderer_->WorldToDisplay();
+      double d[3];
+      renderer_->GetDisplayPoint(d);
+      x0 = std::min(x0, d[0]), x1 = std::max(x1, d[0]), y0 = std::min(y0, d[1]), y1 = std::max(y1, d[1]);
+    }
+    if (!(x1 > x0) || !(y1 > y0) || !std::isfinite(x0 + x1 + y0 + y1)) return;
+    // Pan: the outline's centre onto the free part's centre, at the focal point's depth.
+    double fp[3], pos[3], up[3];
+    cam->GetFocalPoint(fp), cam->GetPosition(pos), cam->GetViewUp(up);
+    const Eigen::Vector3d f(fp[0], fp[1], fp[2]), e(pos[0], pos[1], pos[2]), u0(up[0], up[1], up[2]);
+    const Eigen::Vector3d dir = (f - e).normalized();
+    const Eigen::Vector3d right = dir.cross(u0).normalized(), upv = right.cross(dir);
+    const double perPixel = 2 * std::tan(cam->GetViewAngle() * M_PI / 360.0) * (f - e).norm() / H;
+    const double dx = usableW / 2 - (x0 + x1) / 2, dy = H / 2 - (y0 + y1) / 2;
+    const Eigen::Vector3d shift = -(dx * right + dy * upv) * perPixel;
+    const Eigen::Vector3d f2 = f + shift, e2 = e + shift;
+    cam->SetFocalPoint(f2.data());
+    cam->SetPosition(e2.data());
+    cam->Zoom(std::clamp(std::min(0.92 * usableW / (x1 - x0), 0.85 * H / (y1 - y0)), 0.5, 4.0));
+  }
 }
 
 void CloudView::setPointSize(double px) {

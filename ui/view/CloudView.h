@@ -63,6 +63,7 @@ class CloudView : public QVTKOpenGLNativeWidget {
   static constexpr double kLegendMargin = 0.13;
   double legendMargin() const;
   void applyLegendMargin();
+  void fitBoundsInView(const Bounds& b);
   double worldPerPixelAt(double depth) const;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkScalarBarActor> legend_;
