@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "test_util.h"
 #include "cropcloud/error.h"
 #include "cropcloud/growth.h"
 #include "cropcloud/synth.h"
@@ -11,15 +12,7 @@
 using namespace cc;
 
 namespace {
-ErrorKind kindOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.kind();
-  }
-  ADD_FAILURE() << "no cc::Error thrown";
-  return ErrorKind::Cancelled;
-}
+ErrorKind kindOf(const std::function<void()>& f) { return test::errorKindOf(f); }
 
 Region swardRegion(const PastureScene& s) {
   Region r;

@@ -12,15 +12,7 @@
 using namespace cc;
 
 namespace {
-ErrorKind kindOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.kind();
-  }
-  ADD_FAILURE() << "no cc::Error thrown";
-  return ErrorKind::Cancelled;
-}
+ErrorKind kindOf(const std::function<void()>& f) { return test::errorKindOf(f); }
 
 // A one-point LAS file whose header's creation day/year (bytes 90-93) are overwritten.
 std::string lasWithDate(const std::string& dir, const std::string& name, uint16_t day, uint16_t year) {

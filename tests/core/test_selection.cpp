@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "test_util.h"
 #include "cropcloud/error.h"
 #include "cropcloud/selection.h"
 
@@ -32,14 +33,7 @@ std::vector<Eigen::Vector2d> square(double x0, double y0, double x1, double y1) 
 
 GroundModel floorOf(const Map& m) { return planeModel({0, 0, 1}, -(100.0 - m.offset.z()), "zref"); }
 
-ErrorKind kindOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.kind();
-  }
-  return ErrorKind::Cancelled;  // "did not throw" (no routine here throws Cancelled)
-}
+ErrorKind kindOf(const std::function<void()>& f) { return test::errorKindOf(f); }
 
 TEST(Selection, StatisticsAndPlantsOfAHandBuiltMap) {
   const Map m = handMap();

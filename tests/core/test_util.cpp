@@ -1,5 +1,6 @@
 #include "core/test_util.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -31,6 +32,16 @@ int runCli(const std::string& dir, const std::string& args, std::string& out) {
   const int status = std::system(cmd.c_str());
   out = slurpFile(dir + "/out.txt");
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+ErrorKind errorKindOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.kind();
+  }
+  ADD_FAILURE() << "no cc::Error thrown";
+  return ErrorKind::Cancelled;
 }
 
 std::string sharedData(const std::string& sub) {

@@ -1,7 +1,10 @@
 // Helpers shared by the tests: scratch folders and the optional third-party data of ../shared.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "cropcloud/error.h"
 
 namespace cc::test {
 
@@ -16,6 +19,9 @@ int runCli(const std::string& dir, const std::string& args, std::string& out);
 std::vector<std::vector<std::string>> readCsvFile(const std::string& path);
 // ../shared/data/<sub> if it exists, else "" (tests then GTEST_SKIP with a message).
 std::string sharedData(const std::string& sub);
+
+// The kind of the cc::Error that f throws; a test failure and ErrorKind::Cancelled when it throws none.
+ErrorKind errorKindOf(const std::function<void()>& f);
 
 }  // namespace cc::test
 
