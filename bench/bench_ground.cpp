@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
 
   cc::Map voxels;
   {
-    const double ms = timeMs([&] { voxels = cc::voxelGrid(field, all, {0.05}); });
+    const double ms = timeMs([&] { voxels = cc::voxelGrid(field, cc::VoxelGridParams{0.05}); });
     row("cropcloud voxelGrid 0.05", ms, n,
       std::to_string(voxels.size()) + " voxels");
   };

@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
 
   const Stopwatch total;
   sw = Stopwatch();
-  const cc::Map vox = cc::voxelGrid(map, cc::allIndices(map), {0.05});
+  const cc::Map vox = cc::voxelGrid(map, cc::VoxelGridParams{0.05});
   map = cc::Map();  // a batch pipeline keeps only what its next stage needs: the voxels
   const Stage sVox{sw.wallMs(), sw.cpuMsSince()};
   report("voxel grid 0.05 m", sVox, std::to_string(vox.size()) + " voxels");

@@ -48,7 +48,7 @@ void addConvert(CLI::App& app, Runner& run) {
       }
       if (o->voxel != 0) {
         if (m.empty()) throwInput(o->in, "no points left to down-sample");
-        m = voxelGrid(m, allIndices(m), {o->voxel}, progress);
+        m = voxelGrid(m, VoxelGridParams{o->voxel}, progress);
         std::cerr << "voxel grid: " << m.size() << " voxels\n";
       }
       if (o->recentre && !m.empty()) {

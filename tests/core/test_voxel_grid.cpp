@@ -14,6 +14,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
 #include "cropcloud/threads.h"
+#include "filters/voxel_grid.h"
 
 namespace cc {
 namespace {
@@ -36,7 +37,9 @@ Map fieldCloud(size_t n, uint32_t seed) {
   return m;
 }
 
-void expectMatchesGrouping(const Map& m, const Indices& idx, double leaf, const std::string& what) {
+// wholeMap: idx is every point and the index-free whole-map call is checked instead.
+void expectMatchesGrouping(const Map& m, const Indices& idx, double leaf, const std::string& what,
+                           bool wholeMap = false) {
   std::vector<std::tuple<long, long, long>> cell(idx.size());
   for (size_t k = 0; k < idx.size(); ++k) {
     const Eigen::Vector3d c = (m.points[idx[k]].cast<double>() / leaf).array().floor();
@@ -45,7 +48,7 @@ void expectMatchesGrouping(const Map& m, const Indices& idx, double leaf, const 
   std::vector<size_t> order(idx.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cell[a] < cell[b]; });
-  const Map out = voxelGrid(m, idx, {leaf});
+  const Map out = wholeMap ? voxelGrid(m, VoxelGridParams{leaf}) : voxelGrid(m, idx, {leaf});
   size_t v = 0;
   for (size_t a = 0; a < order.size(); ++v) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -88,6 +91,32 @@ TEST(VoxelGridEquivalence, EverySelectionKindAndKeyWidthMatchesAStableGrouping) 
   }
 }
 
+TEST(VoxelGridEquivalence, TheWholeMapCallMatchesAStableGrouping) {
+  const Map small = fieldCloud(4000, 3);
+  for (double leaf : {0.02, 0.3, 1e-4})
+    expectMatchesGrouping(small, allIndices(small), leaf, "whole map, leaf " + std::to_string(leaf), true);
+  const Map large = fieldCloud(400000, 5);
+  expectMatchesGrouping(large, allIndices(large), 0.05, "whole map of several pieces", true);
+}
+
+// Large selections sort in two rounds of bucket ranges; lowered thresholds run them here, including a round
+// boundary inside the first bucket range and rounds of very unequal sizes (a few far points).
+TEST(VoxelGridEquivalence, SelectionsSortedInTwoRoundsMatchAStableGrouping) {
+  const Map m = fieldCloud(400000, 11);
+  const Selections s = selectionsOf(m, 12);
+  for (size_t oneRound : {size_t(1000), size_t(300000)}) {
+    const size_t before = detail::setVoxelOneRoundPoints(oneRound);
+    const std::string r = " (one round up to " + std::to_string(oneRound) + ")";
+    expectMatchesGrouping(m, s.all, 0.05, "all" + r);
+    expectMatchesGrouping(m, s.all, 0.05, "whole map" + r, true);
+    expectMatchesGrouping(m, s.increasing, 0.02, "increasing" + r);
+    expectMatchesGrouping(m, s.shuffled, 0.02, "shuffled" + r);
+    const Map tiny = fieldCloud(3000, 13);
+    expectMatchesGrouping(tiny, allIndices(tiny), 0.3, "tiny" + r, true);
+    detail::setVoxelOneRoundPoints(before);
+  }
+}
+
 TEST(VoxelGridEquivalence, CloudsOfSeveralParallelPiecesMatchAStableGrouping) {
   const Map m = fieldCloud(400000, 5);
   const Selections s = selectionsOf(m, 6);
@@ -111,7 +140,14 @@ TEST(VoxelGridThreads, SameBitsOnOneTwoAndThreeThreads) {
       const Map two = voxelGrid(m, *idx, {leaf});
       setMaxThreads(3);
       const Map three = voxelGrid(m, *idx, {leaf});
+      const size_t before = detail::setVoxelOneRoundPoints(1000);
+      const Map rounds = voxelGrid(m, *idx, {leaf});
+      setMaxThreads(1);
+      const Map roundsOne = voxelGrid(m, *idx, {leaf});
+      detail::setVoxelOneRoundPoints(before);
       setMaxThreads(0);
+      EXPECT_TRUE(sameBits(one, rounds)) << "leaf " << leaf << ", two rounds";
+      EXPECT_TRUE(sameBits(one, roundsOne)) << "leaf " << leaf << ", two rounds on one thread";
       EXPECT_GT(one.size(), 100000u);
       EXPECT_TRUE(sameBits(one, two)) << "leaf " << leaf;
       EXPECT_TRUE(sameBits(one, three)) << "leaf " << leaf;

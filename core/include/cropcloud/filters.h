@@ -21,6 +21,8 @@ struct VoxelGridParams {
 // output is ordered by voxel (x fastest, then y, then z). Offset and metadata are kept. O(n) (radix sort).
 Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params = {},
               Progress& progress = noProgress());
+// The same for every point of the map, without an index array (4 bytes a point less for a whole map).
+Map voxelGrid(const Map& map, const VoxelGridParams& params, Progress& progress = noProgress());
 
 // A box in the local frame: centre, half sizes along its own axes, rotated by yawRad about +z (counter-
 // clockwise). zUnbounded ignores z (a prism over the whole height, as seed 000 extends plot boxes vertically).

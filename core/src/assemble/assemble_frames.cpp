@@ -78,7 +78,7 @@ Map assembleFrames(const std::vector<SensorFrames>& sensors, const PlatformMotio
   }
   out.extra.push_back(std::move(frameField));
   out.extra.push_back(std::move(sensorField));
-  if (params.voxelM > 0) out = voxelGrid(out, allIndices(out), {params.voxelM}, progress);
+  if (params.voxelM > 0) out = voxelGrid(out, VoxelGridParams{params.voxelM}, progress);
   return out;
 }
 

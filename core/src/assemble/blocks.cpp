@@ -82,7 +82,7 @@ BlockStitchResult stitchBlocks(const std::vector<Map>& blocks, const BlockStitch
     append(res.map, blocks[k], r.transform, double(k));
     prevAlong = along(blocks[k], r.transform, axis);
   }
-  if (p.voxelM > 0) res.map = voxelGrid(res.map, allIndices(res.map), {p.voxelM}, progress);
+  if (p.voxelM > 0) res.map = voxelGrid(res.map, VoxelGridParams{p.voxelM}, progress);
   return res;
 }
 

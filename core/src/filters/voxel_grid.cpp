@@ -2,16 +2,21 @@
 // buckets by the key's top bits, each bucket is then radix-sorted in cache and averaged. Both run in fixed pieces
 // on the core's threads; a sort has one answer and every voxel is summed by one thread in selection order, so the
 // result is the same for any thread count. Keys too wide to pack with the point take the plain pair sort.
+// Memory (issue 3: <= 32 bytes a point for the whole pipeline): a whole map needs no index array, and a large
+// selection is sorted in two rounds of bucket ranges, so the 8-byte words exist for only half of it at a time.
 #include <xmmintrin.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <type_traits>
 
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
 #include "common/huge_pages.h"
 #include "filters/point_grid.h"
 #include "filters/radix_sort.h"
+#include "filters/voxel_grid.h"
 
 namespace cc {
 namespace {
@@ -23,6 +28,18 @@ constexpr size_t kPiece = size_t(1) << 18;
 constexpr int kTopBits = 12;
 // How many words ahead the averaging loop prefetches the points it will gather.
 constexpr size_t kAhead = 16;
+// Selections up to this many points sort in one round; larger ones in two, each over about half the words. The
+// second round costs one more pass computing every point's key (a few per cent of the call).
+std::atomic<size_t> gOneRoundPoints{size_t(1) << 21};
+
+// Every point of the map in order: what the whole-map call sorts, without an index array.
+struct AllPoints {
+  size_t n;
+  size_t size() const { return n; }
+  bool empty() const { return n == 0; }
+  uint32_t back() const { return uint32_t(n - 1); }
+  uint32_t operator[](size_t k) const { return uint32_t(k); }
+};
 
 // floor(v * inv) as an integer, for |v * inv| < 2^62 (the caller bounds it by 1e9): truncation, then one down for
 // negative non-integers. The same double product as std::floor would see, without a libm call per coordinate.
@@ -50,7 +67,8 @@ struct PieceScan {
   bool increasing = true;
 };
 
-PieceScan scanPiece(const Map& map, const Indices& idx, size_t b, size_t e) {
+template <class Sel>
+PieceScan scanPiece(const Map& map, const Sel& idx, size_t b, size_t e) {
   PieceScan s;
   uint32_t prev = b > 0 ? idx[b - 1] : 0;
   for (size_t k = b; k < e; ++k) {
@@ -98,9 +116,25 @@ struct Voxels {
   std::unique_ptr<uint32_t[]> first;  // map index of each voxel's first point, when attributes are wanted
 };
 
+// Cuts buckets [0, buckets) into `rounds` consecutive ranges of about equal word counts (start: each bucket's
+// first word, start[buckets] = n). Returns the range bounds, first 0 and last buckets.
+std::vector<size_t> roundRanges(const std::vector<size_t>& start, size_t buckets, int rounds) {
+  const size_t n = start[buckets];
+  std::vector<size_t> bound{0};
+  for (int r = 1; r < rounds; ++r) {
+    const size_t want = n / size_t(rounds) * size_t(r);
+    size_t b = size_t(std::upper_bound(start.begin(), start.begin() + long(buckets) + 1, want) - start.begin());
+    if (b > 0 && want - start[b - 1] <= (b <= buckets ? start[b] : n) - want) --b;
+    bound.push_back(std::clamp(b, bound.back(), buckets));
+  }
+  bound.push_back(buckets);
+  return bound;
+}
+
 // Words are key << payloadBits | payload, payload the map index (selection increasing) or the selection position:
 // either way ascending payload within a key is selection order, and every word is distinct.
-Voxels voxelsPacked(const Map& map, const Indices& idx, const CellKey& keyOf, int bits, bool increasing,
+template <class Sel>
+Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bits, bool increasing,
                     int payloadBits, bool wantFirst, Progress& progress) {
   const size_t n = idx.size();
   const uint64_t payloadMask = (uint64_t(1) << payloadBits) - 1;
@@ -130,81 +164,100 @@ Voxels voxelsPacked(const Map& map, const Indices& idx, const CellKey& keyOf, in
     }
   }
   start[buckets] = n;
-  std::unique_ptr<uint64_t[]> words = detail::freshArray<uint64_t>(n);
-  detail::parallelFor(
-      pieces,
-      [&](size_t c0, size_t c1) {
-        for (size_t c = c0; c < c1; ++c) {
-          uint32_t* h = count.data() + c * buckets;
-          for (size_t k = c * kPiece; k < pieceEnd(c); ++k) {
-            const uint64_t key = keyOf(map.points[idx[k]]);
-            words[h[key >> below]++] = key << payloadBits | (increasing ? idx[k] : k);
-          }
-        }
-      },
-      1);
-  count = {};
-  progress.check(0.45, "voxel grid");
+  progress.check(0.3, "voxel grid");
 
-  // Tasks of whole buckets with enough words each to be worth a hand-off; runs of a key never cross buckets.
-  std::vector<size_t> taskBucket{0};
-  const size_t target = std::max(kPiece / 4, n / 64);
-  for (size_t b = 0, since = 0; b < buckets; ++b) {
-    since += start[b + 1] - start[b];
-    if (since >= target || b + 1 == buckets) taskBucket.push_back(b + 1), since = 0;
-  }
-  const size_t tasks = taskBucket.size() - 1;
-  std::vector<size_t> voxelsIn(tasks);
-  detail::parallelFor(
-      tasks,
-      [&](size_t t0, size_t t1) {
-        detail::RadixScratch scratch;
-        for (size_t t = t0; t < t1; ++t) {
-          for (size_t b = taskBucket[t]; b < taskBucket[t + 1]; ++b)
-            detail::radixSortWords(words.get() + start[b], start[b + 1] - start[b], payloadBits, scratch);
-          size_t v = 0;
-          const size_t a = start[taskBucket[t]], e = start[taskBucket[t + 1]];
-          for (size_t s = a; s < e; ++s) v += s == a || (words[s] >> payloadBits) != (words[s - 1] >> payloadBits);
-          voxelsIn[t] = v;
-        }
-      },
-      1);
-  progress.check(0.7, "voxel grid");
-
-  std::vector<size_t> firstVoxel(tasks + 1, 0);
-  for (size_t t = 0; t < tasks; ++t) firstVoxel[t + 1] = firstVoxel[t] + voxelsIn[t];
-  Voxels out;
-  detail::reserveHuge(out.points, firstVoxel[tasks]);
-  out.points.resize(firstVoxel[tasks]);
-  if (wantFirst) out.first = detail::freshArray<uint32_t>(firstVoxel[tasks]);
+  const std::vector<size_t> rounds = roundRanges(start, buckets, n > gOneRoundPoints.load() ? 2 : 1);
+  size_t cap = 0;
+  for (size_t r = 0; r + 1 < rounds.size(); ++r) cap = std::max(cap, start[rounds[r + 1]] - start[rounds[r]]);
+  // One spare word per piece: the scatter of a round writes other rounds' words there, branch-free and race-free.
+  std::unique_ptr<uint64_t[]> words = detail::freshArray<uint64_t>(cap + pieces);
   const uint64_t* w = words.get();
   auto keyAt = [w, payloadBits](size_t s) { return w[s] >> payloadBits; };
-  detail::parallelFor(
-      tasks,
-      [&](size_t t0, size_t t1) {
-        for (size_t t = t0; t < t1; ++t) {
-          const size_t a = start[taskBucket[t]], e = start[taskBucket[t + 1]];
-          if (increasing) {
-            averageRuns(map, a, e, firstVoxel[t], keyAt, [&](size_t s) { return uint32_t(w[s] & payloadMask); },
-                        out.points.data(), out.first.get());
-          } else {
-            averageRuns(
-                map, a, e, firstVoxel[t], keyAt,
-                [&](size_t s) {
-                  if (s + 2 * kAhead < e)
-                    _mm_prefetch(reinterpret_cast<const char*>(&idx[w[s + 2 * kAhead] & payloadMask]), _MM_HINT_T0);
-                  return idx[w[s] & payloadMask];
-                },
-                out.points.data(), out.first.get());
+
+  // Voxels are at most the points; the reservation is address space until the rounds write into it.
+  Voxels out;
+  detail::reserveHuge(out.points, rounds.size() > 2 ? n : 0);
+  if (wantFirst) out.first = detail::freshArray<uint32_t>(n);
+  for (size_t r = 0; r + 1 < rounds.size(); ++r) {
+    const size_t b0 = rounds[r], b1 = rounds[r + 1], base = start[b0], m = start[b1] - base;
+    if (m == 0) continue;
+    detail::parallelFor(
+        pieces,
+        [&](size_t c0, size_t c1) {
+          for (size_t c = c0; c < c1; ++c) {
+            uint32_t* h = count.data() + c * buckets;
+            const size_t spare = cap + c;
+            for (size_t k = c * kPiece; k < pieceEnd(c); ++k) {
+              const uint64_t key = keyOf(map.points[idx[k]]);
+              const size_t b = size_t(key >> below);
+              const bool in = b - b0 < b1 - b0;
+              words[in ? h[b] - base : spare] = key << payloadBits | (increasing ? idx[k] : k);
+              h[b] += in;
+            }
           }
-        }
-      },
-      1);
+        },
+        1);
+    progress.check(0.3 + 0.6 * (double(r) + 0.3) / double(rounds.size() - 1), "voxel grid");
+
+    // Tasks of whole buckets with enough words each to be worth a hand-off; runs of a key never cross buckets.
+    std::vector<size_t> taskBucket{b0};
+    const size_t target = std::max(kPiece / 4, m / 64);
+    for (size_t b = b0, since = 0; b < b1; ++b) {
+      since += start[b + 1] - start[b];
+      if (since >= target || b + 1 == b1) taskBucket.push_back(b + 1), since = 0;
+    }
+    const size_t tasks = taskBucket.size() - 1;
+    std::vector<size_t> voxelsIn(tasks);
+    detail::parallelFor(
+        tasks,
+        [&](size_t t0, size_t t1) {
+          detail::RadixScratch scratch;
+          for (size_t t = t0; t < t1; ++t) {
+            for (size_t b = taskBucket[t]; b < taskBucket[t + 1]; ++b)
+              detail::radixSortWords(words.get() + start[b] - base, start[b + 1] - start[b], payloadBits, scratch);
+            size_t v = 0;
+            const size_t a = start[taskBucket[t]] - base, e = start[taskBucket[t + 1]] - base;
+            for (size_t s = a; s < e; ++s) v += s == a || keyAt(s) != keyAt(s - 1);
+            voxelsIn[t] = v;
+          }
+        },
+        1);
+    progress.check(0.3 + 0.6 * (double(r) + 0.7) / double(rounds.size() - 1), "voxel grid");
+
+    std::vector<size_t> firstVoxel(tasks + 1, out.points.size());
+    for (size_t t = 0; t < tasks; ++t) firstVoxel[t + 1] = firstVoxel[t] + voxelsIn[t];
+    if (out.points.capacity() == 0) detail::reserveHuge(out.points, firstVoxel[tasks]);
+    out.points.resize(firstVoxel[tasks]);
+    detail::parallelFor(
+        tasks,
+        [&](size_t t0, size_t t1) {
+          for (size_t t = t0; t < t1; ++t) {
+            const size_t a = start[taskBucket[t]] - base, e = start[taskBucket[t + 1]] - base;
+            if (std::is_same_v<Sel, AllPoints> || increasing) {
+              averageRuns(map, a, e, firstVoxel[t], keyAt, [&](size_t s) { return uint32_t(w[s] & payloadMask); },
+                          out.points.data(), out.first.get());
+            } else {
+              averageRuns(
+                  map, a, e, firstVoxel[t], keyAt,
+                  [&](size_t s) {
+                    if constexpr (!std::is_same_v<Sel, AllPoints>)
+                      if (s + 2 * kAhead < e)
+                        _mm_prefetch(reinterpret_cast<const char*>(&idx[w[s + 2 * kAhead] & payloadMask]),
+                                     _MM_HINT_T0);
+                    return idx[w[s] & payloadMask];
+                  },
+                  out.points.data(), out.first.get());
+            }
+          }
+        },
+        1);
+  }
   return out;
 }
 
 // Keys wider than 64 bits minus the payload: a stable sort of (key, selection position) pairs.
-Voxels voxelsWide(const Map& map, const Indices& idx, const CellKey& keyOf, int bits, bool wantFirst,
+template <class Sel>
+Voxels voxelsWide(const Map& map, const Sel& idx, const CellKey& keyOf, int bits, bool wantFirst,
                   Progress& progress) {
   std::vector<uint64_t> keys(idx.size());
   std::vector<uint32_t> order(idx.size());
@@ -234,9 +287,8 @@ void pickFirst(const std::vector<T>& src, const uint32_t* first, size_t voxels, 
   });
 }
 
-}  // namespace
-
-Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params, Progress& progress) {
+template <class Sel>
+Map voxelGridOf(const Map& map, const Sel& idx, const VoxelGridParams& params, Progress& progress) {
   if (!(params.leafM > 0) || !std::isfinite(params.leafM))
     throwUsage("--voxel", "the voxel size must be a positive number of metres", "e.g. 0.05");
   if (idx.empty()) throwUsage("selection", "the selection is empty; nothing to down-sample");
@@ -308,6 +360,21 @@ Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params,
   }
   progress.check(1.0, "voxel grid");
   return out;
+}
+
+}  // namespace
+
+size_t detail::setVoxelOneRoundPoints(size_t points) { return gOneRoundPoints.exchange(points); }
+
+Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params, Progress& progress) {
+  return voxelGridOf(map, idx, params, progress);
+}
+
+Map voxelGrid(const Map& map, const VoxelGridParams& params, Progress& progress) {
+  if (map.empty()) throwUsage("selection", "the map has no points; nothing to down-sample");
+  if (map.size() > size_t(UINT32_MAX) + 1)
+    throwUsage("selection", "the map has more points than a selection can index (2^32)");
+  return voxelGridOf(map, AllPoints{map.size()}, params, progress);
 }
 
 }  // namespace cc
