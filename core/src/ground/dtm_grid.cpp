@@ -78,16 +78,13 @@ void filterLines(const std::vector<float>& in, std::vector<float>& out, int n, i
 }
 }  // namespace
 
-Raster squareFilter(const Raster& r, int h, bool takeMin) {
+void squareFilter(const Raster& r, int h, bool takeMin, Raster& out, FilterScratch& s) {
   // Rows, then columns as rows of the transposed raster: striding down columns misses the cache on every cell.
-  std::vector<float> rows, t, cols;
-  filterLines(r.v, rows, r.nx, r.ny, h, takeMin);
-  transpose(rows, r.nx, r.ny, t);
-  filterLines(t, cols, r.ny, r.nx, h, takeMin);
-  Raster out;
+  filterLines(r.v, s.rows, r.nx, r.ny, h, takeMin);
+  transpose(s.rows, r.nx, r.ny, s.t);
+  filterLines(s.t, s.cols, r.ny, r.nx, h, takeMin);
   out.nx = r.nx, out.ny = r.ny;
-  transpose(cols, r.ny, r.nx, out.v);
-  return out;
+  transpose(s.cols, r.ny, r.nx, out.v);
 }
 
 }  // namespace cc::detail

@@ -18,7 +18,12 @@ struct Raster {
 
 // Fills every NaN cell from the known ones (unchanged). A raster with no known cell is left as it is.
 void fillGaps(Raster& r);
-// Square min (erode) or max (dilate) filter with half width h cells; NaN-free input.
-Raster squareFilter(const Raster& r, int h, bool takeMin);
+// Buffers of squareFilter, kept by a caller that filters many times: fresh pages for every pass of a progressive
+// opening cost more than the filtering (page faults and zeroing of a few megabytes each).
+struct FilterScratch {
+  std::vector<float> rows, t, cols;
+};
+// Square min (erode) or max (dilate) filter with half width h cells into out (not r); NaN-free input.
+void squareFilter(const Raster& r, int h, bool takeMin, Raster& out, FilterScratch& scratch);
 
 }  // namespace cc::detail

@@ -11,6 +11,8 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
+#include "common/huge_pages.h"
+#include "common/parallel.h"
 #include "filters/point_grid.h"
 #include "ground/dtm_grid.h"
 #include "ground/plane_fit.h"
@@ -62,19 +64,18 @@ struct CellPoints {
 CellPoints groupByCell(const Map& map, const Indices& idx, const Frame& f) {
   const size_t cells = size_t(f.nx) * f.ny;
   CellPoints g;
-  std::vector<uint32_t> cellOf(idx.size());
-  detail::parallelFor(idx.size(), [&](size_t a, size_t b) {
-    for (size_t k = a; k < b; ++k) {
-      const auto& p = map.points[idx[k]];
-      cellOf[k] = uint32_t(size_t(f.cellY(p.y())) * f.nx + f.cellX(p.x()));
-    }
-  });
+  // Cells are computed twice (count, then place) rather than kept: 4 bytes a point less at the peak.
+  auto cellOf = [&](uint32_t i) {
+    const auto& p = map.points[i];
+    return size_t(f.cellY(p.y())) * f.nx + f.cellX(p.x());
+  };
   g.start.assign(cells + 1, 0);
-  for (uint32_t c : cellOf) ++g.start[c + 1];
+  for (uint32_t i : idx) ++g.start[cellOf(i) + 1];
   for (size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+  detail::reserveHuge(g.pts, idx.size());
   g.pts.resize(idx.size());
   std::vector<uint32_t> fill(g.start.begin(), g.start.end() - 1);
-  for (size_t k = 0; k < idx.size(); ++k) g.pts[fill[cellOf[k]]++] = map.points[idx[k]];
+  for (uint32_t i : idx) g.pts[fill[cellOf(i)]++] = map.points[i];
   return g;
 }
 
@@ -113,70 +114,89 @@ constexpr double kBandSigmas = 3;  // candidates for the node planes: within 3 s
 // plane's tilt; a 3 x 3 patch evenly covered has about 0.75.
 constexpr double kMinSpreadCells2 = 0.02;
 
-// Node values from least-squares planes through the candidates (residual within [-lo, hi] of the current
-// surface) of the 3 x 3 cells around each node; nodes with too few candidates keep the current value.
-// mom is scratch of the caller's (cells x 9), reused across passes: fresh pages cost more than the sums here.
-Raster refineNodes(const CellPoints& cp, const Frame& f, const Raster& dtm, double lo, double hi,
-                   std::vector<std::array<double, 9>>& mom) {
-  mom.resize(size_t(f.nx) * f.ny);  // per cell: n, sx, sy, sz, sxx, sxy, syy, sxz, syz
-  forCellRows(f, [&](size_t c0, size_t c1) {
-    for (size_t c = c0; c < c1; ++c) {
-      auto& m = mom[c];
-      m.fill(0.0);
-      const int ci = int(c % size_t(f.nx)), cj = int(c / size_t(f.nx));
-      for (uint32_t q = cp.start[c]; q < cp.start[c + 1]; ++q) {
-        const auto& p = cp.pts[q];
-        const double res = p.z() - bilinear(dtm, f, p.x(), p.y());
-        if (res < -lo || res > hi) continue;
-        // Relative to the cell's own node so that sums stay small.
-        const double x = p.x() - (f.x0 + (ci + 0.5) * f.cell), y = p.y() - (f.y0 + (cj + 0.5) * f.cell), z = p.z();
-        m[0] += 1, m[1] += x, m[2] += y, m[3] += z, m[4] += x * x, m[5] += x * y, m[6] += y * y, m[7] += x * z,
-            m[8] += y * z;
-      }
+// A node's value from the summed moments (n >= 4) of the candidates around it, here = its current value.
+float nodePlaneZ(const Frame& f, double here, double lo, double hi, double n, double sx, double sy, double sz,
+                 double sxx, double sxy, double syy, double sxz, double syz) {
+  // Candidates along a line (a pot rim, a furrow edge) leave the plane's tilt across it undetermined: its value
+  // at the node is then an extrapolation that can land metres away. Such nodes take the candidates' mean.
+  const double mx = sx / n, my = sy / n;
+  const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
+  const double minSpread = 0.5 * (cxx + cyy) - std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+  const double mean = sz / n;
+  if (!(minSpread > kMinSpreadCells2 * f.cell * f.cell)) return float(mean);
+  Eigen::Matrix3d A;
+  A << n, sx, sy, sx, sxx, sxy, sy, sxy, syy;
+  const Eigen::Vector3d rhs(sz, sxz, syz);
+  Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
+  if (lu.rank() < 3) return float(mean);
+  // Every candidate lies within [-lo, hi] of the current surface; a plane leaving that band at the node is
+  // extrapolating from a lopsided patch (one cell of slope 1 allowed on top), so the node falls back to the mean.
+  const double z = lu.solve(rhs)(0);
+  return float(std::isfinite(z) && z >= here - 2 * lo - f.cell && z <= here + 2 * hi + f.cell ? z : mean);
+}
+
+// Cell moments of candidates (residual within [-lo, hi] of dtm) for the cells of rows [r0, r1), into mom (one
+// entry per cell of those rows): n, sx, sy, sz, sxx, sxy, syy, sxz, syz, x and y relative to the cell's node.
+void cellMoments(const CellPoints& cp, const Frame& f, const Raster& dtm, double lo, double hi, int r0, int r1,
+                 std::vector<std::array<double, 9>>& mom) {
+  const size_t nx = size_t(f.nx), c0 = size_t(r0) * nx;
+  mom.resize(size_t(r1 - r0) * nx);
+  for (size_t c = c0; c < size_t(r1) * nx; ++c) {
+    auto& m = mom[c - c0];
+    m.fill(0.0);
+    const int ci = int(c % nx), cj = int(c / nx);
+    for (uint32_t q = cp.start[c]; q < cp.start[c + 1]; ++q) {
+      const auto& p = cp.pts[q];
+      const double res = p.z() - bilinear(dtm, f, p.x(), p.y());
+      if (res < -lo || res > hi) continue;
+      // Relative to the cell's own node so that sums stay small.
+      const double x = p.x() - (f.x0 + (ci + 0.5) * f.cell), y = p.y() - (f.y0 + (cj + 0.5) * f.cell), z = p.z();
+      m[0] += 1, m[1] += x, m[2] += y, m[3] += z, m[4] += x * x, m[5] += x * y, m[6] += y * y, m[7] += x * z,
+          m[8] += y * z;
     }
-  });
+  }
+}
+
+// Cells per block of rows whose moments are held at once: the moments of a whole fine grid (72 bytes a cell)
+// would outweigh the points themselves.
+constexpr size_t kMomentCells = 65536;
+
+// Node values from least-squares planes through the candidates (residual within [-lo, hi] of the current
+// surface) of the 3 x 3 cells around each node; nodes with too few candidates keep the current value. Node rows
+// go in fixed parts, one per thread, each in blocks of rows with the moments of the block and the rows around
+// it: a cell's moments depend on its points only, so the result is the same for any parts and blocks.
+// scratch holds one moment buffer per part, kept by the caller across passes: fresh pages cost more than the sums.
+Raster refineNodes(const CellPoints& cp, const Frame& f, const Raster& dtm, double lo, double hi,
+                   std::vector<std::vector<std::array<double, 9>>>& scratch) {
   Raster out = dtm;
-  forCellRows(f, [&](size_t c0, size_t c1) {
-  for (int j = int(c0 / size_t(f.nx)); j < int(c1 / size_t(f.nx)); ++j)
-    for (int i = 0; i < f.nx; ++i) {
-      double n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
-      for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
-        for (int a = std::max(0, i - 1); a <= std::min(f.nx - 1, i + 1); ++a) {
-          const auto& m = mom[size_t(b) * f.nx + a];
-          if (m[0] == 0) continue;
-          // Shift the neighbour's moments to this node: x' = x + dx.
-          const double dx = (a - i) * f.cell, dy = (b - j) * f.cell;
-          n += m[0], sz += m[3];
-          sx += m[1] + dx * m[0], sy += m[2] + dy * m[0];
-          sxx += m[4] + 2 * dx * m[1] + dx * dx * m[0];
-          syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
-          sxy += m[5] + dx * m[2] + dy * m[1] + dx * dy * m[0];
-          sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
+  const int blockRows = int(std::max<size_t>(1, kMomentCells / size_t(f.nx)));
+  const unsigned parts = detail::partCount(0, size_t(f.ny), size_t(blockRows));
+  scratch.resize(std::max<size_t>(scratch.size(), parts));
+  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
+    auto& mom = scratch[part];
+    const int end = int(size_t(f.ny) * (part + 1) / parts);
+    for (int j0 = int(size_t(f.ny) * part / parts); j0 < end && !stop; j0 += blockRows) {
+      const int j1 = std::min(end, j0 + blockRows), r0 = std::max(0, j0 - 1), r1 = std::min(f.ny, j1 + 1);
+      cellMoments(cp, f, dtm, lo, hi, r0, r1, mom);
+      for (int j = j0; j < j1; ++j)
+        for (int i = 0; i < f.nx; ++i) {
+          double n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+          for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
+            for (int a = std::max(0, i - 1); a <= std::min(f.nx - 1, i + 1); ++a) {
+              const auto& m = mom[size_t(b - r0) * f.nx + a];
+              if (m[0] == 0) continue;
+              // Shift the neighbour's moments to this node: x' = x + dx.
+              const double dx = (a - i) * f.cell, dy = (b - j) * f.cell;
+              n += m[0], sz += m[3];
+              sx += m[1] + dx * m[0], sy += m[2] + dy * m[0];
+              sxx += m[4] + 2 * dx * m[1] + dx * dx * m[0];
+              syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
+              sxy += m[5] + dx * m[2] + dy * m[1] + dx * dy * m[0];
+              sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
+            }
+          if (n < 4) continue;
+          out.at(i, j) = nodePlaneZ(f, dtm.at(i, j), lo, hi, n, sx, sy, sz, sxx, sxy, syy, sxz, syz);
         }
-      if (n < 4) continue;
-      // Candidates along a line (a pot rim, a furrow edge) leave the plane's tilt across it undetermined: its value
-      // at the node is then an extrapolation that can land metres away. Such nodes take the candidates' mean.
-      const double mx = sx / n, my = sy / n;
-      const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
-      const double minSpread = 0.5 * (cxx + cyy) - std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-      const double mean = sz / n;
-      if (!(minSpread > kMinSpreadCells2 * f.cell * f.cell)) {
-        out.at(i, j) = float(mean);
-        continue;
-      }
-      Eigen::Matrix3d A;
-      A << n, sx, sy, sx, sxx, sxy, sy, sxy, syy;
-      const Eigen::Vector3d rhs(sz, sxz, syz);
-      Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
-      if (lu.rank() < 3) {
-        out.at(i, j) = float(mean);
-        continue;
-      }
-      // Every candidate lies within [-lo, hi] of the current surface; a plane leaving that band at the node is
-      // extrapolating from a lopsided patch (one cell of slope 1 allowed on top), so the node falls back to the mean.
-      const double z = lu.solve(rhs)(0);
-      const double here = dtm.at(i, j);
-      out.at(i, j) = float(std::isfinite(z) && z >= here - 2 * lo - f.cell && z <= here + 2 * hi + f.cell ? z : mean);
     }
   });
   return out;
@@ -212,7 +232,7 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   f.x0 = lox, f.y0 = loy;
   progress.check(0.05, "local ground: lowest surface");
 
-  const CellPoints cp = groupByCell(map, idx, f);
+  CellPoints cp = groupByCell(map, idx, f);
   Raster zmin(f.nx, f.ny, NAN);
   forCellRows(f, [&](size_t c0, size_t c1) {
     for (size_t c = c0; c < c1; ++c)
@@ -229,13 +249,18 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   const double maxWindow = params.maxWindowM > 0 ? params.maxWindowM : params.windowCells * f.cell;
   const int rMax = std::max(1, int(std::lround(maxWindow / f.cell / 2)));
   std::vector<uint8_t> object(zmin.v.size(), 0);
-  for (int r = 1; r <= rMax; ++r) {
-    progress.check(0.1 + 0.4 * r / rMax, "local ground: opening");
-    const Raster opened = detail::squareFilter(detail::squareFilter(surface, r, true), r, false);
-    const float limit = float(params.maxSlope * r * f.cell);
-    for (size_t c = 0; c < object.size(); ++c)
-      if (surface.v[c] - opened.v[c] > limit) object[c] = 1;
-    surface = opened;
+  {
+    detail::FilterScratch scratch;
+    Raster eroded, opened;
+    for (int r = 1; r <= rMax; ++r) {
+      progress.check(0.1 + 0.4 * r / rMax, "local ground: opening");
+      detail::squareFilter(surface, r, true, eroded, scratch);
+      detail::squareFilter(eroded, r, false, opened, scratch);
+      const float limit = float(params.maxSlope * r * f.cell);
+      for (size_t c = 0; c < object.size(); ++c)
+        if (surface.v[c] - opened.v[c] > limit) object[c] = 1;
+      std::swap(surface, opened);
+    }
   }
   Raster dtm = zmin;
   for (size_t c = 0; c < object.size(); ++c)
@@ -247,7 +272,7 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   // it, never below, so the negative residuals see the ground's own spread. Each pass refits the nodes through
   // the points within the noise band, which lifts the surface from the cell minima onto the ground's centre.
   double lo = params.maxSlope * f.cell, hi = lo, sigma = 0;
-  std::vector<std::array<double, 9>> moments;
+  std::vector<std::vector<std::array<double, 9>>> moments;
   for (int pass = 0; pass < kRefinePasses; ++pass) {
     dtm = refineNodes(cp, f, dtm, lo, hi, moments);
     const auto [sum2, n] = sumOverPoints(f, cp, [&](const Eigen::Vector3f& p, double& s2, size_t& cnt) {
@@ -258,6 +283,8 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
     lo = hi = std::max(kBandSigmas * sigma, 1e-6 * f.cell);
   }
   const double tol = params.groundToleranceM > 0 ? params.groundToleranceM : params.toleranceSigmas * sigma;
+  cp = CellPoints();  // the labels below read the map itself
+  moments = {};
   progress.check(0.9, "local ground: classifying");
 
   GroundModel g;
