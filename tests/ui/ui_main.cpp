@@ -1,4 +1,5 @@
 // ui_tests: runs every GUI test class; exits 77 (CTest: skipped) when there is no display to open windows on.
+// `ui_tests PlotsTest SelectionTest [QTest options]` runs only the named classes (leading arguments ending in Test).
 #include <QApplication>
 #include <QDir>
 #include <QStandardPaths>
@@ -8,6 +9,9 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <set>
+#include <string>
 
 #include "test_documents.h"
 #include "test_help.h"
@@ -34,9 +38,22 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("cropcloud");
   // Settings, recent files and recovery files go to a test location, not the user's.
   QStandardPaths::setTestModeEnabled(true);
+  std::set<std::string> only;
+  while (argc > 1 && argv[1][0] != '-' && std::strlen(argv[1]) > 4 &&
+         !std::strcmp(argv[1] + std::strlen(argv[1]) - 4, "Test")) {
+    only.insert(argv[1]);
+    for (int i = 1; i + 1 < argc; ++i) argv[i] = argv[i + 1];
+    --argc;
+  }
   // Each class runs in its own scope (a fresh window per class, destroyed before the next starts).
-  int failed = 0;
-  auto run = [&](auto&& test) { failed += QTest::qExec(&test, argc, argv); };
+  int failed = 0, ran = 0;
+  auto run = [&](auto&& test) {
+    std::string name = test.metaObject()->className();
+    name = name.substr(name.rfind(':') == std::string::npos ? 0 : name.rfind(':') + 1);
+    if (!only.empty() && !only.count(name)) return;
+    ++ran;
+    failed += QTest::qExec(&test, argc, argv);
+  };
   run(cc::test::OrchardWorkflowTest());
   run(cc::test::DocumentsTest());
   run(cc::test::PlotsTest());
@@ -46,5 +63,9 @@ int main(int argc, char** argv) {
   run(cc::test::HelpTest());
   run(cc::test::GrowthTest());
   run(cc::test::ViewerDetailTest());
+  if (ran == 0) {
+    std::fprintf(stderr, "ui_tests: no test class of that name\n");
+    return 1;
+  }
   return failed == 0 ? 0 : 1;
 }
