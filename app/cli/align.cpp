@@ -7,6 +7,7 @@
 
 #include "cli/common.h"
 #include "cropcloud/error.h"
+#include "cropcloud/ground.h"
 #include "cropcloud/io.h"
 #include "cropcloud/register.h"
 
@@ -22,6 +23,18 @@ Indices classSelection(const Map& m, const std::vector<int>& classes, const std:
   for (uint32_t i = 0; i < m.size(); ++i)
     if (std::find(classes.begin(), classes.end(), int(m.classification[i])) != classes.end()) idx.push_back(i);
   if (idx.empty()) throwInput(path, "no point has one of the --classes");
+  return idx;
+}
+
+// The points a ground model calls ground: what stays put between flights over a growing crop.
+Indices groundSelection(const Map& m, const std::string& method, const std::string& path, Progress& progress) {
+  const GroundModel g = fitGroundByName(m, allIndices(m), method, progress);
+  Indices idx;
+  for (uint32_t i = 0; i < g.isGround.size(); ++i)
+    if (g.isGround[i]) idx.push_back(i);
+  if (idx.size() < 3)
+    throwInput(path, "the " + method + " ground model found " + std::to_string(idx.size()) +
+                         " ground points, too few to align on", "try another --ground model, or --classes");
   return idx;
 }
 
@@ -59,6 +72,7 @@ void addAlign(CLI::App& app, Runner& run) {
     std::vector<double> shift;
     std::string coarse = "none";
     std::vector<int> classes;
+    std::string ground;
     double maxSurfaceVariation = IcpParams{}.maxSurfaceVariation;
     int iterations = IcpParams{}.maxIterations;
     double sampleSpacing = IcpParams{}.sampleSpacingM;
@@ -78,6 +92,16 @@ void addAlign(CLI::App& app, Runner& run) {
   cmd->add_option("--classes", o->classes,
                   "Use only points of these classes in both maps, e.g. 2 (ground) 6 (buildings); default all")
       ->delimiter(',');
+  cmd->add_option("--ground", o->ground,
+                  "Use only the ground points of both maps as this model finds them (" +
+                      [] {
+                        std::string names;
+                        for (const auto& n : groundMethodNames()) names += (names.empty() ? "" : ", ") + n;
+                        return names;
+                      }() +
+                      "): the canopy of a growing crop differs between flights, its soil does not. For files "
+                      "without ground classes (else --classes 2)")
+      ->check(CLI::IsMember(groundMethodNames()));
   cmd->add_option("--max-surface-variation", o->maxSurfaceVariation,
                   "Skip reference points whose neighbourhood is rougher than this PCA surface variation "
                   "(0.33 keeps all; ~0.05 keeps ground and smooth structures, drops canopy)");
@@ -100,8 +124,12 @@ void addAlign(CLI::App& app, Runner& run) {
                  : o->coarse == "ground" ? CoarseAlignment::GroundLevel
                                          : CoarseAlignment::None;
       if (!o->shift.empty()) p.initial.topRightCorner<3, 1>() = Eigen::Vector3d(o->shift[0], o->shift[1], o->shift[2]);
-      const Indices refSel = classSelection(ref, o->classes, o->ref);
-      const Indices movSel = classSelection(mov, o->classes, o->map);
+      if (!o->ground.empty() && !o->classes.empty())
+        throwUsage("--ground/--classes", "choose the points by --classes or by a --ground model, not both");
+      const Indices refSel = o->ground.empty() ? classSelection(ref, o->classes, o->ref)
+                                               : groundSelection(ref, o->ground, o->ref, progress);
+      const Indices movSel = o->ground.empty() ? classSelection(mov, o->classes, o->map)
+                                               : groundSelection(mov, o->ground, o->map, progress);
       const IcpResult r = alignIcp(ref, refSel, mov, movSel, p, progress);
       const Bounds b = originalBounds(ref);
       const Eigen::Vector3d pivot = 0.5 * (b.min + b.max);

@@ -65,6 +65,50 @@ TEST(CliAlign, UndoesAKnownMotionAndWritesTheAlignedMap) {
   EXPECT_NE(out.find("residual RMS"), std::string::npos);
 }
 
+// A growing sward flown twice: week 6 stands 0.2 m taller than week 1 and its flight is tilted and 8 cm high.
+// Aligned on every point the taller grass pulls the map down; aligned on the ground of both maps (--ground) the
+// tilt and the height come back, within the stubble a ground model takes for soil in the short week-1 sward
+// (about a centimetre). Ground alone is flat, so only z, roll and pitch are checked.
+TEST(CliAlign, GroundOfAGrowingCropAlignsWhereEveryPointIsBiased) {
+  const std::string dir = cc::test::scratchDir("cli_align_ground");
+  cc::PastureParams pp;
+  pp.common.points = 80000;
+  const cc::Map week1 = cc::makePasture(pp).map;
+  pp.week = 6;
+  pp.common.seed = 2;
+  const cc::Map week6 = cc::makePasture(pp).map;
+  const cc::Bounds b = cc::originalBounds(week1);
+  const Eigen::Vector3d pivot = 0.5 * (b.min + b.max);
+  const Eigen::Matrix4d motion = cc::test::motionAbout(pivot, cc::test::handRotation(0.4, -0.3, 0), {0, 0, 0.08});
+  cc::writeMap(week1, dir + "/week1.las");
+  cc::writeMap(cc::test::movedMap(cc::test::originalPoints(week6), motion), dir + "/week6.las");
+  auto residualOf = [&](const std::string& extra, double& dz, double& tiltDeg) {
+    std::string out;
+    ASSERT_EQ(runCli(dir, "align " + dir + "/week1.las " + dir + "/week6.las --out " + dir + "/a.las --json " + extra,
+                     out), 0)
+        << slurpFile(dir + "/err.txt");
+    const auto j = nlohmann::json::parse(out);
+    Eigen::Matrix4d t;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) t(r, c) = j["transform"][r][c].get<double>();
+    const Eigen::Matrix4d residual = t * motion;
+    dz = std::abs((residual.topLeftCorner<3, 3>() * pivot + residual.topRightCorner<3, 1>() - pivot).z());
+    const Eigen::Vector3d up = residual.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ();
+    tiltDeg = std::acos(std::min(1.0, up.z())) * 180 / M_PI;
+  };
+  double dzAll = 0, tiltAll = 0, dzGround = 0, tiltGround = 0;
+  residualOf("", dzAll, tiltAll);
+  residualOf("--ground local", dzGround, tiltGround);
+  EXPECT_LT(dzGround, 0.015) << "every point: " << dzAll;
+  EXPECT_LT(tiltGround, 0.05) << "every point: " << tiltAll;
+  EXPECT_GT(dzAll, 3 * dzGround);  // the biased alternative the option exists for
+  std::string out;
+  EXPECT_EQ(runCli(dir, "align " + dir + "/week1.las " + dir + "/week6.las --out " + dir + "/b.las --ground local "
+                   "--classes 2", out), 1);
+  EXPECT_EQ(runCli(dir, "align " + dir + "/week1.las " + dir + "/week6.las --out " + dir + "/b.las --ground flat",
+                   out), 1);
+}
+
 TEST(CliAlign, ExitCodes) {
   const std::string dir = cc::test::scratchDir("cli_align_codes");
   const Scene s = writeScene(dir);
