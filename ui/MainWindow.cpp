@@ -23,6 +23,7 @@
 #include "panels/AnnotationsPanel.h"
 #include "panels/DatedMapsPanel.h"
 #include "panels/GrowthChartPanel.h"
+#include "panels/GrowthComparisonPanel.h"
 #include "panels/LayersPanel.h"
 #include "panels/PlotsPanel.h"
 #include "panels/SelectionDocks.h"
@@ -166,9 +167,16 @@ void MainWindow::buildGrowthDocks(QDockWidget* besideMaps, QDockWidget* besideCh
   growthDock->setObjectName("growthDock");
   growthDock->setWidget(growth_);
   tabifyDockWidget(besideChart, growthDock);
+  // Seed 000 table 4.5 beside the chart it compares.
+  growthComparison_ = new GrowthComparisonPanel(model_, growth_, this);
+  auto* comparisonDock = new QDockWidget(tr("Growth vs hand"), this);
+  comparisonDock->setObjectName("growthComparisonDock");
+  comparisonDock->setWidget(growthComparison_);
+  tabifyDockWidget(growthDock, comparisonDock);
   auto error = [this](const QString& t, const QString& m) { dialogs_.error(t, m); };
   connect(datedMaps_, &DatedMapsPanel::failed, this, error);
   connect(growth_, &GrowthChartPanel::failed, this, error);
+  connect(growthComparison_, &GrowthComparisonPanel::failed, this, error);
   connect(fileActions_, &FileActions::addDatedMapRequested, datedMaps_, &DatedMapsPanel::requestAddDatedMap);
   connect(fileActions_, &FileActions::addDatedMapRequested, mapsDock, &QDockWidget::raise);
   connect(growth_, &GrowthChartPanel::computed, growthDock, &QDockWidget::raise);

@@ -18,6 +18,7 @@ class FileActions;
 class JobRunner;
 class DatedMapsPanel;
 class GrowthChartPanel;
+class GrowthComparisonPanel;
 class LayersPanel;
 class PlotsPanel;
 class ProjectModel;
@@ -52,6 +53,7 @@ class MainWindow : public QMainWindow {
   AnnotationsPanel* annotationsPanel() const { return annotations_; }
   DatedMapsPanel* datedMapsPanel() const { return datedMaps_; }
   GrowthChartPanel* growthPanel() const { return growth_; }
+  GrowthComparisonPanel* growthComparisonPanel() const { return growthComparison_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -83,6 +85,7 @@ class MainWindow : public QMainWindow {
   AnnotationsPanel* annotations_ = nullptr;
   DatedMapsPanel* datedMaps_ = nullptr;
   GrowthChartPanel* growth_ = nullptr;
+  GrowthComparisonPanel* growthComparison_ = nullptr;
   QLabel *coords_, *count_;
   QProgressBar* progress_;
   QPushButton* cancel_;

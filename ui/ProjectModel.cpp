@@ -3,6 +3,7 @@
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
@@ -41,8 +42,12 @@ void ProjectModel::setMap(LoadedMap m) {
   // Another map replaces the dated series; the same map keeps its date.
   const bool same = !project_.mapPaths.empty() && project_.mapPaths.front() == shown;
   const std::string date = same && !project_.mapDates.empty() ? project_.mapDates.front() : std::string();
+  const double hand = same && !project_.mapHandHeightsM.empty() ? project_.mapHandHeightsM.front()
+                                                               : std::numeric_limits<double>::quiet_NaN();
   project_.mapPaths = {shown};
   project_.mapDates = date.empty() ? std::vector<std::string>{} : std::vector<std::string>{date};
+  project_.mapHandHeightsM = std::isfinite(hand) ? std::vector<double>{hand} : std::vector<double>{};
+  emit handHeightsChanged();
   emit mapsChanged();
   project_.offset = loaded_.map->offset;
   emit mapChanged();
@@ -75,21 +80,38 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   emit activeFurrowChanged(project_.activeFurrow);
   emit mapsChanged();
   emit growthRegionChanged();
+  emit handHeightsChanged();
 }
 
-void ProjectModel::insertMap(int index, const std::string& path, const std::string& date) {
+void ProjectModel::insertMap(int index, const std::string& path, const std::string& date, double handHeightM) {
   project_.mapDates.resize(project_.mapPaths.size());
   index = std::clamp(index, 1, int(project_.mapPaths.size()));
   project_.mapPaths.insert(project_.mapPaths.begin() + index, path);
   project_.mapDates.insert(project_.mapDates.begin() + index, date);
+  // The hand heights stay empty until one is entered, so projects without them save as before.
+  if (!project_.mapHandHeightsM.empty() || std::isfinite(handHeightM)) {
+    project_.mapHandHeightsM.resize(project_.mapPaths.size() - 1, std::numeric_limits<double>::quiet_NaN());
+    project_.mapHandHeightsM.insert(project_.mapHandHeightsM.begin() + index, handHeightM);
+  }
   emit mapsChanged();
+  emit handHeightsChanged();
 }
 
 void ProjectModel::removeMap(int index) {
   if (index < 1 || index >= int(project_.mapPaths.size())) return;
   project_.mapPaths.erase(project_.mapPaths.begin() + index);
   if (index < int(project_.mapDates.size())) project_.mapDates.erase(project_.mapDates.begin() + index);
+  if (index < int(project_.mapHandHeightsM.size()))
+    project_.mapHandHeightsM.erase(project_.mapHandHeightsM.begin() + index);
   emit mapsChanged();
+  emit handHeightsChanged();
+}
+
+void ProjectModel::setMapHandHeight(int index, double heightM) {
+  if (index < 0 || index >= int(project_.mapPaths.size())) return;
+  project_.mapHandHeightsM.resize(project_.mapPaths.size(), std::numeric_limits<double>::quiet_NaN());
+  project_.mapHandHeightsM[size_t(index)] = heightM;
+  emit handHeightsChanged();
 }
 
 void ProjectModel::setMapDate(int index, const std::string& date) {

@@ -5,6 +5,7 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -78,11 +79,14 @@ class ProjectModel : public QObject {
   void removeSelection(int index);
   void setSelection(int index, const SelectionShape& s);
 
-  // Dated maps and the growth region (issue 6). index 0 is the shown map; dates are ISO text, "" = not set.
-  void insertMap(int index, const std::string& path, const std::string& date);
+  // Dated maps and the growth region (issue 6). index 0 is the shown map; dates are ISO text, "" = not set; hand
+  // heights in metres, NaN = not measured.
+  void insertMap(int index, const std::string& path, const std::string& date,
+                 double handHeightM = std::numeric_limits<double>::quiet_NaN());
   void removeMap(int index);  // index >= 1: the shown map stays
   void setMapDate(int index, const std::string& date);
   void setGrowthRegion(const std::vector<Eigen::Vector2d>& polygon);
+  void setMapHandHeight(int index, double heightM);
 
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
@@ -112,6 +116,8 @@ class ProjectModel : public QObject {
   void selectedAnnotationChanged(int index);
   void mapsChanged();  // the list of maps or their dates
   void growthRegionChanged();
+  // A map's hand-measured height changed (the growth table stays valid; only its comparison changes).
+  void handHeightsChanged();
 
  private:
   void recomputeGround();

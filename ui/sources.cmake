@@ -15,6 +15,7 @@ list(APPEND UI_SOURCES
   jobs/TreeMetrics.cpp jobs/TreeMetrics.h
   panels/DatedMapsPanel.cpp panels/DatedMapsPanel.h
   panels/GrowthChartPanel.cpp panels/GrowthChartPanel.h
+  panels/GrowthComparisonPanel.cpp panels/GrowthComparisonPanel.h
   panels/LayersPanel.cpp panels/LayersPanel.h
   panels/PlotsPanel.cpp panels/PlotsPanel.h
   panels/HistogramPanel.cpp panels/HistogramPanel.h

@@ -112,11 +112,7 @@ void addGrowth(CLI::App& app, Runner& run) {
       std::cerr << "wrote " << t.regionIds.size() << " regions x " << t.maps.size() << " maps x "
                 << t.statistics.size() << " statistics to " << o->table << "\n";
       if (!hand.empty()) {
-        std::vector<HandComparison> all;
-        for (size_t r = 0; r < t.regionIds.size(); ++r) {
-          const auto c = compareWithHand(t, r, hand);
-          all.insert(all.end(), c.begin(), c.end());
-        }
+        const std::vector<HandComparison> all = compareAllWithHand(t, hand);
         writeTextFile(o->comparison, handComparisonCsv(t, all));
         for (const HandComparison& c : all)
           if (c.statistic == "p99")

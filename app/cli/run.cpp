@@ -6,7 +6,8 @@
 // relative to the project file are taken from the project file's folder. Tables are computed on the first map (the
 // one the GUI shows), except the growth tables (issue 6), written when every one of two or more maps has a date:
 // growth.csv (growth region), growth_plots.csv and growth_trees.csv, through the request the GUI's growth panel
-// computes. Selections with a routine give selection_stats.csv and selection_plants.csv through analyseSelection, as
+// computes, each with its comparison against the hand-measured heights (growth_comparison.csv ...) when every map
+// has one. Selections with a routine give selection_stats.csv and selection_plants.csv through analyseSelection, as
 // the GUI's Selection dock.
 #include <algorithm>
 #include <filesystem>
@@ -153,6 +154,13 @@ void addRun(CLI::App& app, Runner& run) {
         const std::string path = (fs::path(o->out) / (growthSubjectName(subject) + ".csv")).string();
         writeTextFile(path, growthTableCsv(table));
         report(growthSubjectName(subject), path, table.regionIds.size() * table.maps.size() * table.statistics.size());
+        // Seed 000 table 4.5 when every map has a hand-measured height, as the GUI's Growth vs hand table exports.
+        const std::vector<double> hand = projectHandHeights(p);
+        if (hand.empty()) continue;
+        const std::vector<HandComparison> cmp = compareAllWithHand(table, hand);
+        const std::string cmpPath = (fs::path(o->out) / (growthSubjectName(subject) + "_comparison.csv")).string();
+        writeTextFile(cmpPath, handComparisonCsv(table, cmp));
+        report(growthSubjectName(subject) + " comparison", cmpPath, cmp.size() * table.maps.size());
       }
       if (selectionRoutines) {
         // The z-ref as the GUI holds it; a selection that needs it while the project has none fails with a message.

@@ -13,6 +13,7 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_align.cpp
   cli/test_cli_assemble.cpp
   cli/test_cli_growth.cpp
+  cli/test_cli_run_growth.cpp
   cli/test_cli_run_selection.cpp
   cli/test_cli_annotations.cpp
   cli/test_cli_ground.cpp

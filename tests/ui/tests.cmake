@@ -7,6 +7,7 @@ add_executable(ui_tests ui/ui_main.cpp ui/ui_fixture.cpp ui/ui_fixture.h ui/test
                         ui/edit_fixture.cpp ui/edit_fixture.h ui/test_plot_edit.cpp ui/test_plot_edit.h
                         ui/test_annotate.cpp ui/test_annotate.h
                         ui/test_growth.cpp ui/test_growth.h
+                        ui/test_growth_hand.cpp ui/test_growth_hand.h
                         ui/test_viewer_detail.cpp ui/test_viewer_detail.h)
 target_sources(ui_tests PRIVATE ui/test_help.cpp ui/test_help.h)
 set_source_files_properties(ui/test_help.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -12,6 +12,7 @@
 #include "test_documents.h"
 #include "test_help.h"
 #include "test_growth.h"
+#include "test_growth_hand.h"
 #include "test_orchard_workflow.h"
 #include "test_annotate.h"
 #include "test_plot_edit.h"
@@ -36,7 +37,13 @@ int main(int argc, char** argv) {
   QStandardPaths::setTestModeEnabled(true);
   // Each class runs in its own scope (a fresh window per class, destroyed before the next starts).
   int failed = 0;
-  auto run = [&](auto&& test) { failed += QTest::qExec(&test, argc, argv); };
+  // `ui_tests GrowthTest [QTest options]` runs that class only.
+  QByteArray only;
+  if (argc > 1 && QByteArray(argv[1]).endsWith("Test")) only = QByteArray("::") + argv[1], argv[1] = argv[0], --argc, ++argv;
+  auto run = [&](auto&& test) {
+    if (only.isEmpty() || QByteArray(test.metaObject()->className()).endsWith(only))
+      failed += QTest::qExec(&test, argc, argv);
+  };
   run(cc::test::OrchardWorkflowTest());
   run(cc::test::DocumentsTest());
   run(cc::test::PlotsTest());
@@ -45,6 +52,7 @@ int main(int argc, char** argv) {
   run(cc::test::AnnotateTest());
   run(cc::test::HelpTest());
   run(cc::test::GrowthTest());
+  run(cc::test::GrowthHandTest());
   run(cc::test::ViewerDetailTest());
   return failed == 0 ? 0 : 1;
 }

@@ -1,6 +1,8 @@
 #include "commands/GrowthCommands.h"
 
 #include <QFileInfo>
+#include <cmath>
+#include <limits>
 
 #include "ProjectModel.h"
 #include "cropcloud/growth.h"
@@ -11,6 +13,10 @@ constexpr const char* kWidthKey = "growth_perimeter_width_m";
 
 std::string dateAt(const Project& p, int index) {
   return index < int(p.mapDates.size()) ? p.mapDates[size_t(index)] : std::string();
+}
+double handAt(const Project& p, int index) {
+  return index < int(p.mapHandHeightsM.size()) ? p.mapHandHeightsM[size_t(index)]
+                                               : std::numeric_limits<double>::quiet_NaN();
 }
 }  // namespace
 
@@ -25,11 +31,22 @@ void AddDatedMapCommand::redo() {
 void AddDatedMapCommand::undo() { model_->removeMap(index_); }
 
 RemoveDatedMapCommand::RemoveDatedMapCommand(ProjectModel* m, int index)
-    : model_(m), index_(index), path_(m->project().mapPaths.at(size_t(index))), date_(dateAt(m->project(), index)) {
+    : model_(m),
+      index_(index),
+      path_(m->project().mapPaths.at(size_t(index))),
+      date_(dateAt(m->project(), index)),
+      handM_(handAt(m->project(), index)) {
   setText(QObject::tr("Remove map %1").arg(QFileInfo(QString::fromStdString(path_)).fileName()));
 }
 void RemoveDatedMapCommand::redo() { model_->removeMap(index_); }
-void RemoveDatedMapCommand::undo() { model_->insertMap(index_, path_, date_); }
+void RemoveDatedMapCommand::undo() { model_->insertMap(index_, path_, date_, handM_); }
+
+SetHandHeightCommand::SetHandHeightCommand(ProjectModel* m, int index, double heightM)
+    : model_(m), index_(index), before_(handAt(m->project(), index)), after_(heightM) {
+  setText(std::isfinite(heightM) ? QObject::tr("Hand height %1 m").arg(heightM) : QObject::tr("Clear hand height"));
+}
+void SetHandHeightCommand::redo() { model_->setMapHandHeight(index_, after_); }
+void SetHandHeightCommand::undo() { model_->setMapHandHeight(index_, before_); }
 
 SetMapDateCommand::SetMapDateCommand(ProjectModel* m, int index, std::string date)
     : model_(m), index_(index), before_(dateAt(m->project(), index)), after_(std::move(date)) {

@@ -1,5 +1,6 @@
 // Undoable edits of the dated-map series and the growth region (issue 6): adding or removing a dated map, editing a
-// map's date, setting the pasture region and its perimeter band width.
+// map's date or its hand-measured height (seed 000 table 4.3), setting the pasture region and its perimeter band
+// width.
 #pragma once
 #include <Eigen/Core>
 #include <QUndoCommand>
@@ -31,6 +32,7 @@ class RemoveDatedMapCommand : public QUndoCommand {
   ProjectModel* model_;
   int index_;
   std::string path_, date_;
+  double handM_;
 };
 
 class SetMapDateCommand : public QUndoCommand {
@@ -43,6 +45,19 @@ class SetMapDateCommand : public QUndoCommand {
   ProjectModel* model_;
   int index_;
   std::string before_, after_;
+};
+
+// heightM NaN clears the map's hand measurement.
+class SetHandHeightCommand : public QUndoCommand {
+ public:
+  SetHandHeightCommand(ProjectModel* m, int index, double heightM);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  int index_;
+  double before_, after_;
 };
 
 class SetGrowthRegionCommand : public QUndoCommand {

@@ -26,10 +26,13 @@
 namespace cc::ui {
 
 DatedMapsPanel::DatedMapsPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), model_(model) {
-  table_ = new QTableWidget(0, 2, this);
-  table_->setHorizontalHeaderLabels({tr("Map"), tr("Date")});
+  table_ = new QTableWidget(0, 3, this);
+  table_->setHorizontalHeaderLabels({tr("Map"), tr("Date"), tr("Hand mean (m)")});
+  table_->horizontalHeaderItem(kHandColumn)
+      ->setToolTip(tr("Mean sward height measured by hand on the map's date (seed 000); empty = not measured"));
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
-  table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(kDateColumn, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(kHandColumn, QHeaderView::ResizeToContents);
   table_->verticalHeader()->setVisible(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
@@ -81,11 +84,12 @@ DatedMapsPanel::DatedMapsPanel(ProjectModel* model, QWidget* parent) : QWidget(p
   connect(width_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
     if (!refreshing_) model_->undoStack()->push(new SetPerimeterWidthCommand(model_, v));
   });
-  connect(table_, &QTableWidget::itemChanged, this, &DatedMapsPanel::dateEdited);
+  connect(table_, &QTableWidget::itemChanged, this, &DatedMapsPanel::cellEdited);
   connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) { remove_->setEnabled(row >= 1); });
   connect(model_, &ProjectModel::mapsChanged, this, &DatedMapsPanel::refresh);
   connect(model_, &ProjectModel::growthRegionChanged, this, &DatedMapsPanel::refresh);
   connect(model_, &ProjectModel::parametersChanged, this, &DatedMapsPanel::refresh);
+  connect(model_, &ProjectModel::handHeightsChanged, this, &DatedMapsPanel::refresh);
   connect(model_, &ProjectModel::projectReset, this, &DatedMapsPanel::refresh);
   refresh();
 }
@@ -102,7 +106,9 @@ void DatedMapsPanel::refresh() {
       if (!item) {
         item = new QTableWidgetItem;
         if (col == 0) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-        else item->setToolTip(tr("ISO date YYYY-MM-DD; double-click to edit"));
+        else if (col == kDateColumn) item->setToolTip(tr("ISO date YYYY-MM-DD; double-click to edit"));
+        else item->setToolTip(tr("Hand-measured mean height, metres; empty = not measured"));
+        if (col == kHandColumn) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(row, col, item);
       }
       return item;
@@ -112,7 +118,9 @@ void DatedMapsPanel::refresh() {
       QTableWidgetItem* name = cell(int(k), 0);
       name->setText(QFileInfo(path).fileName() + (k == 0 ? tr(" (shown)") : QString()));
       name->setToolTip(path);
-      cell(int(k), 1)->setText(QString::fromStdString(k < p.mapDates.size() ? p.mapDates[k] : std::string()));
+      cell(int(k), kDateColumn)->setText(QString::fromStdString(k < p.mapDates.size() ? p.mapDates[k] : std::string()));
+      const double hand = k < p.mapHandHeightsM.size() ? p.mapHandHeightsM[k] : NAN;
+      cell(int(k), kHandColumn)->setText(std::isfinite(hand) ? QString::number(hand, 'g', 10) : QString());
     }
   }
   remove_->setEnabled(table_->currentRow() >= 1);
@@ -132,10 +140,14 @@ void DatedMapsPanel::refresh() {
   refreshing_ = false;
 }
 
-void DatedMapsPanel::dateEdited(QTableWidgetItem* item) {
-  if (refreshing_ || item->column() != 1) return;
-  const int row = item->row();
-  const std::string text = item->text().trimmed().toStdString();
+void DatedMapsPanel::cellEdited(QTableWidgetItem* item) {
+  if (refreshing_) return;
+  if (item->column() == kDateColumn) dateEdited(item->row(), item->text());
+  else if (item->column() == kHandColumn) handEdited(item->row(), item->text());
+}
+
+void DatedMapsPanel::dateEdited(int row, const QString& edited) {
+  const std::string text = edited.trimmed().toStdString();
   try {
     const std::string date = text.empty() ? text : parseIsoDate(text, "date");
     const Project& p = model_->project();
@@ -146,6 +158,25 @@ void DatedMapsPanel::dateEdited(QTableWidgetItem* item) {
     refresh();
     emit failed(tr("Map date"), QString::fromStdString(e.what()));
   }
+}
+
+void DatedMapsPanel::handEdited(int row, const QString& edited) {
+  // Either decimal mark is accepted: the sheet the heights were noted on may use a comma.
+  const QString text = edited.trimmed().replace(',', '.');
+  bool ok = text.isEmpty();
+  const double h = ok ? NAN : text.toDouble(&ok);
+  if (!ok || (!text.isEmpty() && (!std::isfinite(h) || h < 0))) {
+    refresh();
+    emit failed(tr("Hand measurement"),
+                tr("'%1' is not a height: type the hand-measured mean height in metres (0.48), or clear the cell.")
+                    .arg(edited.trimmed()));
+    return;
+  }
+  const Project& p = model_->project();
+  const double before = row < int(p.mapHandHeightsM.size()) ? p.mapHandHeightsM[size_t(row)] : NAN;
+  const bool same = std::isfinite(h) ? h == before : !std::isfinite(before);
+  if (same) refresh();
+  else model_->undoStack()->push(new SetHandHeightCommand(model_, row, h));
 }
 
 void DatedMapsPanel::requestAddDatedMap() {

@@ -1,7 +1,8 @@
 // DatedMapsPanel: the maps of one field flown on several dates (issue 6, seed 000's weekly pasture flights). Lists
-// every map of the project with its date (the Date cell is editable; each edit is one undo step), adds and removes
-// dated maps, and holds the growth region (from a GeoJSON file or one of the project's selections) with the width of
-// the perimeter band that gives each date's ground plane.
+// every map of the project with its date and the mean height measured by hand on that date (seed 000 table 4.3's
+// first row; both cells are editable, each edit is one undo step), adds and removes dated maps, and holds the growth
+// region (from a GeoJSON file or one of the project's selections) with the width of the perimeter band that gives
+// each date's ground plane.
 #pragma once
 #include <QWidget>
 
@@ -20,6 +21,7 @@ class DatedMapsPanel : public QWidget {
  public:
   DatedMapsPanel(ProjectModel* model, QWidget* parent = nullptr);
   QTableWidget* table() const { return table_; }
+  static constexpr int kDateColumn = 1, kHandColumn = 2;
   QDoubleSpinBox* perimeterWidth() const { return width_; }
   // Asks for a file and its date (proposed from the LAS header), then adds it.
   void requestAddDatedMap();
@@ -33,7 +35,9 @@ class DatedMapsPanel : public QWidget {
 
  private:
   void refresh();
-  void dateEdited(QTableWidgetItem* item);
+  void cellEdited(QTableWidgetItem* item);
+  void dateEdited(int row, const QString& text);
+  void handEdited(int row, const QString& text);
   void regionFromSelection();
   ProjectModel* model_;
   QTableWidget* table_;

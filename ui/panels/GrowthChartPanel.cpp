@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPen>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -94,6 +95,7 @@ GrowthChartPanel::GrowthChartPanel(ProjectModel* model, JobRunner* jobs, QWidget
                       &ProjectModel::treesChanged, &ProjectModel::parametersChanged, &ProjectModel::zrefChanged,
                       &ProjectModel::projectReset})
     connect(model_, signal, this, &GrowthChartPanel::refreshSubjects);
+  connect(model_, &ProjectModel::handHeightsChanged, this, &GrowthChartPanel::redraw);
   refreshSubjects();
 }
 
@@ -120,6 +122,7 @@ void GrowthChartPanel::invalidate() {
   status_->setText(ready ? tr("Press Compute growth to measure every map.")
                          : tr("Growth needs two or more maps, each with a date (File > Add dated map...), and a growth "
                               "region, a plot grid or trees."));
+  emit tableChanged();
 }
 
 std::vector<std::string> GrowthChartPanel::readablePaths() const {
@@ -150,6 +153,7 @@ void GrowthChartPanel::compute() {
         table_ = std::move(t);
         tableSubject_ = subject;
         showTable();
+        emit tableChanged();
         emit computed();
       },
       [this](const QString& msg) {
@@ -222,6 +226,25 @@ void GrowthChartPanel::redraw() {
       if (!std::isfinite(h)) continue;
       series->append(double(msecsOf(table_.dates[d])), h);
       lo = std::min(lo, h), hi = std::max(hi, h);
+    }
+    chart_->addSeries(series);
+    series->attachAxis(x);
+    series->attachAxis(y);
+  }
+  // Seed 000's figure 4.7 draws the hand measurements above the percentile lines; a map not measured is skipped.
+  const std::vector<double>& hand = model_->project().mapHandHeightsM;
+  if (std::any_of(hand.begin(), hand.end(), [](double h) { return std::isfinite(h); })) {
+    auto* series = new QLineSeries;
+    series->setName(tr("hand"));
+    QPen pen(Qt::black);
+    pen.setWidthF(2);
+    pen.setStyle(Qt::DashLine);
+    series->setPen(pen);
+    series->setPointsVisible(true);
+    for (size_t d = 0; d < std::min(hand.size(), table_.dates.size()); ++d) {
+      if (!std::isfinite(hand[d])) continue;
+      series->append(double(msecsOf(table_.dates[d])), hand[d]);
+      lo = std::min(lo, hand[d]), hi = std::max(hi, hand[d]);
     }
     chart_->addSeries(series);
     series->attachAxis(x);

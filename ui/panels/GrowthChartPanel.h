@@ -1,6 +1,7 @@
-// GrowthChartPanel: height per date of the growth region (one line per percentile, seed 000's figure 4.7), of the
-// selected plots or of the selected trees (one line each), computed as a job by the same core request
-// `cropcloud-cli run` uses (projectGrowthRequest + computeGrowth), and the long table exported as CSV.
+// GrowthChartPanel: height per date of the growth region (one line per percentile, seed 000's figure 4.7, with the
+// hand-measured mean heights as a dashed "hand" line when entered), of the selected plots or of the selected trees
+// (one line each), computed as a job by the same core request `cropcloud-cli run` uses (projectGrowthRequest +
+// computeGrowth), and the long table exported as CSV.
 #pragma once
 #include <QWidget>
 #include <QtCharts/QChartGlobal>
@@ -40,6 +41,7 @@ class GrowthChartPanel : public QWidget {
  signals:
   void failed(const QString& title, const QString& message);
   void computed();
+  void tableChanged();  // a table was computed or the last one no longer holds (the project changed)
 
  private:
   void refreshSubjects();

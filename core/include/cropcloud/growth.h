@@ -135,6 +135,12 @@ GrowthRequest projectGrowthRequest(const Project& project, GrowthSubject subject
                                    const std::vector<std::string>& mapPaths);
 // File name stem run writes: growth (region), growth_plots, growth_trees.
 std::string growthSubjectName(GrowthSubject subject);
+// The project's hand-measured mean heights (Project::mapHandHeightsM) when every map has one, as compareWithHand
+// needs one per date; empty when any map has none.
+std::vector<double> projectHandHeights(const Project& project);
+// compareWithHand on every region of the table, in region order: the rows `growth --hand`, `run` and the desktop
+// app's comparison table write through handComparisonCsv.
+std::vector<HandComparison> compareAllWithHand(const GrowthTable& table, const std::vector<double>& handHeightsM);
 
 // Assembles per-date heights into the table (all DateHeights must have regionIds.size() regions).
 GrowthTable assembleGrowth(const std::vector<std::string>& regionIds, const std::vector<std::string>& statistics,

@@ -60,6 +60,9 @@ struct Project {
   // pasture region whose perimeter band gives each date's ground (seed 000), original frame; empty = none.
   std::vector<std::string> mapDates;
   std::vector<Eigen::Vector2d> growthRegion;
+  // Seed 000's hand measurements (table 4.3's first row): the mean sward height measured by hand on each map's date,
+  // metres, parallel to mapPaths; NaN = not measured, empty = none entered. Growth is compared with it (table 4.5).
+  std::vector<double> mapHandHeightsM;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // the map's offset when the project was saved (informative)
   ZRef zref;
   std::vector<TreeMark> trees;  // in creation order; numbering within a furrow follows this order

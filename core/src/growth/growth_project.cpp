@@ -1,4 +1,7 @@
 // The growth requests a project implies; shared by `cropcloud-cli run` and the desktop app so both give one table.
+#include <cmath>
+#include <iterator>
+
 #include "cropcloud/error.h"
 #include "cropcloud/growth.h"
 
@@ -50,6 +53,22 @@ std::string growthSubjectName(GrowthSubject subject) {
     case GrowthSubject::Trees: return "growth_trees";
   }
   return "growth";
+}
+
+std::vector<double> projectHandHeights(const Project& p) {
+  if (p.mapHandHeightsM.size() != p.mapPaths.size()) return {};
+  for (double h : p.mapHandHeightsM)
+    if (!std::isfinite(h)) return {};
+  return p.mapHandHeightsM;
+}
+
+std::vector<HandComparison> compareAllWithHand(const GrowthTable& table, const std::vector<double>& handHeightsM) {
+  std::vector<HandComparison> all;
+  for (size_t r = 0; r < table.regionIds.size(); ++r) {
+    std::vector<HandComparison> c = compareWithHand(table, r, handHeightsM);
+    all.insert(all.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
+  }
+  return all;
 }
 
 }  // namespace cc

@@ -1,5 +1,7 @@
 // The .cropcloud file: nlohmann-json with a schema_version; every number is checked to be finite on read.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -97,7 +99,7 @@ ZRef readZRef(const Reader& r, const json& j) {
   return z;
 }
 
-// Added after schema 1 shipped: both keys are optional, so older files load unchanged.
+// Added after schema 1 shipped: every key is optional, so older files load unchanged.
 void readGrowth(const Reader& r, const json& j, Project& p) {
   for (const auto& d : r.array(j, "map_dates")) {
     if (!d.is_string()) r.fail("'map_dates' holds something that is not text");
@@ -114,6 +116,16 @@ void readGrowth(const Reader& r, const json& j, Project& p) {
   if (!p.mapDates.empty()) p.mapDates.resize(p.mapPaths.size());
   if (j.contains("growth_region")) p.growthRegion = r.vec2s(j["growth_region"], "growth_region");
   if (!p.growthRegion.empty() && p.growthRegion.size() < 3) r.fail("'growth_region' has fewer than 3 vertices");
+  // null marks a map measured by LiDAR only (JSON has no NaN).
+  for (const auto& h : r.array(j, "map_hand_heights_m")) {
+    const double v = h.is_null() ? std::numeric_limits<double>::quiet_NaN() : r.num(h, "map_hand_heights_m");
+    if (v < 0) r.fail("'map_hand_heights_m' holds a negative height");
+    p.mapHandHeightsM.push_back(v);
+  }
+  if (p.mapHandHeightsM.size() > p.mapPaths.size())
+    r.fail("'map_hand_heights_m' has " + std::to_string(p.mapHandHeightsM.size()) + " heights for " +
+           std::to_string(p.mapPaths.size()) + " maps");
+  if (!p.mapHandHeightsM.empty()) p.mapHandHeightsM.resize(p.mapPaths.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace
@@ -158,6 +170,11 @@ std::string projectToJson(const Project& p) {
   j["parameters"] = p.parameters;
   if (!p.mapDates.empty()) j["map_dates"] = p.mapDates;
   if (!p.growthRegion.empty()) j["growth_region"] = vec2List(p.growthRegion);
+  if (std::any_of(p.mapHandHeightsM.begin(), p.mapHandHeightsM.end(), [](double h) { return std::isfinite(h); })) {
+    json hand = json::array();
+    for (double h : p.mapHandHeightsM) hand.push_back(std::isfinite(h) ? json(h) : json(nullptr));
+    j["map_hand_heights_m"] = hand;
+  }
   // Dumped with full double precision by nlohmann (round-trip), so UTM coordinates keep their millimetres.
   return j.dump(2) + "\n";
 }
