@@ -13,18 +13,6 @@
 namespace cc::cli {
 namespace {
 
-Indices classSelection(const Map& m, const std::vector<int>& classes, const std::string& path) {
-  if (classes.empty()) return allIndices(m);
-  if (!m.hasClassification())
-    throwInput(path, "the map has no classification, so --classes cannot pick its points",
-               "classify the ground first (cropcloud-cli ground) or drop --classes");
-  Indices idx;
-  for (uint32_t i = 0; i < m.size(); ++i)
-    if (std::find(classes.begin(), classes.end(), int(m.classification[i])) != classes.end()) idx.push_back(i);
-  if (idx.empty()) throwInput(path, "no point has one of the --classes");
-  return idx;
-}
-
 nlohmann::json resultJson(const IcpResult& r, const Eigen::Vector3d& pivot) {
   nlohmann::json j;
   j["transform"] = nlohmann::json::array();
@@ -100,8 +88,8 @@ void addAlign(CLI::App& app, Runner& run) {
                  : o->coarse == "ground" ? CoarseAlignment::GroundLevel
                                          : CoarseAlignment::None;
       if (!o->shift.empty()) p.initial.topRightCorner<3, 1>() = Eigen::Vector3d(o->shift[0], o->shift[1], o->shift[2]);
-      const Indices refSel = classSelection(ref, o->classes, o->ref);
-      const Indices movSel = classSelection(mov, o->classes, o->map);
+      const Indices refSel = pointsOfClasses(ref, o->classes, o->ref);
+      const Indices movSel = pointsOfClasses(mov, o->classes, o->map);
       const IcpResult r = alignIcp(ref, refSel, mov, movSel, p, progress);
       const Bounds b = originalBounds(ref);
       const Eigen::Vector3d pivot = 0.5 * (b.min + b.max);

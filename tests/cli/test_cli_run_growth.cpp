@@ -1,7 +1,8 @@
 // End-to-end: `cropcloud-cli run` on a project whose dated pasture maps carry hand-measured mean heights (seed 000
 // table 4.3's first row) writes growth_comparison.csv: the same bytes as `growth --hand --comparison` on the same
 // maps, hand growth as typed, LiDAR growth within 1 cm of the generator's p99 truth and the percent difference of
-// seed 000 consistent with both. A map without a hand height gives no comparison.
+// seed 000 consistent with both. A map without a hand height gives no comparison. A flight displaced by a known
+// motion, saved with its alignment, gives the growth of the undisplaced flight.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/register_util.h"
 #include "core/test_util.h"
 #include "cropcloud/io.h"
 #include "cropcloud/project.h"
@@ -133,4 +135,31 @@ TEST(CliRunGrowth, AMapWithoutHandHeightGivesNoComparison) {
   EXPECT_FALSE(slurpFile(w.dir + "/tables/growth.csv").empty());
   EXPECT_TRUE(slurpFile(w.dir + "/tables/growth_comparison.csv").empty());
   EXPECT_EQ(out.find("comparison"), std::string::npos) << out;
+}
+
+TEST(CliRunGrowth, StoredAlignmentMovesTheFlightBack) {
+  Weeks w = weeks("cli_run_growth_aligned");
+  cc::saveProject(w.project, w.dir + "/straight.cropcloud");
+  const cc::Bounds box = cc::originalBounds(w.scenes[1].map);
+  const Eigen::Matrix4d motion =
+      cc::test::motionAbout(0.5 * (box.min + box.max), cc::test::handRotation(0.0, 0.3, -3.0), {1.8, 0.7, -0.25});
+  cc::writeMap(cc::test::movedMap(cc::test::originalPoints(w.scenes[1].map), motion), w.dir + "/week2_moved.las");
+  w.project.mapPaths[1] = "week2_moved.las";
+  w.project.mapTransforms = {Eigen::Matrix4d::Identity(), motion.inverse(), Eigen::Matrix4d::Identity()};
+  cc::saveProject(w.project, w.dir + "/aligned.cropcloud");
+  std::string out;
+  for (const char* name : {"straight", "aligned"})
+    ASSERT_EQ(runCli(w.dir, "run " + w.dir + "/" + name + ".cropcloud --out " + w.dir + "/" + name, out), 0)
+        << slurpFile(w.dir + "/err.txt");
+  const auto a = readCsvFile(w.dir + "/straight/growth.csv"), b = readCsvFile(w.dir + "/aligned/growth.csv");
+  ASSERT_EQ(a.size(), 1u + 3 * 9);
+  ASSERT_EQ(b.size(), a.size());
+  for (size_t i = 1; i < a.size(); ++i) {
+    EXPECT_EQ(b[i][3], a[i][3]);
+    EXPECT_NEAR(std::stod(b[i][4]), std::stod(a[i][4]), 2e-4) << b[i][1] << " " << b[i][3];
+    if (b[i][3] == "p99" && i > 9) {
+      const size_t d = (i - 1) / 9;
+      EXPECT_NEAR(std::stod(b[i][5]), w.scenes[d].p99HeightM - w.scenes[d - 1].p99HeightM, 0.01);
+    }
+  }
 }

@@ -109,6 +109,7 @@ struct GrowthRequest {
   std::vector<std::string> mapPaths;  // read one at a time, in this order
   std::vector<std::string> mapNames;  // names in the table (default: the paths)
   std::vector<std::string> dates;     // one per map; empty = each map's LAS creation date
+  std::vector<Eigen::Matrix4d> mapTransforms;  // one per map, applied after reading (alignment); empty = none
   std::vector<Region> regions;        // pasture
   PastureGrowthParams pasture;
   std::string gridJson;               // plots (PlotGrid JSON); groundMethod fits each map's field model

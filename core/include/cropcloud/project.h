@@ -63,6 +63,9 @@ struct Project {
   // Seed 000's hand measurements (table 4.3's first row): the mean sward height measured by hand on each map's date,
   // metres, parallel to mapPaths; NaN = not measured, empty = none entered. Growth is compared with it (table 4.5).
   std::vector<double> mapHandHeightsM;
+  // Each map's rigid alignment onto the first map (ICP, register.h; original frame, x' = R x + t), parallel to
+  // mapPaths; identity = used as flown, empty = none aligned. Growth measures every map moved by its transform.
+  std::vector<Eigen::Matrix4d> mapTransforms;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // the map's offset when the project was saved (informative)
   ZRef zref;
   std::vector<TreeMark> trees;  // in creation order; numbering within a furrow follows this order

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 #include "cropcloud/map.h"
 #include "cropcloud/progress.h"
@@ -62,6 +63,11 @@ IcpResult alignIcp(const Map& reference, const Indices& referenceSel, const Map&
 // A copy of map with every point moved by the original-frame rigid transform (attributes kept). The offset is
 // kept unless the map moves by more than a kilometre, so local floats stay small.
 Map transformMap(const Map& map, const Eigen::Matrix4d& originalFrameTransform);
+
+// The points of map whose class is one of classes (every point when classes is empty): ICP on the ground (2) and
+// stable structures of growing crops. Throws Input naming mapName when the map has no classification or no point
+// has one of the classes.
+Indices pointsOfClasses(const Map& map, const std::vector<int>& classes, const std::string& mapName);
 
 // Rotation from roll, pitch, yaw in degrees: R = Rz(yaw) Ry(pitch) Rx(roll) (the ZYX convention of ROS tf and of
 // seed 002's Tp = Rz Ry Rx T).

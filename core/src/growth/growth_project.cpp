@@ -24,6 +24,10 @@ GrowthRequest projectGrowthRequest(const Project& p, GrowthSubject subject, cons
   r.mapPaths = mapPaths;
   r.mapNames = p.mapPaths;
   r.dates = p.mapDates;
+  if (!p.mapTransforms.empty()) {
+    if (p.mapTransforms.size() != p.mapPaths.size()) throwUsage("growth", "one alignment transform per map is needed");
+    r.mapTransforms = p.mapTransforms;
+  }
   r.groundMethod = p.zref.mode == ZRef::Mode::Ground && !p.zref.groundMethod.empty() ? p.zref.groundMethod : "auto";
   switch (subject) {
     case GrowthSubject::Region: {

@@ -4,6 +4,7 @@
 #include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plots.h"
+#include "cropcloud/register.h"
 
 namespace cc {
 namespace {
@@ -69,6 +70,8 @@ GrowthTable computeGrowth(const GrowthRequest& r, Progress& progress) {
     throwUsage("--region/--grid", "measure exactly one of: pasture regions, a plot grid, a tree set",
                "give --region REGION.geojson or --grid GRID.json");
   const std::vector<std::string> dates = resolveGrowthDates(r);
+  if (!r.mapTransforms.empty() && r.mapTransforms.size() != r.mapPaths.size())
+    throwUsage("growth", "one alignment transform per map is needed");
   PlotGrid grid;
   std::vector<std::string> ids, stats;
   if (!r.regions.empty()) {
@@ -90,8 +93,10 @@ GrowthTable computeGrowth(const GrowthRequest& r, Progress& progress) {
   const double n = double(r.mapPaths.size());
   for (size_t d = 0; d < r.mapPaths.size(); ++d) {
     ShareProgress share(progress, d / n, (d + 1) / n);
-    const Map map = readMap(r.mapPaths[d], share);
+    Map map = readMap(r.mapPaths[d], share);
     if (map.empty()) throwInput(r.mapPaths[d], "the map holds no points");
+    if (!r.mapTransforms.empty() && r.mapTransforms[d] != Eigen::Matrix4d::Identity())
+      map = transformMap(map, r.mapTransforms[d]);
     if (!r.regions.empty()) {
       perDate.push_back(pastureHeightsOnMap(map, r.regions, r.pasture, names[d], share));
     } else if (!r.gridJson.empty()) {

@@ -1,8 +1,9 @@
 // The .cropcloud file: nlohmann-json with a schema_version; every number is checked to be finite on read.
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -126,6 +127,24 @@ void readGrowth(const Reader& r, const json& j, Project& p) {
     r.fail("'map_hand_heights_m' has " + std::to_string(p.mapHandHeightsM.size()) + " heights for " +
            std::to_string(p.mapPaths.size()) + " maps");
   if (!p.mapHandHeightsM.empty()) p.mapHandHeightsM.resize(p.mapPaths.size(), std::numeric_limits<double>::quiet_NaN());
+  // A map's alignment: 4 rows of 4 numbers, a rotation plus a translation; null = used as flown.
+  for (const auto& t : r.array(j, "map_transforms")) {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    if (!t.is_null()) {
+      if (!t.is_array() || t.size() != 4) r.fail("'map_transforms' holds something that is not 4 rows");
+      for (int row = 0; row < 4; ++row) m.row(row) = r.vec<4>(t[size_t(row)], "map_transforms").transpose();
+      const Eigen::Matrix3d rot = m.topLeftCorner<3, 3>();
+      const bool rotation = (rot.transpose() * rot - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-6 &&
+                            rot.determinant() > 0;
+      if (!rotation || m.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+        r.fail("'map_transforms' holds a matrix that is not a rotation plus a translation");
+    }
+    p.mapTransforms.push_back(m);
+  }
+  if (p.mapTransforms.size() > p.mapPaths.size())
+    r.fail("'map_transforms' has " + std::to_string(p.mapTransforms.size()) + " transforms for " +
+           std::to_string(p.mapPaths.size()) + " maps");
+  if (!p.mapTransforms.empty()) p.mapTransforms.resize(p.mapPaths.size(), Eigen::Matrix4d::Identity());
 }
 
 }  // namespace
@@ -174,6 +193,20 @@ std::string projectToJson(const Project& p) {
     json hand = json::array();
     for (double h : p.mapHandHeightsM) hand.push_back(std::isfinite(h) ? json(h) : json(nullptr));
     j["map_hand_heights_m"] = hand;
+  }
+  const auto moved = [](const Eigen::Matrix4d& t) { return t != Eigen::Matrix4d::Identity(); };
+  if (std::any_of(p.mapTransforms.begin(), p.mapTransforms.end(), moved)) {
+    json all = json::array();
+    for (const Eigen::Matrix4d& t : p.mapTransforms) {
+      if (t == Eigen::Matrix4d::Identity()) {
+        all.push_back(nullptr);
+        continue;
+      }
+      json rows = json::array();
+      for (int row = 0; row < 4; ++row) rows.push_back({t(row, 0), t(row, 1), t(row, 2), t(row, 3)});
+      all.push_back(rows);
+    }
+    j["map_transforms"] = all;
   }
   // Dumped with full double precision by nlohmann (round-trip), so UTM coordinates keep their millimetres.
   return j.dump(2) + "\n";
