@@ -156,7 +156,7 @@ void MainWindow::buildAnnotationDocks(QDockWidget* tabWith) {
 
 // Growth over time (issue 6): the dated maps beside the z-ref, the chart beside the plots table.
 void MainWindow::buildGrowthDocks(QDockWidget* besideMaps, QDockWidget* besideChart) {
-  datedMaps_ = new DatedMapsPanel(model_, this);
+  datedMaps_ = new DatedMapsPanel(model_, jobs_, this);
   auto* mapsDock = new QDockWidget(tr("Dated maps"), this);
   mapsDock->setObjectName("datedMapsDock");
   mapsDock->setWidget(datedMaps_);

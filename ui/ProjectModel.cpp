@@ -1,5 +1,6 @@
 #include "ProjectModel.h"
 
+#include <QDir>
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
@@ -47,6 +48,7 @@ void ProjectModel::setMap(LoadedMap m) {
   project_.mapPaths = {shown};
   project_.mapDates = date.empty() ? std::vector<std::string>{} : std::vector<std::string>{date};
   project_.mapHandHeightsM = std::isfinite(hand) ? std::vector<double>{hand} : std::vector<double>{};
+  project_.mapTransforms.clear();
   emit handHeightsChanged();
   emit mapsChanged();
   project_.offset = loaded_.map->offset;
@@ -83,7 +85,8 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   emit handHeightsChanged();
 }
 
-void ProjectModel::insertMap(int index, const std::string& path, const std::string& date, double handHeightM) {
+void ProjectModel::insertMap(int index, const std::string& path, const std::string& date, double handHeightM,
+                             const Eigen::Matrix4d& transform) {
   project_.mapDates.resize(project_.mapPaths.size());
   index = std::clamp(index, 1, int(project_.mapPaths.size()));
   project_.mapPaths.insert(project_.mapPaths.begin() + index, path);
@@ -92,6 +95,10 @@ void ProjectModel::insertMap(int index, const std::string& path, const std::stri
   if (!project_.mapHandHeightsM.empty() || std::isfinite(handHeightM)) {
     project_.mapHandHeightsM.resize(project_.mapPaths.size() - 1, std::numeric_limits<double>::quiet_NaN());
     project_.mapHandHeightsM.insert(project_.mapHandHeightsM.begin() + index, handHeightM);
+  }
+  if (!project_.mapTransforms.empty() || transform != Eigen::Matrix4d::Identity()) {
+    project_.mapTransforms.resize(project_.mapPaths.size() - 1, Eigen::Matrix4d::Identity());
+    project_.mapTransforms.insert(project_.mapTransforms.begin() + index, transform);
   }
   emit mapsChanged();
   emit handHeightsChanged();
@@ -103,8 +110,24 @@ void ProjectModel::removeMap(int index) {
   if (index < int(project_.mapDates.size())) project_.mapDates.erase(project_.mapDates.begin() + index);
   if (index < int(project_.mapHandHeightsM.size()))
     project_.mapHandHeightsM.erase(project_.mapHandHeightsM.begin() + index);
+  if (index < int(project_.mapTransforms.size())) project_.mapTransforms.erase(project_.mapTransforms.begin() + index);
   emit mapsChanged();
   emit handHeightsChanged();
+}
+
+void ProjectModel::setMapTransform(int index, const Eigen::Matrix4d& transform) {
+  if (index < 1 || index >= int(project_.mapPaths.size())) return;
+  project_.mapTransforms.resize(project_.mapPaths.size(), Eigen::Matrix4d::Identity());
+  project_.mapTransforms[size_t(index)] = transform;
+  emit mapsChanged();
+}
+
+std::vector<std::string> ProjectModel::readableMapPaths() const {
+  const QDir base = path_.isEmpty() ? QDir::current() : QFileInfo(path_).absoluteDir();
+  std::vector<std::string> out;
+  for (const std::string& p : project_.mapPaths)
+    out.push_back(QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(p))).toStdString());
+  return out;
 }
 
 void ProjectModel::setMapHandHeight(int index, double heightM) {

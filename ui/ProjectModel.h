@@ -82,11 +82,15 @@ class ProjectModel : public QObject {
   // Dated maps and the growth region (issue 6). index 0 is the shown map; dates are ISO text, "" = not set; hand
   // heights in metres, NaN = not measured.
   void insertMap(int index, const std::string& path, const std::string& date,
-                 double handHeightM = std::numeric_limits<double>::quiet_NaN());
+                 double handHeightM = std::numeric_limits<double>::quiet_NaN(),
+                 const Eigen::Matrix4d& transform = Eigen::Matrix4d::Identity());
   void removeMap(int index);  // index >= 1: the shown map stays
   void setMapDate(int index, const std::string& date);
   void setGrowthRegion(const std::vector<Eigen::Vector2d>& polygon);
   void setMapHandHeight(int index, double heightM);
+  void setMapTransform(int index, const Eigen::Matrix4d& transform);  // index >= 1; identity = as flown
+  // The project's maps as readable paths: those relative to the project file are taken from its folder, as run does.
+  std::vector<std::string> readableMapPaths() const;
 
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
@@ -114,7 +118,7 @@ class ProjectModel : public QObject {
   // Annotations or the notes of plots changed (trees' notes come with treesChanged).
   void annotationsChanged();
   void selectedAnnotationChanged(int index);
-  void mapsChanged();  // the list of maps or their dates
+  void mapsChanged();  // the list of maps, their dates or their alignments
   void growthRegionChanged();
   // A map's hand-measured height changed (the growth table stays valid; only its comparison changes).
   void handHeightsChanged();

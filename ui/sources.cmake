@@ -11,6 +11,7 @@ list(APPEND UI_SOURCES
   commands/SelectionCommands.cpp commands/SelectionCommands.h
   commands/GrowthCommands.cpp commands/GrowthCommands.h
   jobs/JobRunner.cpp jobs/JobRunner.h
+  jobs/MapAlignment.cpp jobs/MapAlignment.h
   jobs/SelectionResults.cpp jobs/SelectionResults.h
   jobs/TreeMetrics.cpp jobs/TreeMetrics.h
   panels/DatedMapsPanel.cpp panels/DatedMapsPanel.h

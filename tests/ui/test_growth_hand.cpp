@@ -84,7 +84,7 @@ void GrowthHandTest::handComparisonMatchesRunAndTruth() {
   for (int k = 1; k < 3; ++k) QVERIFY(maps->addDatedMap(paths[k], kDates[k]));
   maps->table()->item(0, ui::DatedMapsPanel::kDateColumn)->setText(kDates[0]);
   QTableWidget* table = maps->table();
-  QCOMPARE(table->columnCount(), 3);
+  QCOMPARE(table->horizontalHeaderItem(ui::DatedMapsPanel::kHandColumn)->text(), QString("Hand (m)"));
   QVERIFY(model->project().mapHandHeightsM.empty());  // nothing typed: nothing new in the project
 
   // Typed in the cells: one undo step each; a comma is a decimal mark; text that is not a height is refused.

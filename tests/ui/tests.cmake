@@ -8,6 +8,7 @@ add_executable(ui_tests ui/ui_main.cpp ui/ui_fixture.cpp ui/ui_fixture.h ui/test
                         ui/test_annotate.cpp ui/test_annotate.h
                         ui/test_growth.cpp ui/test_growth.h
                         ui/test_growth_hand.cpp ui/test_growth_hand.h
+                        ui/test_growth_align.cpp ui/test_growth_align.h
                         ui/test_viewer_detail.cpp ui/test_viewer_detail.h)
 target_sources(ui_tests PRIVATE ui/test_help.cpp ui/test_help.h)
 set_source_files_properties(ui/test_help.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -13,6 +13,7 @@
 #include "test_help.h"
 #include "test_growth.h"
 #include "test_growth_hand.h"
+#include "test_growth_align.h"
 #include "test_orchard_workflow.h"
 #include "test_annotate.h"
 #include "test_plot_edit.h"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   run(cc::test::HelpTest());
   run(cc::test::GrowthTest());
   run(cc::test::GrowthHandTest());
+  run(cc::test::GrowthAlignTest());
   run(cc::test::ViewerDetailTest());
   return failed == 0 ? 0 : 1;
 }

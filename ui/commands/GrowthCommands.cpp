@@ -14,6 +14,9 @@ constexpr const char* kWidthKey = "growth_perimeter_width_m";
 std::string dateAt(const Project& p, int index) {
   return index < int(p.mapDates.size()) ? p.mapDates[size_t(index)] : std::string();
 }
+Eigen::Matrix4d transformAt(const Project& p, int index) {
+  return index < int(p.mapTransforms.size()) ? p.mapTransforms[size_t(index)] : Eigen::Matrix4d::Identity();
+}
 double handAt(const Project& p, int index) {
   return index < int(p.mapHandHeightsM.size()) ? p.mapHandHeightsM[size_t(index)]
                                                : std::numeric_limits<double>::quiet_NaN();
@@ -35,11 +38,20 @@ RemoveDatedMapCommand::RemoveDatedMapCommand(ProjectModel* m, int index)
       index_(index),
       path_(m->project().mapPaths.at(size_t(index))),
       date_(dateAt(m->project(), index)),
-      handM_(handAt(m->project(), index)) {
+      handM_(handAt(m->project(), index)),
+      transform_(transformAt(m->project(), index)) {
   setText(QObject::tr("Remove map %1").arg(QFileInfo(QString::fromStdString(path_)).fileName()));
 }
 void RemoveDatedMapCommand::redo() { model_->removeMap(index_); }
-void RemoveDatedMapCommand::undo() { model_->insertMap(index_, path_, date_, handM_); }
+void RemoveDatedMapCommand::undo() { model_->insertMap(index_, path_, date_, handM_, transform_); }
+
+SetMapTransformCommand::SetMapTransformCommand(ProjectModel* m, int index, const Eigen::Matrix4d& transform,
+                                               const QString& text)
+    : model_(m), index_(index), before_(transformAt(m->project(), index)), after_(transform) {
+  setText(text);
+}
+void SetMapTransformCommand::redo() { model_->setMapTransform(index_, after_); }
+void SetMapTransformCommand::undo() { model_->setMapTransform(index_, before_); }
 
 SetHandHeightCommand::SetHandHeightCommand(ProjectModel* m, int index, double heightM)
     : model_(m), index_(index), before_(handAt(m->project(), index)), after_(heightM) {

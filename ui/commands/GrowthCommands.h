@@ -1,5 +1,5 @@
 // Undoable edits of the dated-map series and the growth region (issue 6): adding or removing a dated map, editing a
-// map's date or its hand-measured height (seed 000 table 4.3), setting the pasture region and its perimeter band
+// map's date, its hand-measured height (seed 000 table 4.3) or its alignment onto the first map, setting the pasture region and its perimeter band
 // width.
 #pragma once
 #include <Eigen/Core>
@@ -33,6 +33,7 @@ class RemoveDatedMapCommand : public QUndoCommand {
   int index_;
   std::string path_, date_;
   double handM_;
+  Eigen::Matrix4d transform_;
 };
 
 class SetMapDateCommand : public QUndoCommand {
@@ -58,6 +59,19 @@ class SetHandHeightCommand : public QUndoCommand {
   ProjectModel* model_;
   int index_;
   double before_, after_;
+};
+
+// A dated map's rigid alignment onto the first map (identity clears it).
+class SetMapTransformCommand : public QUndoCommand {
+ public:
+  SetMapTransformCommand(ProjectModel* m, int index, const Eigen::Matrix4d& transform, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  int index_;
+  Eigen::Matrix4d before_, after_;
 };
 
 class SetGrowthRegionCommand : public QUndoCommand {

@@ -22,17 +22,37 @@
 #include "cropcloud/error.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/growth.h"
+#include "cropcloud/register.h"
+#include "jobs/MapAlignment.h"
 
 namespace cc::ui {
+namespace {
+// "0.21 m 0.41°": how far the alignment moves the first map's centre, and its rotation; "" when not aligned.
+QString alignmentText(const Project& p, size_t k, const Map* shown) {
+  if (k >= p.mapTransforms.size() || p.mapTransforms[k] == Eigen::Matrix4d::Identity()) return {};
+  const Eigen::Matrix4d& t = p.mapTransforms[k];
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  if (shown) {
+    const Bounds b = originalBounds(*shown);
+    pivot = 0.5 * (b.min + b.max);
+  }
+  const Eigen::Vector3d shift = t.topLeftCorner<3, 3>() * pivot + t.topRightCorner<3, 1>() - pivot;
+  return QObject::tr("%1 m %2°").arg(shift.norm(), 0, 'f', 2).arg(rotationAngleDeg(t), 0, 'f', 2);
+}
+}  // namespace
 
-DatedMapsPanel::DatedMapsPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), model_(model) {
-  table_ = new QTableWidget(0, 3, this);
-  table_->setHorizontalHeaderLabels({tr("Map"), tr("Date"), tr("Hand mean (m)")});
+DatedMapsPanel::DatedMapsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
+    : QWidget(parent), model_(model), aligner_(new MapAligner(model, jobs, this)) {
+  table_ = new QTableWidget(0, 4, this);
+  table_->setHorizontalHeaderLabels({tr("Map"), tr("Date"), tr("Hand (m)"), tr("Aligned")});
+  table_->horizontalHeaderItem(kAlignColumn)
+      ->setToolTip(tr("The map's alignment onto the first map (shift at the first map's centre, rotation)"));
   table_->horizontalHeaderItem(kHandColumn)
       ->setToolTip(tr("Mean sward height measured by hand on the map's date (seed 000); empty = not measured"));
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(kDateColumn, QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(kHandColumn, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(kAlignColumn, QHeaderView::ResizeToContents);
   table_->verticalHeader()->setVisible(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
@@ -43,6 +63,17 @@ DatedMapsPanel::DatedMapsPanel(ProjectModel* model, QWidget* parent) : QWidget(p
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(add);
   buttons->addWidget(remove_);
+  align_ = new QPushButton(tr("Align to first map..."), this);
+  align_->setToolTip(tr("Register the selected map onto the first by point-to-plane ICP; growth then measures it "
+                        "where it aligns"));
+  clearAlign_ = new QPushButton(tr("Clear alignment"), this);
+  auto* alignRow = new QHBoxLayout;
+  alignRow->addWidget(align_);
+  alignRow->addWidget(clearAlign_);
+  alignment_ = new QLabel(this);
+  alignment_->setWordWrap(true);
+  alignment_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  alignment_->hide();
 
   region_ = new QLabel(this);
   region_->setWordWrap(true);
@@ -69,6 +100,8 @@ DatedMapsPanel::DatedMapsPanel(ProjectModel* model, QWidget* parent) : QWidget(p
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(table_, 1);
   layout->addLayout(buttons);
+  layout->addLayout(alignRow);
+  layout->addWidget(alignment_);
   layout->addLayout(form);
 
   connect(add, &QPushButton::clicked, this, &DatedMapsPanel::requestAddDatedMap);
@@ -85,8 +118,25 @@ DatedMapsPanel::DatedMapsPanel(ProjectModel* model, QWidget* parent) : QWidget(p
     if (!refreshing_) model_->undoStack()->push(new SetPerimeterWidthCommand(model_, v));
   });
   connect(table_, &QTableWidget::itemChanged, this, &DatedMapsPanel::cellEdited);
-  connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) { remove_->setEnabled(row >= 1); });
+  connect(table_, &QTableWidget::currentCellChanged, this, &DatedMapsPanel::updateButtons);
+  connect(align_, &QPushButton::clicked, this, [this] { aligner_->requestAlign(table_->currentRow()); });
+  connect(clearAlign_, &QPushButton::clicked, this, [this] {
+    const int row = table_->currentRow();
+    model_->undoStack()->push(new SetMapTransformCommand(model_, row, Eigen::Matrix4d::Identity(),
+                                                         tr("Clear alignment of %1").arg(table_->item(row, 0)->text())));
+  });
+  connect(aligner_, &MapAligner::failed, this, &DatedMapsPanel::failed);
+  connect(aligner_, &MapAligner::aligned, this, [this](int row, const QString& summary) {
+    const Project& p = model_->project();
+    alignment_->setText(
+        tr("%1 aligned. %2").arg(QFileInfo(QString::fromStdString(p.mapPaths[size_t(row)])).fileName(), summary));
+    alignment_->setToolTip(MapAligner::matrixText(p.mapTransforms[size_t(row)]));
+    alignment_->show();
+  });
   connect(model_, &ProjectModel::mapsChanged, this, &DatedMapsPanel::refresh);
+  // The last alignment's report holds until the maps change (an undo, another map); aligned shows it after its push.
+  for (auto signal : {&ProjectModel::mapsChanged, &ProjectModel::projectReset})
+    connect(model_, signal, alignment_, &QLabel::hide);
   connect(model_, &ProjectModel::growthRegionChanged, this, &DatedMapsPanel::refresh);
   connect(model_, &ProjectModel::parametersChanged, this, &DatedMapsPanel::refresh);
   connect(model_, &ProjectModel::handHeightsChanged, this, &DatedMapsPanel::refresh);
@@ -107,7 +157,8 @@ void DatedMapsPanel::refresh() {
         item = new QTableWidgetItem;
         if (col == 0) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
         else if (col == kDateColumn) item->setToolTip(tr("ISO date YYYY-MM-DD; double-click to edit"));
-        else item->setToolTip(tr("Hand-measured mean height, metres; empty = not measured"));
+        else if (col == kHandColumn) item->setToolTip(tr("Hand-measured mean height, metres; empty = not measured"));
+        if (col == kAlignColumn) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
         if (col == kHandColumn) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(row, col, item);
       }
@@ -121,9 +172,14 @@ void DatedMapsPanel::refresh() {
       cell(int(k), kDateColumn)->setText(QString::fromStdString(k < p.mapDates.size() ? p.mapDates[k] : std::string()));
       const double hand = k < p.mapHandHeightsM.size() ? p.mapHandHeightsM[k] : NAN;
       cell(int(k), kHandColumn)->setText(std::isfinite(hand) ? QString::number(hand, 'g', 10) : QString());
+      QTableWidgetItem* aligned = cell(int(k), kAlignColumn);
+      aligned->setText(k == 0 ? tr("reference") : alignmentText(p, k, model_->map().get()));
+      aligned->setToolTip(k < p.mapTransforms.size() && !aligned->text().isEmpty()
+                              ? MapAligner::matrixText(p.mapTransforms[k])
+                              : tr("Not aligned: used as flown"));
     }
   }
-  remove_->setEnabled(table_->currentRow() >= 1);
+  updateButtons();
   const auto it = p.parameters.find("growth_perimeter_width_m");
   width_->setValue(it != p.parameters.end() ? it->second : PastureGrowthParams{}.perimeterWidthM);
   if (p.growthRegion.size() >= 3) {
@@ -138,6 +194,14 @@ void DatedMapsPanel::refresh() {
   selections_->setEnabled(selections_->count() > 0);
   fromSelection_->setEnabled(selections_->count() > 0);
   refreshing_ = false;
+}
+
+void DatedMapsPanel::updateButtons() {
+  const int row = table_->currentRow();
+  const auto& t = model_->project().mapTransforms;
+  remove_->setEnabled(row >= 1);
+  align_->setEnabled(row >= 1);
+  clearAlign_->setEnabled(row >= 1 && row < int(t.size()) && t[size_t(row)] != Eigen::Matrix4d::Identity());
 }
 
 void DatedMapsPanel::cellEdited(QTableWidgetItem* item) {

@@ -3,9 +3,7 @@
 #include <QColor>
 #include <QComboBox>
 #include <QDateTime>
-#include <QDir>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPen>
@@ -125,21 +123,12 @@ void GrowthChartPanel::invalidate() {
   emit tableChanged();
 }
 
-std::vector<std::string> GrowthChartPanel::readablePaths() const {
-  // Paths the project holds relative to its file are read from the project's folder, as `run` does.
-  const QDir base = model_->path().isEmpty() ? QDir::current() : QFileInfo(model_->path()).absoluteDir();
-  std::vector<std::string> out;
-  for (const std::string& p : model_->project().mapPaths)
-    out.push_back(QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(p))).toStdString());
-  return out;
-}
-
 void GrowthChartPanel::compute() {
   if (subject_->count() == 0) return;
   const auto subject = static_cast<GrowthSubject>(subject_->currentData().toInt());
   GrowthRequest request;
   try {
-    request = projectGrowthRequest(model_->project(), subject, readablePaths());
+    request = projectGrowthRequest(model_->project(), subject, model_->readableMapPaths());
   } catch (const Error& e) {
     emit failed(tr("Growth"), QString::fromStdString(e.what()));
     return;

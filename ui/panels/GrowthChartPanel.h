@@ -48,7 +48,6 @@ class GrowthChartPanel : public QWidget {
   void invalidate();
   void showTable();
   void redraw();
-  std::vector<std::string> readablePaths() const;
   ProjectModel* model_;
   JobRunner* jobs_;
   QComboBox *subject_, *statistic_;

@@ -66,12 +66,12 @@ Map transformMap(const Map& map, const Eigen::Matrix4d& t) {
 Indices pointsOfClasses(const Map& map, const std::vector<int>& classes, const std::string& mapName) {
   if (classes.empty()) return allIndices(map);
   if (!map.hasClassification())
-    throwInput(mapName, "the map has no classification, so --classes cannot pick its points",
-               "classify the ground first (cropcloud-cli ground) or drop --classes");
+    throwInput(mapName, "the map has no classification, so classes cannot pick its points",
+               "classify the ground first (cropcloud-cli ground) or align on every point");
   Indices idx;
   for (uint32_t i = 0; i < map.size(); ++i)
     if (std::find(classes.begin(), classes.end(), int(map.classification[i])) != classes.end()) idx.push_back(i);
-  if (idx.empty()) throwInput(mapName, "no point has one of the --classes");
+  if (idx.empty()) throwInput(mapName, "no point has one of the classes asked for");
   return idx;
 }
 
