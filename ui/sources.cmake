@@ -11,10 +11,12 @@ list(APPEND UI_SOURCES
   commands/SelectionCommands.cpp commands/SelectionCommands.h
   commands/GrowthCommands.cpp commands/GrowthCommands.h
   jobs/JobRunner.cpp jobs/JobRunner.h
+  jobs/MapAlignment.cpp jobs/MapAlignment.h
   jobs/SelectionResults.cpp jobs/SelectionResults.h
   jobs/TreeMetrics.cpp jobs/TreeMetrics.h
   panels/DatedMapsPanel.cpp panels/DatedMapsPanel.h
   panels/GrowthChartPanel.cpp panels/GrowthChartPanel.h
+  panels/GrowthComparisonPanel.cpp panels/GrowthComparisonPanel.h
   panels/LayersPanel.cpp panels/LayersPanel.h
   panels/PlotsPanel.cpp panels/PlotsPanel.h
   panels/HistogramPanel.cpp panels/HistogramPanel.h

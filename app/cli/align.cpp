@@ -14,18 +14,6 @@
 namespace cc::cli {
 namespace {
 
-Indices classSelection(const Map& m, const std::vector<int>& classes, const std::string& path) {
-  if (classes.empty()) return allIndices(m);
-  if (!m.hasClassification())
-    throwInput(path, "the map has no classification, so --classes cannot pick its points",
-               "classify the ground first (cropcloud-cli ground) or drop --classes");
-  Indices idx;
-  for (uint32_t i = 0; i < m.size(); ++i)
-    if (std::find(classes.begin(), classes.end(), int(m.classification[i])) != classes.end()) idx.push_back(i);
-  if (idx.empty()) throwInput(path, "no point has one of the --classes");
-  return idx;
-}
-
 // The points a ground model calls ground: what stays put between flights over a growing crop.
 Indices groundSelection(const Map& m, const std::string& method, const std::string& path, Progress& progress) {
   const GroundModel g = fitGroundByName(m, allIndices(m), method, progress);
@@ -126,9 +114,9 @@ void addAlign(CLI::App& app, Runner& run) {
       if (!o->shift.empty()) p.initial.topRightCorner<3, 1>() = Eigen::Vector3d(o->shift[0], o->shift[1], o->shift[2]);
       if (!o->ground.empty() && !o->classes.empty())
         throwUsage("--ground/--classes", "choose the points by --classes or by a --ground model, not both");
-      const Indices refSel = o->ground.empty() ? classSelection(ref, o->classes, o->ref)
+      const Indices refSel = o->ground.empty() ? pointsOfClasses(ref, o->classes, o->ref)
                                                : groundSelection(ref, o->ground, o->ref, progress);
-      const Indices movSel = o->ground.empty() ? classSelection(mov, o->classes, o->map)
+      const Indices movSel = o->ground.empty() ? pointsOfClasses(mov, o->classes, o->map)
                                                : groundSelection(mov, o->ground, o->map, progress);
       const IcpResult r = alignIcp(ref, refSel, mov, movSel, p, progress);
       const Bounds b = originalBounds(ref);

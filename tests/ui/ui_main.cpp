@@ -16,6 +16,8 @@
 #include "test_documents.h"
 #include "test_help.h"
 #include "test_growth.h"
+#include "test_growth_hand.h"
+#include "test_growth_align.h"
 #include "test_orchard_workflow.h"
 #include "test_annotate.h"
 #include "test_plot_edit.h"
@@ -62,6 +64,8 @@ int main(int argc, char** argv) {
   run(cc::test::AnnotateTest());
   run(cc::test::HelpTest());
   run(cc::test::GrowthTest());
+  run(cc::test::GrowthHandTest());
+  run(cc::test::GrowthAlignTest());
   run(cc::test::ViewerDetailTest());
   if (ran == 0) {
     std::fprintf(stderr, "ui_tests: no test class of that name\n");

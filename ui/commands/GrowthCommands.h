@@ -1,5 +1,6 @@
 // Undoable edits of the dated-map series and the growth region (issue 6): adding or removing a dated map, editing a
-// map's date, setting the pasture region and its perimeter band width.
+// map's date, its hand-measured height (seed 000 table 4.3) or its alignment onto the first map, setting the pasture region and its perimeter band
+// width.
 #pragma once
 #include <Eigen/Core>
 #include <QUndoCommand>
@@ -31,6 +32,8 @@ class RemoveDatedMapCommand : public QUndoCommand {
   ProjectModel* model_;
   int index_;
   std::string path_, date_;
+  double handM_;
+  Eigen::Matrix4d transform_;
 };
 
 class SetMapDateCommand : public QUndoCommand {
@@ -43,6 +46,32 @@ class SetMapDateCommand : public QUndoCommand {
   ProjectModel* model_;
   int index_;
   std::string before_, after_;
+};
+
+// heightM NaN clears the map's hand measurement.
+class SetHandHeightCommand : public QUndoCommand {
+ public:
+  SetHandHeightCommand(ProjectModel* m, int index, double heightM);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  int index_;
+  double before_, after_;
+};
+
+// A dated map's rigid alignment onto the first map (identity clears it).
+class SetMapTransformCommand : public QUndoCommand {
+ public:
+  SetMapTransformCommand(ProjectModel* m, int index, const Eigen::Matrix4d& transform, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  int index_;
+  Eigen::Matrix4d before_, after_;
 };
 
 class SetGrowthRegionCommand : public QUndoCommand {

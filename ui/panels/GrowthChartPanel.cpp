@@ -3,11 +3,10 @@
 #include <QColor>
 #include <QComboBox>
 #include <QDateTime>
-#include <QDir>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPen>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -94,6 +93,7 @@ GrowthChartPanel::GrowthChartPanel(ProjectModel* model, JobRunner* jobs, QWidget
                       &ProjectModel::treesChanged, &ProjectModel::parametersChanged, &ProjectModel::zrefChanged,
                       &ProjectModel::projectReset})
     connect(model_, signal, this, &GrowthChartPanel::refreshSubjects);
+  connect(model_, &ProjectModel::handHeightsChanged, this, &GrowthChartPanel::redraw);
   refreshSubjects();
 }
 
@@ -120,15 +120,7 @@ void GrowthChartPanel::invalidate() {
   status_->setText(ready ? tr("Press Compute growth to measure every map.")
                          : tr("Growth needs two or more maps, each with a date (File > Add dated map...), and a growth "
                               "region, a plot grid or trees."));
-}
-
-std::vector<std::string> GrowthChartPanel::readablePaths() const {
-  // Paths the project holds relative to its file are read from the project's folder, as `run` does.
-  const QDir base = model_->path().isEmpty() ? QDir::current() : QFileInfo(model_->path()).absoluteDir();
-  std::vector<std::string> out;
-  for (const std::string& p : model_->project().mapPaths)
-    out.push_back(QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(p))).toStdString());
-  return out;
+  emit tableChanged();
 }
 
 void GrowthChartPanel::compute() {
@@ -136,7 +128,7 @@ void GrowthChartPanel::compute() {
   const auto subject = static_cast<GrowthSubject>(subject_->currentData().toInt());
   GrowthRequest request;
   try {
-    request = projectGrowthRequest(model_->project(), subject, readablePaths());
+    request = projectGrowthRequest(model_->project(), subject, model_->readableMapPaths());
   } catch (const Error& e) {
     emit failed(tr("Growth"), QString::fromStdString(e.what()));
     return;
@@ -150,6 +142,7 @@ void GrowthChartPanel::compute() {
         table_ = std::move(t);
         tableSubject_ = subject;
         showTable();
+        emit tableChanged();
         emit computed();
       },
       [this](const QString& msg) {
@@ -222,6 +215,25 @@ void GrowthChartPanel::redraw() {
       if (!std::isfinite(h)) continue;
       series->append(double(msecsOf(table_.dates[d])), h);
       lo = std::min(lo, h), hi = std::max(hi, h);
+    }
+    chart_->addSeries(series);
+    series->attachAxis(x);
+    series->attachAxis(y);
+  }
+  // Seed 000's figure 4.7 draws the hand measurements above the percentile lines; a map not measured is skipped.
+  const std::vector<double>& hand = model_->project().mapHandHeightsM;
+  if (std::any_of(hand.begin(), hand.end(), [](double h) { return std::isfinite(h); })) {
+    auto* series = new QLineSeries;
+    series->setName(tr("hand"));
+    QPen pen(Qt::black);
+    pen.setWidthF(2);
+    pen.setStyle(Qt::DashLine);
+    series->setPen(pen);
+    series->setPointsVisible(true);
+    for (size_t d = 0; d < std::min(hand.size(), table_.dates.size()); ++d) {
+      if (!std::isfinite(hand[d])) continue;
+      series->append(double(msecsOf(table_.dates[d])), hand[d]);
+      lo = std::min(lo, hand[d]), hi = std::max(hi, hand[d]);
     }
     chart_->addSeries(series);
     series->attachAxis(x);

@@ -109,6 +109,7 @@ struct GrowthRequest {
   std::vector<std::string> mapPaths;  // read one at a time, in this order
   std::vector<std::string> mapNames;  // names in the table (default: the paths)
   std::vector<std::string> dates;     // one per map; empty = each map's LAS creation date
+  std::vector<Eigen::Matrix4d> mapTransforms;  // one per map, applied after reading (alignment); empty = none
   std::vector<Region> regions;        // pasture
   PastureGrowthParams pasture;
   std::string gridJson;               // plots (PlotGrid JSON); groundMethod fits each map's field model
@@ -135,6 +136,12 @@ GrowthRequest projectGrowthRequest(const Project& project, GrowthSubject subject
                                    const std::vector<std::string>& mapPaths);
 // File name stem run writes: growth (region), growth_plots, growth_trees.
 std::string growthSubjectName(GrowthSubject subject);
+// The project's hand-measured mean heights (Project::mapHandHeightsM) when every map has one, as compareWithHand
+// needs one per date; empty when any map has none.
+std::vector<double> projectHandHeights(const Project& project);
+// compareWithHand on every region of the table, in region order: the rows `growth --hand`, `run` and the desktop
+// app's comparison table write through handComparisonCsv.
+std::vector<HandComparison> compareAllWithHand(const GrowthTable& table, const std::vector<double>& handHeightsM);
 
 // Assembles per-date heights into the table (all DateHeights must have regionIds.size() regions).
 GrowthTable assembleGrowth(const std::vector<std::string>& regionIds, const std::vector<std::string>& statistics,
