@@ -80,6 +80,11 @@ struct PlotMeasureParams {
   std::vector<double> percentiles{50, 75, 90, 95, 97.5, 99, 99.5};  // seed 000's table
   PlotGroundMode groundMode = PlotGroundMode::PlotPlane;  // seed 000: each box's points get their own plane
   double groundBandM = 0.08;        // points within this of the field ground seed the plot plane (~3 sd of VLP-16)
+  // Seed 000 extends the boxes over the ground between plots: the plot plane is fitted to the band points within
+  // this of the box but in no plot (under the canopy low leaves and stems share the band and lift the plane);
+  // 0 = the box's own band points only.
+  double groundRingM = 0.5;
+  size_t minRingGroundPoints = 30;  // fewer there (touching plots): the box's own band points, as seed 000 did
   double canopyThresholdM = 0;      // n_canopy_points and cover use it; <= 0 = derived as in PlotDetectParams
   double canopyPercentile = 99, canopyFraction = 0.4;
   double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's

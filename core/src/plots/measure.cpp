@@ -1,5 +1,6 @@
 // Per-plot extraction and heights (seed 000 sections 3.3.3 and 3.4): each enabled box, extended vertically, gets its
-// own ground plane (least squares through the points at the field's ground level inside it) and region heights.
+// own ground plane (least squares through the points at the field's ground level between the plots around it, or
+// inside it where plots touch) and region heights.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -10,115 +11,11 @@
 #include "cropcloud/heights.h"
 #include "cropcloud/plots.h"
 #include "common/parallel.h"
-#include "common/scratch_array.h"
 #include "plots/plot_geometry.h"
+#include "plots/plot_members.h"
 
 namespace cc {
 namespace {
-
-struct Frame {
-  Eigen::Vector2d o, u, v;
-};
-
-// Members of every cell (row-major index), all z, in ascending point order: members.values[start[k] ..
-// start[k + 1]). A point may belong to several boxes when boxes overlap. Each point is tested against only the
-// boxes that reach its pitch bin (listed once per bin, with a margin far above rounding), with the same box test
-// as always; parts of the map run in parallel and are merged in point order.
-struct Members {
-  detail::ScratchArray<uint32_t> values;
-  std::vector<size_t> start;
-  size_t size(size_t k) const { return start[k + 1] - start[k]; }
-};
-
-Members assignPoints(const Map& map, const PlotGrid& g, unsigned threads, Progress& progress) {
-  Frame f;
-  f.o = g.origin - map.offset.head<2>();
-  f.u = {std::cos(g.angleRad), std::sin(g.angleRad)};
-  f.v = {-f.u.y(), f.u.x()};
-  double maxNudge = 0;
-  for (const auto& n : g.nudges) maxNudge = std::max(maxNudge, n.norm());
-  const int reachC = 1 + int(std::ceil((maxNudge + std::max(0.0, g.plotLengthM - g.colPitchM)) / g.colPitchM));
-  const int reachR = 1 + int(std::ceil((maxNudge + std::max(0.0, g.plotWidthM - g.rowPitchM)) / g.rowPitchM));
-  std::vector<Eigen::Vector2d> lo(g.cellCount());
-  for (int r = 0; r < g.rows; ++r)
-    for (int c = 0; c < g.cols; ++c) {
-      const Eigen::Vector2d n = g.nudge(r, c);
-      lo[size_t(r) * g.cols + c] = {c * g.colPitchM + n.dot(f.u), r * g.rowPitchM + n.dot(f.v)};
-    }
-  // Bins (r0, c0) for r0 in [-reachR, rows - 1 + reachR] (beyond them the search window holds no box), and one
-  // more on each side for points placed there by rounding.
-  const int binR0 = -reachR - 1, binC0 = -reachC - 1;
-  const int binRows = g.rows + 2 * reachR + 2, binCols = g.cols + 2 * reachC + 2;
-  const double margin = 1e-6 * (g.colPitchM + g.rowPitchM) + 1e-9;
-  const double invColPitch = 1.0 / g.colPitchM, invRowPitch = 1.0 / g.rowPitchM;
-  std::vector<uint32_t> binStart(size_t(binRows) * binCols + 1, 0), binBoxes;
-  for (int br = 0; br < binRows; ++br)
-    for (int bc = 0; bc < binCols; ++bc) {
-      const int r0 = br + binR0, c0 = bc + binC0;
-      const double u0 = c0 * g.colPitchM - margin, u1 = (c0 + 1) * g.colPitchM + margin;
-      const double v0 = r0 * g.rowPitchM - margin, v1 = (r0 + 1) * g.rowPitchM + margin;
-      // The search window one wider than the exact floor's: a point's bin below may be off by one at a border.
-      for (int r = std::max(0, r0 - reachR - 1); r <= std::min(g.rows - 1, r0 + reachR + 1); ++r)
-        for (int c = std::max(0, c0 - reachC - 1); c <= std::min(g.cols - 1, c0 + reachC + 1); ++c) {
-          const size_t k = size_t(r) * g.cols + c;
-          if (!g.isEnabled(r, c)) continue;
-          if (lo[k].x() > u1 || lo[k].x() + g.plotLengthM < u0 || lo[k].y() > v1 || lo[k].y() + g.plotWidthM < v0)
-            continue;
-          binBoxes.push_back(uint32_t(k));
-        }
-      binStart[size_t(br) * binCols + bc + 1] = uint32_t(binBoxes.size());
-    }
-  struct Part {
-    detail::ScratchArray<uint64_t> tagged;  // cell << 32 | point
-    size_t used = 0;
-    std::vector<size_t> count;
-  };
-  const size_t n = map.size(), cells = g.cellCount();
-  constexpr size_t kBlock = size_t(1) << 18;
-  const unsigned parts = detail::partCount(threads, n, kBlock);
-  std::vector<Part> ps(parts);
-  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
-    const size_t a = n * part / parts, b = n * (part + 1) / parts;
-    Part& P = ps[part];
-    P.count.assign(cells, 0);
-    P.tagged = detail::ScratchArray<uint64_t>(b - a + 1024);
-    for (size_t i = a; i < b && !stop; ++i) {
-      if (part == 0 && ((i - a) & 0xFFFFF) == 0) progress.check(0.5 * double(i - a) / double(b - a), "points in plots");
-      const Eigen::Vector2d d = Eigen::Vector2d(map.points[i].x(), map.points[i].y()) - f.o;
-      const double pu = d.dot(f.u), pv = d.dot(f.v);
-      // Multiplying by the inverse pitch may put a point within rounding of a bin border in the neighbour bin,
-      // whose list holds the same boxes there (bins overlap by the margin).
-      const double bu = pu * invColPitch - binC0, bv = pv * invRowPitch - binR0;
-      if (!(bu >= 0 && bv >= 0 && bu < binCols && bv < binRows)) continue;
-      const size_t bin = size_t(bv) * binCols + size_t(bu);
-      for (uint32_t e = binStart[bin]; e < binStart[bin + 1]; ++e) {
-        const size_t k = binBoxes[e];
-        const double a0 = pu - lo[k].x(), b0 = pv - lo[k].y();
-        if (a0 >= 0 && a0 <= g.plotLengthM && b0 >= 0 && b0 <= g.plotWidthM) {
-          if (P.used == P.tagged.size()) P.tagged.grow(P.used + 1, P.used);
-          P.tagged[P.used++] = uint64_t(k) << 32 | uint64_t(i);
-          ++P.count[k];
-        }
-      }
-    }
-  });
-  Members m;
-  m.start.assign(cells + 1, 0);
-  for (size_t k = 0; k < cells; ++k) {
-    size_t total = 0;
-    for (const Part& P : ps) total += P.count[k];
-    m.start[k + 1] = m.start[k] + total;
-  }
-  m.values = detail::ScratchArray<uint32_t>(m.start[cells]);
-  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>&) {
-    std::vector<size_t> at(m.start.begin(), m.start.end() - 1);
-    for (unsigned q = 0; q < part; ++q)
-      for (size_t k = 0; k < cells; ++k) at[k] += ps[q].count[k];
-    const Part& P = ps[part];
-    for (size_t e = 0; e < P.used; ++e) m.values[at[P.tagged[e] >> 32]++] = uint32_t(P.tagged[e]);
-  });
-  return m;
-}
 
 // Least-squares plane z = a x + b y + c through pts (local frame, centred on centre); false when degenerate.
 bool fitPlane(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& abc) {
@@ -170,39 +67,43 @@ struct Scratch {
   std::vector<float> above;
 };
 
-void measureOne(const Map& map, const uint32_t* idx, size_t count, const GroundModel& field,
-                const PlotMeasureParams& p, double canopyM, Scratch& scratch, PlotMeasurement& m) {
+// Least-squares plane through the points of idx whose field height lies within the ground band, centred on
+// centre; false when fewer than minPoints or degenerate. zLow/zHigh bound the field ground under idx (see
+// groundBounds): points beyond the band around every bound are not ground without their costly bilinear height.
+bool bandPlane(const Map& map, const uint32_t* idx, size_t count, const GroundModel& field, double bandM,
+               const Eigen::Vector2d& centre, size_t minPoints, std::vector<Eigen::Vector3d>& gp,
+               Eigen::Vector3d& abc) {
+  double zLow, zHigh;
+  groundBounds(map, idx, count, field, zLow, zHigh);
+  const double farBelow = zLow - bandM - 1e-3, farAbove = zHigh + bandM + 1e-3;
+  gp.clear();
+  for (size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3f& q = map.points[idx[k]];
+    if (q.z() < farBelow || q.z() > farAbove || !(std::abs(field.heightOf(q)) < bandM)) continue;
+    gp.emplace_back(q.x() - centre.x(), q.y() - centre.y(), q.z());
+  }
+  return gp.size() >= std::max<size_t>(minPoints, 3) && fitPlane(gp, abc);
+}
+
+void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_t* ringIdx, size_t ringCount,
+                const GroundModel& field, const PlotMeasureParams& p, double canopyM, Scratch& scratch,
+                PlotMeasurement& m) {
   m.nPoints = count;
   const Eigen::Vector2d centreLocal = m.cell.centre - map.offset.head<2>();
   std::vector<double>& h = scratch.h;
   h.resize(count);
-  const bool plotPlane = p.groundMode == PlotGroundMode::PlotPlane;
-  // With a plot plane, the field heights only pick the points within the ground band; a point whose z lies
-  // beyond the band around every grid node its box can use is not among them, so its bilinear height (most of
-  // the table's time: most points are canopy) waits until the plane fails, if ever. NaN marks it.
-  double zLow = -HUGE_VAL, zHigh = HUGE_VAL;
-  if (plotPlane && count > 0) groundBounds(map, idx, count, field, zLow, zHigh);
-  const double farBelow = zLow - p.groundBandM - 1e-3, farAbove = zHigh + p.groundBandM + 1e-3;
-  for (size_t k = 0; k < count; ++k) {
-    const Eigen::Vector3f& q = map.points[idx[k]];
-    h[k] = q.z() < farBelow || q.z() > farAbove ? std::numeric_limits<double>::quiet_NaN() : field.heightOf(q);
-  }
-  auto allHeights = [&] {
-    for (size_t k = 0; k < count; ++k)
-      if (std::isnan(h[k])) h[k] = field.heightOf(map.points[idx[k]]);
-  };
   double groundLocalZ = field.groundZAt(centreLocal.x(), centreLocal.y());
   bool planeFitted = false;
-  if (plotPlane) {
+  if (p.groundMode == PlotGroundMode::PlotPlane) {
+    // The ground between plots first: under the canopy the band also holds low leaves and stems, which lift a
+    // plane through the box's own points by 1-2.5 cm on the wheat scenes (more where little soil shows). Touching
+    // plots leave no ring: then the box's own points, as seed 000 fitted them.
     std::vector<Eigen::Vector3d>& gp = scratch.gp;
-    gp.clear();
-    for (size_t k = 0; k < count; ++k)
-      if (std::abs(h[k]) < p.groundBandM) {
-        const Eigen::Vector3f& q = map.points[idx[k]];
-        gp.emplace_back(q.x() - centreLocal.x(), q.y() - centreLocal.y(), q.z());
-      }
     Eigen::Vector3d abc;
-    if (fitPlane(gp, abc)) {
+    planeFitted = bandPlane(map, ringIdx, ringCount, field, p.groundBandM, centreLocal, p.minRingGroundPoints, gp,
+                            abc) ||
+                  bandPlane(map, idx, count, field, p.groundBandM, centreLocal, 3, gp, abc);
+    if (planeFitted) {
       const double norm = std::sqrt(1 + abc.x() * abc.x() + abc.y() * abc.y());
       double ss = 0;
       for (const auto& q : gp) ss += std::pow((q.z() - abc.dot(Eigen::Vector3d(q.x(), q.y(), 1))) / norm, 2);
@@ -213,11 +114,10 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const GroundM
         h[k] = (q.z() - (abc.x() * x + abc.y() * y + abc.z())) / norm;
       }
       groundLocalZ = abc.z();
-      planeFitted = true;
     }
   }
-  if (!planeFitted) allHeights();
-  if (std::isnan(m.groundResidualM)) {
+  if (!planeFitted) {
+    for (size_t k = 0; k < count; ++k) h[k] = field.heightOf(map.points[idx[k]]);
     double ss = 0;
     size_t n = 0;
     for (double v : h)
@@ -274,6 +174,8 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
   for (double q : p.percentiles)
     if (!(q >= 0 && q <= 100)) throwUsage("--percentiles", "percentiles must be within 0..100");
   if (!(p.groundBandM > 0)) throwUsage("plot heights", "the ground band must be positive");
+  if (!(p.groundRingM >= 0) || !std::isfinite(p.groundRingM))
+    throwUsage("plot heights", "the ground ring around the plots must be zero or positive");
   if (!confidence.empty() && confidence.size() != grid.cellCount())
     throwUsage("plot heights", "confidence must have rows*cols entries");
   PlotTable t;
@@ -283,7 +185,8 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
   t.canopyThresholdM = p.canopyThresholdM > 0
                            ? p.canopyThresholdM
                            : (map.empty() ? 0.0 : deriveCanopyThreshold(map, field, p.canopyPercentile, p.canopyFraction));
-  const Members members = assignPoints(map, grid, p.threads, progress);
+  const double ringM = p.groundMode == PlotGroundMode::PlotPlane ? p.groundRingM : 0.0;
+  const plots_detail::PlotMembers members = plots_detail::assignPlotMembers(map, grid, ringM, p.threads, progress);
   const std::vector<PlotCell> cells = enabledPlots(grid);
   t.plots.resize(cells.size());
   // Plots are independent: each part takes the next plot and writes only its own row.
@@ -295,8 +198,8 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
       PlotMeasurement& m = t.plots[i];
       m.cell = cells[i];
       const size_t k = size_t(m.cell.row - 1) * grid.cols + size_t(m.cell.col - 1);
-      measureOne(map, members.values.data() + members.start[k], members.size(k), field, p, t.canopyThresholdM,
-                 scratch, m);
+      measureOne(map, members.box.of(k), members.box.size(k), members.ring.of(k), members.ring.size(k), field, p,
+                 t.canopyThresholdM, scratch, m);
       m.densityPerM2 = double(m.nPoints) / (grid.plotLengthM * grid.plotWidthM);
       m.empty = m.nCanopyPoints == 0;
       if (!confidence.empty()) m.confidence = confidence[k];
