@@ -2,7 +2,8 @@
 //   [--planting-distance D [--stem-peaks]] [--pot-height H] [--min-height H] [--ground METHOD] --table OUT.csv
 // Single plants (seeds 001, 003, 004): ground, canopy points above a height, Euclidean clusters (or k-means with K
 // plants when --kmeans is given: seed 001 split touching plants with K known), clusters spanning several nominal
-// planting positions cut (seed 003, row direction = principal axis of the canopy), then per-plant traits.
+// planting positions cut (seed 003, row direction = principal axis of the canopy), then per-plant traits; plants
+// are numbered along the rows, row after row (plantsAlongRows).
 // --stem-peaks: row crops with thin stems and spreading leaves (seed 004 maize) are found as XY density peaks at
 // least half a planting distance apart instead; x, y are then the stem positions, not the point centroids.
 #include <cmath>
@@ -97,11 +98,16 @@ void addPlants(CLI::App& app, Runner& run) {
       PlantTraitsParams tp;
       tp.potHeightM = o->potHeight;
       const std::vector<PlantTraits> traits = plantTraitsAll(m, plants, g, tp, progress);
+      std::vector<Eigen::Vector2d> positions;
+      for (size_t k = 0; k < traits.size(); ++k)
+        positions.push_back((stemPositions.empty() ? traits[k].position : stemPositions[k]).head<2>());
+      const PlantOrder order = plantsAlongRows(positions);
       std::vector<std::vector<std::string>> rows;
-      for (size_t k = 0; k < traits.size(); ++k) {
+      for (size_t n = 0; n < order.order.size(); ++n) {
+        const size_t k = order.order[n];
         const PlantTraits& t = traits[k];
         const Eigen::Vector3d& at = stemPositions.empty() ? t.position : stemPositions[k];
-        rows.push_back({std::to_string(k + 1), num(at.x(), 3), num(at.y(), 3), num(t.position.z(), 3),
+        rows.push_back({std::to_string(n + 1), num(at.x(), 3), num(at.y(), 3), num(t.position.z(), 3),
                         std::to_string(t.points), num(t.heightM), num(t.crownWidthM), num(t.crownAreaM2, 5),
                         num(t.hullVolumeM3, 6)});
       }

@@ -37,6 +37,8 @@ TEST(CliPlants, LettucePotsHeightsAndCrownWidthsAgainstTheTruth) {
       if (dd < bestD) bestD = dd, best = r;
     }
     EXPECT_LT(bestD, 0.05) << "plant at " << t[tx] << " " << t[ty];  // original-frame coordinates
+    // Numbered as planted: strip by strip, along each strip.
+    EXPECT_EQ(est.rows[best][est.column("plant_id")], t[truth.column("plant_id")]);
     used.insert(best);
     sh += std::pow(std::stod(est.rows[best][eh]) - std::stod(t[th]), 2);
     sw += std::pow(std::stod(est.rows[best][ew]) - std::stod(t[tw]), 2);
@@ -58,6 +60,23 @@ TEST(CliPlants, MaizeStemPeaksFindThePlantsOfTheRows) {
   const auto j = nlohmann::json::parse(out);
   EXPECT_GE(j["detection_rate"].get<double>(), 0.9);  // issue 3: maize detected at 90 % or more
   EXPECT_LT(j["rmse_m"].get<double>(), 0.03);         // with RMSE under 3 cm
+  // Numbered along the rows as the plants were sown (seed 004): the plant ids of the truth's plants, in the
+  // truth's order (row 1 along +x, then row 2), only grow.
+  const cc::CsvTable truth = cc::readCsvTable(d + "truth.csv"), est = cc::readCsvTable(d + "plants.csv");
+  const size_t tx = truth.column("x"), ty = truth.column("y"), ex = est.column("x"), ey = est.column("y");
+  long previous = 0;
+  size_t matched = 0;
+  for (const auto& t : truth.rows) {
+    long id = 0;
+    for (const auto& e : est.rows)
+      if (std::hypot(std::stod(e[ex]) - std::stod(t[tx]), std::stod(e[ey]) - std::stod(t[ty])) < 0.05)
+        id = std::stol(e[est.column("plant_id")]);
+    if (id == 0) continue;
+    ++matched;
+    EXPECT_GT(id, previous) << "truth plant " << t[truth.column("plant_id")];
+    previous = id;
+  }
+  EXPECT_GE(matched, size_t(0.9 * double(truth.rows.size())));
 }
 
 TEST(CliPlants, BadParametersAreUsageErrors) {

@@ -108,4 +108,25 @@ StemPeaks detectStemPeaks(const Map& map, const Indices& idx, const StemPeakPara
 // 3D centroid of each cluster in the original frame (seed 004: cluster centroid = plant position).
 std::vector<Eigen::Vector3d> clusterCentroids(const Map& map, const std::vector<Indices>& clusters);
 
+// ---- numbering plants along the rows (seeds 003 and 004 count plants along the row, row after row) ------------
+struct PlantOrderParams {
+  // Along-row direction (any length); zero = estimated: the mean axis of the offsets from each plant to its nearest
+  // neighbour, since plants of a row stand closer than rows do (seed 003: 0.4 vs 0.75 m, seed 004: 0.15 vs
+  // 0.75 m, seed 001's strips of pots), or the principal axis of the positions when those offsets disagree; then
+  // the pooled axis of the rows that direction finds (each row about its own mean), and the rows found again.
+  Eigen::Vector2d rowDirection = Eigen::Vector2d::Zero();
+  // Plants whose across-row coordinates lie closer than this (single linkage) share a row; 0 = half the median
+  // nearest-neighbour distance (well above a row's across scatter, well below its distance to the next row).
+  double rowToleranceM = 0;
+};
+struct PlantOrder {
+  std::vector<size_t> order;  // order[k]: the input position that gets plant number k + 1
+  std::vector<int> row;       // per plant number: 1-based row, rows in increasing across-row coordinate
+  Eigen::Vector2d rowDirection = Eigen::Vector2d::UnitX();  // unit, x > 0 (or x = 0 and y > 0): numbers grow this way
+};
+// Rows of plants across rowDirection (across = rowDirection turned 90 degrees counter-clockwise), each numbered
+// along rowDirection; ties by across coordinate, then input order. Deterministic for the same positions.
+// Throws Usage on a non-finite direction or a negative tolerance, Processing on a non-finite position.
+PlantOrder plantsAlongRows(const std::vector<Eigen::Vector2d>& positions, const PlantOrderParams& params = {});
+
 }  // namespace cc

@@ -44,7 +44,7 @@ struct SelectionResult {
   bool hasStats = false;
   HeightStats stats;            // of heightsM (when routine.heights)
   double canopyThresholdM = 0;
-  std::vector<Indices> plants;  // map indices per plant (when clustered), numbered 1.. in this order
+  std::vector<Indices> plants;  // map indices per plant (when clustered), numbered 1.. in this order: along the rows
   std::vector<PlantTraits> traits;  // same order; positions in the original frame
 };
 

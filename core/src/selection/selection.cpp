@@ -86,6 +86,15 @@ SelectionResult analyseSelection(const Map& map, const std::vector<Eigen::Vector
   tp.potHeightM = routine.potHeightM;
   tp.computeVolume = routine.computeVolume;
   r.traits = plantTraitsAll(map, r.plants, *ground, tp, progress);
+  // Numbered along the rows as `plants` numbers them.
+  std::vector<Eigen::Vector2d> positions;
+  for (const PlantTraits& t : r.traits) positions.push_back(t.position.head<2>());
+  const PlantOrder order = plantsAlongRows(positions);
+  std::vector<Indices> plants;
+  std::vector<PlantTraits> traits;
+  for (size_t k : order.order) plants.push_back(std::move(r.plants[k])), traits.push_back(r.traits[k]);
+  r.plants = std::move(plants);
+  r.traits = std::move(traits);
   return r;
 }
 
