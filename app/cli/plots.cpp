@@ -19,7 +19,8 @@ void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
     return s;
   }())->capture_default_str();
   cmd.add_option("--plot-ground", o.plotGround,
-                 "plot-plane: a plane per plot through its points at the field's ground level (seed 000); "
+                 "plot-plane: a plane per plot through the ground between the plots within 0.5 m of it (its own "
+                 "points at ground level where plots touch; seed 000); "
                  "field: the field model itself")
       ->check(CLI::IsMember({"plot-plane", "field"}))
       ->capture_default_str();

@@ -44,7 +44,8 @@ void writeOutputs(const Scene& s, const SynthOpts& o, Progress& progress) {
 int runSynth(CLI::App* cmd, SynthOpts o) {
   if (o.out.empty() && o.truth.empty())
     throwUsage("synth", "nothing to write", "give --out MAP and/or --truth TRUTH.csv");
-  refuseForeign(cmd, o.scene, "wheat-plots", {"--rows", "--cols", "--angle"});
+  refuseForeign(cmd, o.scene, "wheat-plots",
+                {"--rows", "--cols", "--angle", "--plot-length", "--plot-width", "--alley", "--row-gap"});
   refuseForeign(cmd, o.scene, "orchard", {"--furrows", "--trees"});
   refuseForeign(cmd, o.scene, "pasture", {"--week"});
   auto common = [&](SynthCommon c) {
@@ -99,6 +100,14 @@ void addSynth(CLI::App& app, Runner& run) {
   cmd->add_option("--rows", o->wheat.rows, "wheat-plots: plot rows")->capture_default_str();
   cmd->add_option("--cols", o->wheat.cols, "wheat-plots: plots per row")->capture_default_str();
   cmd->add_option("--angle", o->wheat.angleDeg, "wheat-plots: trial rotation, degrees CCW from +x")
+      ->capture_default_str();
+  cmd->add_option("--plot-length", o->wheat.plotLengthM, "wheat-plots: plot size along the rows, m")
+      ->capture_default_str();
+  cmd->add_option("--plot-width", o->wheat.plotWidthM, "wheat-plots: plot size across the rows, m")
+      ->capture_default_str();
+  cmd->add_option("--alley", o->wheat.gapLengthM, "wheat-plots: gap between consecutive plots of a row, m")
+      ->capture_default_str();
+  cmd->add_option("--row-gap", o->wheat.gapWidthM, "wheat-plots: gap between rows of plots, m")
       ->capture_default_str();
   cmd->add_option("--furrows", o->orchard.furrows, "orchard: number of furrows")->capture_default_str();
   cmd->add_option("--trees", o->orchard.treesPerFurrow, "orchard: trees per furrow")->capture_default_str();

@@ -76,6 +76,43 @@ TEST(CliPlots, DetectsTwentyPlotsAndWritesEveryOutput) {
   EXPECT_EQ(firstFields(again, 18), firstFields(table, 18));
 }
 
+// Issue 3's wheat bar through the real binary on the two layouts where a plot plane through the box's own points
+// once missed it (the low stems under the canopy lifted the ground): p99 mean abs % diff under 3 % against the
+// truth of what the p99 of the map's points estimates (p99_points_height).
+TEST(CliPlots, P99WithinThreePercentOnOneRowAndBetweenWideGaps) {
+  const std::string dir = cc::test::scratchDir("cli_plots_bar");
+  struct Layout {
+    std::string options;
+    int count;
+  };
+  for (const Layout& l : {Layout{"--rows 1 --cols 3 --plot-length 3 --plot-width 1 --points 40000", 3},
+                          Layout{"--rows 4 --cols 6 --plot-width 1 --row-gap 2 --angle 10 --points 60000", 24}}) {
+    const std::string& layout = l.options;
+    const int count = l.count;
+    SCOPED_TRACE(layout);
+    std::string out;
+    ASSERT_EQ(runCli(dir, "synth wheat-plots " + layout + " --out " + dir + "/field.las --truth " + dir + "/truth.csv",
+                     out),
+              0)
+        << slurpFile(dir + "/err.txt");
+    ASSERT_EQ(runCli(dir, "plots " + dir + "/field.las --count " + std::to_string(count) + " --grid-out " + dir +
+                              "/grid.json --table " + dir + "/plots.csv",
+                     out),
+              0)
+        << slurpFile(dir + "/err.txt");
+    // Both trials lie within (-90, 90] degrees, so the grid counts rows and columns from the truth's corner and
+    // plot_id joins the same plots; a mix-up would pair unrelated heights and miss the bar by far.
+    ASSERT_EQ(runCli(dir, "evaluate --truth " + dir + "/truth.csv --estimate " + dir +
+                              "/plots.csv --key plot_id --truth-column p99_points_height --estimate-column h_p99 --json",
+                     out),
+              0)
+        << slurpFile(dir + "/err.txt");
+    const auto j = nlohmann::json::parse(out);
+    EXPECT_EQ(j["n"].get<int>(), count);
+    EXPECT_LT(j["mean_abs_percent_diff"].get<double>(), 3.0);
+  }
+}
+
 TEST(CliPlots, TooSmallGridIsAUsageError) {
   const std::string dir = cc::test::scratchDir("cli_plots_usage");
   const std::string map = writeScene(dir);

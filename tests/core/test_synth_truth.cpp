@@ -38,7 +38,8 @@ TEST(SynthTruth, WheatPlotsCsvHoldsEveryPlotInTheOriginalFrame) {
   const auto rows = readCsv(path);
   ASSERT_EQ(rows.size(), 13u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"plot_id", "row", "col", "center_x", "center_y", "height", "p99_height",
-                                               "x1", "y1", "x2", "y2", "x3", "y3", "x4", "y4"}));
+                                               "x1", "y1", "x2", "y2", "x3", "y3", "x4", "y4",
+                                               "p99_points_height"}));
   EXPECT_EQ(rows[1][0], "R01C01");
   EXPECT_EQ(rows[12][0], "R03C04");
   EXPECT_EQ(rows[12][1], "3");
@@ -47,6 +48,7 @@ TEST(SynthTruth, WheatPlotsCsvHoldsEveryPlotInTheOriginalFrame) {
   EXPECT_NEAR(std::stod(rows[5][4]), s.plots[4].centre.y(), 1e-4);
   EXPECT_NEAR(std::stod(rows[5][6]), s.plots[4].p99HeightM, 1e-4);
   EXPECT_NEAR(std::stod(rows[5][13]), s.plots[4].corners[3].x(), 1e-4);
+  EXPECT_NEAR(std::stod(rows[5][15]), s.plots[4].p99PointsHeightM, 1e-4);
 }
 
 TEST(SynthTruth, EverySceneWritesItsColumns) {

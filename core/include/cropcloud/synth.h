@@ -222,7 +222,9 @@ MaizeRowsScene makeMaizeRows(const MaizeRowsParams& p = {}, Progress& progress =
 std::vector<std::string> synthSceneNames();
 
 // Truth tables (CSV with a header row, original frame, metres), written through writeAtomically:
-//   wheat-plots   plot_id,row,col,center_x,center_y,height,p99_height,x1,y1,x2,y2,x3,y3,x4,y4
+//   wheat-plots   plot_id,row,col,center_x,center_y,height,p99_height,x1,y1,x2,y2,x3,y3,x4,y4,p99_points_height
+//                 (height = heightM, p99_height = p99HeightM, p99_points_height = p99PointsHeightM: what the p99
+//                 of the map's points estimates, the truth of the plot height bar)
 //   orchard       furrow,tree,x,y,height,crown_diameter
 //   lettuce-pots  plant_id,x,y,height,crown_width
 //   pasture       week,mean_height,p99_height,x1,y1,x2,y2,x3,y3,x4,y4

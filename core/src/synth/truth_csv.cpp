@@ -41,12 +41,12 @@ std::vector<std::string> synthSceneNames() {
 
 void writeSynthTruthCsv(const WheatPlotsScene& scene, const std::string& path) {
   std::ostringstream s;
-  s << "plot_id,row,col,center_x,center_y,height,p99_height,x1,y1,x2,y2,x3,y3,x4,y4\n";
+  s << "plot_id,row,col,center_x,center_y,height,p99_height,x1,y1,x2,y2,x3,y3,x4,y4,p99_points_height\n";
   for (const PlotTruth& t : scene.plots) {
     s << t.id << ',' << t.row << ',' << t.col << ',' << num(t.centre.x()) << ',' << num(t.centre.y()) << ','
       << num(t.heightM) << ',' << num(t.p99HeightM);
     corners(s, t.corners);
-    s << '\n';
+    s << ',' << num(t.p99PointsHeightM) << '\n';
   }
   writeText(path, s.str());
 }
