@@ -11,11 +11,12 @@ namespace cc::cli {
 struct PlotTableOptions {
   std::string ground = "local";  // field ground model (fitGroundByName); a single RANSAC plane can lock onto a canopy layer
   std::string plotGround = "plot-plane";  // plot-plane | field
+  double groundRing = PlotMeasureParams{}.groundRingM;  // ground between plots the plot plane is fitted to, m
   std::vector<double> percentiles{50, 75, 90, 95, 97.5, 99, 99.5};
   std::string design, table, longTable, geojson;
 };
 
-// Adds --ground, --plot-ground, --percentiles, --design, --long, --geojson (not --table: the caller owns it).
+// Adds --ground, --plot-ground, --ground-ring, --percentiles, --design, --long, --geojson (not --table: the caller owns it).
 void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o);
 PlotMeasureParams measureParams(const PlotTableOptions& o);
 // Joins the design (if any; unmatched keys to stderr) and writes the table, long table and GeoJSON requested.

@@ -24,6 +24,11 @@ void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
                  "field: the field model itself")
       ->check(CLI::IsMember({"plot-plane", "field"}))
       ->capture_default_str();
+  cmd.add_option("--ground-ring", o.groundRing,
+                 "plot-plane: width of the ground between plots around each box the plane is fitted to, m; 0 = the "
+                 "box's own points at ground level (plots on raised beds, whose alleys lie lower)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd.add_option("--percentiles", o.percentiles, "Height percentiles, comma separated")->delimiter(',');
   cmd.add_option("--design", o.design, "Trial design CSV (plot_id, or row and col, then any columns)");
   cmd.add_option("--long", o.longTable, "Long CSV: plot_id,trait,value,unit,method");
@@ -34,6 +39,7 @@ PlotMeasureParams measureParams(const PlotTableOptions& o) {
   PlotMeasureParams p;
   p.percentiles = o.percentiles;
   p.groundMode = o.plotGround == "field" ? PlotGroundMode::FieldModel : PlotGroundMode::PlotPlane;
+  p.groundRingM = o.groundRing;
   return p;
 }
 

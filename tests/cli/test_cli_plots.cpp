@@ -110,7 +110,25 @@ TEST(CliPlots, P99WithinThreePercentOnOneRowAndBetweenWideGaps) {
     const auto j = nlohmann::json::parse(out);
     EXPECT_EQ(j["n"].get<int>(), count);
     EXPECT_LT(j["mean_abs_percent_diff"].get<double>(), 3.0);
+    // --ground-ring 0: the plane through the box's own points at ground level, which the low stems lift.
+    ASSERT_EQ(runCli(dir, "plots " + dir + "/field.las --count " + std::to_string(count) + " --ground-ring 0 " +
+                              "--grid-out " + dir + "/grid0.json --table " + dir + "/plots0.csv",
+                     out),
+              0)
+        << slurpFile(dir + "/err.txt");
+    ASSERT_EQ(runCli(dir, "evaluate --truth " + dir + "/truth.csv --estimate " + dir +
+                              "/plots0.csv --key plot_id --truth-column p99_points_height --estimate-column h_p99 --json",
+                     out),
+              0);
+    const auto j0 = nlohmann::json::parse(out);
+    EXPECT_LT(j0["bias"].get<double>(), -0.015) << "the box's own low points stand above the soil";
+    EXPECT_GT(j0["mean_abs_percent_diff"].get<double>(), 3.0);
   }
+  std::string out;
+  EXPECT_EQ(runCli(dir, "plots " + dir + "/field.las --ground-ring -1 --grid-out " + dir + "/g.json --table " + dir +
+                            "/t.csv",
+                   out),
+            1);
 }
 
 TEST(CliPlots, TooSmallGridIsAUsageError) {
