@@ -19,9 +19,15 @@ void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
     return s;
   }())->capture_default_str();
   cmd.add_option("--plot-ground", o.plotGround,
-                 "plot-plane: a plane per plot through its points at the field's ground level (seed 000); "
+                 "plot-plane: a plane per plot through the ground between the plots within 0.5 m of it (its own "
+                 "points at ground level where plots touch; seed 000); "
                  "field: the field model itself")
       ->check(CLI::IsMember({"plot-plane", "field"}))
+      ->capture_default_str();
+  cmd.add_option("--ground-ring", o.groundRing,
+                 "plot-plane: width of the ground between plots around each box the plane is fitted to, m; 0 = the "
+                 "box's own points at ground level (plots on raised beds, whose alleys lie lower)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd.add_option("--percentiles", o.percentiles, "Height percentiles, comma separated")->delimiter(',');
   cmd.add_option("--design", o.design, "Trial design CSV (plot_id, or row and col, then any columns)");
@@ -33,6 +39,7 @@ PlotMeasureParams measureParams(const PlotTableOptions& o) {
   PlotMeasureParams p;
   p.percentiles = o.percentiles;
   p.groundMode = o.plotGround == "field" ? PlotGroundMode::FieldModel : PlotGroundMode::PlotPlane;
+  p.groundRingM = o.groundRing;
   return p;
 }
 
