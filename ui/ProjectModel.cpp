@@ -35,11 +35,15 @@ double ProjectModel::canopyMinHeightM() const {
 }
 
 void ProjectModel::setMap(LoadedMap m) {
-  loaded_ = std::move(m);
-  const std::string path = QFileInfo(QString::fromStdString(loaded_.map->sourcePath)).absoluteFilePath().toStdString();
-  const std::string shown = path.empty() ? loaded_.map->sourcePath : path;
+  const std::string path = QFileInfo(QString::fromStdString(m.map->sourcePath)).absoluteFilePath().toStdString();
+  const std::string shown = path.empty() ? m.map->sourcePath : path;
   // Another map replaces the dated series; the same map keeps its date.
   const bool same = !project_.mapPaths.empty() && project_.mapPaths.front() == shown;
+  // The edits of another map (trees, grid, selections, z-ref) are in its coordinates and mean nothing on this
+  // one; the user has already been asked whether to save them. Cleared while the old map is still loaded, so
+  // every view redraws against the map it was built for.
+  if (loaded_.map && !same) resetProject(Project{}, QString());
+  loaded_ = std::move(m);
   const std::string date = same && !project_.mapDates.empty() ? project_.mapDates.front() : std::string();
   project_.mapPaths = {shown};
   project_.mapDates = date.empty() ? std::vector<std::string>{} : std::vector<std::string>{date};

@@ -53,7 +53,7 @@ class ProjectModel : public QObject {
   void selectPlot(int index);  // index into plotTable().plots, -1 = none
 
   // Whole-document operations (not undoable; they clear the undo stack).
-  void setMap(LoadedMap m);                       // keeps the project's edits, records the map path
+  void setMap(LoadedMap m);  // the same map keeps the project's edits, another starts a new project
   void resetProject(const Project& p, const QString& path);
   void setPath(const QString& path);
   void markSaved() { undo_.setClean(); }

@@ -16,6 +16,7 @@
 #include "test_annotate.h"
 #include "test_plot_edit.h"
 #include "test_plots.h"
+#include "test_real_data.h"
 #include "test_selection.h"
 #include "test_viewer_detail.h"
 
@@ -36,7 +37,13 @@ int main(int argc, char** argv) {
   QStandardPaths::setTestModeEnabled(true);
   // Each class runs in its own scope (a fresh window per class, destroyed before the next starts).
   int failed = 0;
-  auto run = [&](auto&& test) { failed += QTest::qExec(&test, argc, argv); };
+  // `ui_tests SomeTest [qtest options]` runs only that class (the first argument names a class, not an option).
+  const QString only = argc > 1 && argv[1][0] != '-' ? QString(argv[1]) : QString();
+  if (!only.isEmpty()) argv[1] = argv[0], ++argv, --argc;
+  auto run = [&](auto&& test) {
+    const QString name = QString(test.metaObject()->className()).section("::", -1);
+    if (only.isEmpty() || only == name) failed += QTest::qExec(&test, argc, argv);
+  };
   run(cc::test::OrchardWorkflowTest());
   run(cc::test::DocumentsTest());
   run(cc::test::PlotsTest());
@@ -46,5 +53,6 @@ int main(int argc, char** argv) {
   run(cc::test::HelpTest());
   run(cc::test::GrowthTest());
   run(cc::test::ViewerDetailTest());
+  run(cc::test::RealDataTest());
   return failed == 0 ? 0 : 1;
 }

@@ -186,7 +186,13 @@ void CloudView::resetView() {
       cam->SetViewUp(0, 0, 1);
     }
   }
-  renderer_->ResetCamera();
+  // The map's own box, not every actor's: overlays (a grid or markers far from the points) must not shrink it.
+  if (hasMap) {
+    double box[6] = {b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z()};
+    renderer_->ResetCamera(box);
+  } else {
+    renderer_->ResetCamera();
+  }
   applyLegendMargin();
   // ResetCamera fits the bounds to the vertical view angle; a view narrowed by docks (aspect below the 1.6 this
   // oblique framing was tuned on) would cut the field's sides off, so it zooms in less. The legend's strip on
