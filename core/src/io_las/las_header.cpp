@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cropcloud/error.h"
+#include "cropcloud/units.h"
 #include "io_las/las_bytes.h"
 #include "io_las/las_format.h"
 
@@ -262,7 +263,7 @@ std::string describeCrs(const Header& h) {
   const uint8_t* k = keys->data.data();
   const size_t available = (keys->data.size() - 8) / 8;
   const size_t count = std::min<size_t>(get<uint16_t>(k + 6), available);
-  int projected = 0, geographic = 0;
+  int projected = 0, geographic = 0, linearUnit = 0;
   for (size_t i = 0; i < count; ++i) {
     const uint8_t* e = k + 8 + 8 * i;
     const uint16_t id = get<uint16_t>(e), location = get<uint16_t>(e + 2), value = get<uint16_t>(e + 6);
@@ -270,11 +271,16 @@ std::string describeCrs(const Header& h) {
     if (location != 0 || value == 0 || value == 32767) continue;
     if (id == 3072) projected = value;
     if (id == 2048) geographic = value;
+    if (id == 3076) linearUnit = value;
   }
   const int code = projected ? projected : geographic;
   std::string text = code ? "EPSG:" + std::to_string(code) : std::string();
   const std::string params = ascii ? payloadText(*ascii) : std::string();
   if (!params.empty()) text += text.empty() ? params : "; " + params;
+  // Feet are common in US LiDAR and an EPSG code alone does not say so to a reader without the EPSG database.
+  bool known = false;
+  const LengthUnit unit = lengthUnitOfEpsg(linearUnit, known);
+  if (known && unit.metres != 1) text += (text.empty() ? "" : "; ") + linearUnitTag(unit);
   return text;
 }
 

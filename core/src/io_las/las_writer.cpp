@@ -10,6 +10,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
+#include "cropcloud/units.h"
 #include "io_las/las_bytes.h"
 #include "io_las/las_format.h"
 #include "io_laz/laz_writer.h"
@@ -52,22 +53,23 @@ void appendVlr(std::vector<uint8_t>& out, const std::string& user, uint16_t id, 
   out.insert(out.end(), payload.begin(), payload.end());
 }
 
-std::vector<uint8_t> geoKeys(int code) {
+// The GeoKey directory for an EPSG code, with ProjLinearUnitsGeoKey (3076) when the map's unit is not the metre
+// (the reader's "linear unit:" tag), so a feet map stays in feet after a rewrite.
+std::vector<uint8_t> geoKeys(int code, const std::string& crs) {
   const bool geographic = code >= 4000 && code < 5000;  // EPSG's geographic 2D CRS codes
-  const uint16_t keys[] = {1,
-                           1,
-                           0,
-                           2,  // directory header, 2 keys
-                           1024,
-                           0,
-                           1,
-                           static_cast<uint16_t>(geographic ? 2 : 1),  // GTModelTypeGeoKey
-                           static_cast<uint16_t>(geographic ? 2048 : 3072),
-                           0,
-                           1,
-                           static_cast<uint16_t>(code)};
-  std::vector<uint8_t> out(sizeof keys);
-  std::memcpy(out.data(), keys, sizeof keys);
+  std::vector<uint16_t> keys = {1, 1, 0, 2,  // directory header, 2 keys
+                                1024, 0, 1, static_cast<uint16_t>(geographic ? 2 : 1),  // GTModelTypeGeoKey
+                                static_cast<uint16_t>(geographic ? 2048 : 3072), 0, 1, static_cast<uint16_t>(code)};
+  const LengthUnit unit = crsLengthUnit(crs);
+  for (int u : {9002, 9003, 9005, 9036}) {
+    bool known = false;
+    if (geographic || !unit.fromCrs || lengthUnitOfEpsg(u, known).name != unit.name) continue;
+    keys.insert(keys.end(), {3076, 0, 1, static_cast<uint16_t>(u)});
+    keys[3] = 3;
+    break;
+  }
+  std::vector<uint8_t> out(keys.size() * sizeof(uint16_t));
+  std::memcpy(out.data(), keys.data(), out.size());
   return out;
 }
 
@@ -226,7 +228,7 @@ void writeLas(const Map& map, const std::string& path, const WriteOptions& opt, 
     ++vlrCount;
     if (L.v14) globalEncoding |= 1u << 4;
   } else if (code) {
-    appendVlr(vlrs, "LASF_Projection", 34735, "GeoKeyDirectoryTag", geoKeys(code));
+    appendVlr(vlrs, "LASF_Projection", 34735, "GeoKeyDirectoryTag", geoKeys(code, map.crs));
     ++vlrCount;
   } else if (L.v14) {
     globalEncoding |= 1u << 4;  // formats 6-10 require the WKT bit; with no CRS VLR it claims nothing else
