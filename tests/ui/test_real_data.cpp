@@ -1,5 +1,6 @@
 #include "test_real_data.h"
 
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QTest>
 #include <QUndoStack>
@@ -9,7 +10,9 @@
 #include "cropcloud/plot_grid.h"
 #include "test_paths.h"
 #include "ui_fixture.h"
+#include "panels/ZRefPanel.h"
 #include "view/CloudView.h"
+#include "view/ScenePresenter.h"
 
 namespace cc::test {
 namespace {
@@ -73,6 +76,28 @@ void RealDataTest::anotherMapStartsANewProject() {
   model->undoStack()->push(new ui::SetZRefCommand(model, ZRef{ZRef::Mode::Level, 0.1, {}, {}}, std::nullopt, "level"));
   QVERIFY(openMapAndWait(*w, real(kMaize)));
   QCOMPARE(int(model->project().zref.mode), int(ZRef::Mode::Level));
+}
+
+void RealDataTest::feetMapsAreLabelledInFeet() {
+  // Units as the providers' READMEs give them: autzen in international feet, 4_6_crop in US survey feet.
+  const struct {
+    QString file, unit;
+  } cases[] = {{"autzen-als/autzen_trim.las", "ft"}, {"pdal-4_6-crop/4_6_crop.las", "US ft"}, {kChablais, "m"}};
+  CC_REQUIRE_REAL(real(cases[0].file));
+  auto w = makeWindow();
+  for (const auto& c : cases) {
+    QVERIFY(openMapAndWait(*w, real(c.file)));
+    renderNow(*w->window);
+    const QString title = w->window->scene()->legendTitle();
+    QVERIFY2(title.contains("(" + c.unit + ")"), qPrintable(c.file + ": legend " + title));
+    const QString bar = QString::fromStdString(w->window->view()->scaleBarLabel());
+    const QString barUnit = bar.section(' ', 1);
+    QVERIFY2(c.unit == "m" ? (barUnit == "m" || barUnit == "cm" || barUnit == "km") : barUnit == c.unit,
+             qPrintable(c.file + ": scale bar " + bar));
+    const auto boxes = w->window->zrefPanel()->findChildren<QDoubleSpinBox*>();
+    QVERIFY(!boxes.isEmpty());
+    for (const QDoubleSpinBox* b : boxes) QCOMPARE(b->suffix(), " " + c.unit);
+  }
 }
 
 }  // namespace cc::test

@@ -10,6 +10,7 @@ class RealDataTest : public QObject {
   Q_OBJECT
  private slots:
   void anotherMapStartsANewProject();
+  void feetMapsAreLabelledInFeet();
 };
 
 }  // namespace cc::test

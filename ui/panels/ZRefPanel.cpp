@@ -10,6 +10,7 @@
 
 #include "ProjectModel.h"
 #include "commands/ProjectCommands.h"
+#include "cropcloud/units.h"
 
 namespace cc::ui {
 
@@ -87,14 +88,18 @@ void ZRefPanel::refresh() {
     case ZRef::Mode::Points: s = tr("%n picked point(s).", nullptr, static_cast<int>(z.points.size())); break;
     case ZRef::Mode::Ground: s = tr("Fitted ground: %1.").arg(QString::fromStdString(z.groundMethod)); break;
   }
+  // Levels and margins are in the map's unit: feet for much US LiDAR.
+  const QString unit = model_->hasMap() ? QString::fromStdString(crsLengthUnit(model_->map()->crs).symbol) : "m";
+  for (QDoubleSpinBox* box : {level_, margin_, canopyMin_}) box->setSuffix(" " + unit);
   if (const GroundModel* g = model_->ground(); g && model_->hasMap()) {
     const Map& m = *model_->map();
     const Bounds b = localBounds(m);
     const double zc = g->groundZAt((b.min.x() + b.max.x()) / 2, (b.min.y() + b.max.y()) / 2) + m.offset.z();
-    s += tr(" z at the map centre: %1 m").arg(zc, 0, 'f', 3);
+    s += tr(" z at the map centre: %1 %2").arg(zc, 0, 'f', 3).arg(unit);
     if (g->kind == GroundModel::Kind::Plane && g->normal.z() < 0.99999)
       s += tr(", tilt %1°").arg(std::acos(std::min(1.0, g->normal.z())) * 180 / M_PI, 0, 'f', 2);
-    if (g->groundPoints > 0) s += tr(", %1 ground points, RMS %2 m").arg(g->groundPoints).arg(g->residualRms, 0, 'f', 3);
+    if (g->groundPoints > 0)
+      s += tr(", %1 ground points, RMS %2 %3").arg(g->groundPoints).arg(g->residualRms, 0, 'f', 3).arg(unit);
     const QSignalBlocker block(level_);
     level_->setValue(zc);
   }

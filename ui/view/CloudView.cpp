@@ -21,6 +21,7 @@
 #include <vtkScalarsToColors.h>
 #include <vtkTextProperty.h>
 
+#include "cropcloud/units.h"
 #include "view/PickIndex.h"
 
 namespace cc::ui {
@@ -135,6 +136,7 @@ void CloudView::setMapData(std::shared_ptr<const Map> map, const PointGeometry& 
                            std::shared_ptr<const PickIndex> index) {
   map_ = std::move(map);
   index_ = std::move(index);
+  scale_.setUnit(map_ ? crsLengthUnit(map_->crs).symbol : "m");
   points_.setGeometry(g, map_);
   resetView();
 }

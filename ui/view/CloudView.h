@@ -44,6 +44,7 @@ class CloudView : public QVTKOpenGLNativeWidget {
   ViewEvent pickAt(const QPoint& pixel) const;
   // Renders now and writes a PNG; false when the file could not be written.
   bool saveScreenshot(const QString& path);
+  std::string scaleBarLabel() const { return scale_.label(); }
   void requestRender();
 
  signals:

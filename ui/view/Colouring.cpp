@@ -12,6 +12,8 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkVariant.h>
 
+#include "cropcloud/units.h"
+
 namespace cc::ui {
 namespace {
 
@@ -190,8 +192,9 @@ QString className(int c) {
 
 Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* heights,
                     const std::vector<int>* labels) {
+  const QString unit = QString::fromStdString(crsLengthUnit(map.crs).symbol);
   if (mode == ColourBy::Height && heights && heights->size() == map.size())
-    return continuous(*heights, "Height above z-ref (m)");
+    return continuous(*heights, "Height above z-ref (" + unit + ")");
   if (mode == ColourBy::Intensity && map.hasIntensity())
     return continuous(map.size(), [&map](size_t i) { return static_cast<float>(map.intensity[i]); }, "Intensity");
   if (mode == ColourBy::Classification && map.hasClassification())
@@ -213,8 +216,8 @@ Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* hei
   }
   const double z0 = map.offset.z();
   const auto* pts = map.points.data();
-  Colouring c = continuous(map.size(), [pts, z0](size_t i) { return static_cast<float>(pts[i].z() + z0); }, "Elevation (m)");
-  if (mode != ColourBy::Elevation) c.title = "Elevation (m) - " + colourByName(mode) + " not available";
+  Colouring c = continuous(map.size(), [pts, z0](size_t i) { return static_cast<float>(pts[i].z() + z0); }, "Elevation (" + unit + ")");
+  if (mode != ColourBy::Elevation) c.title += " - " + colourByName(mode) + " not available";
   return c;
 }
 

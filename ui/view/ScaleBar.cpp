@@ -54,10 +54,12 @@ void ScaleBar::update(double mpp, int width, int height) {
   line->InsertNextCell(4, ids);
   bar_->SetPoints(pts);
   bar_->SetLines(line);
-  char label[32];
-  if (length >= 1000) std::snprintf(label, sizeof label, "%g km", length / 1000);
+  char label[48];
+  if (unit_ != "m") std::snprintf(label, sizeof label, "%g %s", length, unit_.c_str());
+  else if (length >= 1000) std::snprintf(label, sizeof label, "%g km", length / 1000);
   else if (length >= 1) std::snprintf(label, sizeof label, "%g m", length);
   else std::snprintf(label, sizeof label, "%g cm", length * 100);
+  label_ = label;
   text_->SetInput(label);
   text_->SetPosition(width / 2.0, y0 + 6);
 }
