@@ -1,17 +1,22 @@
 #include "test_real_data.h"
 
+#include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QTest>
 #include <QUndoStack>
 
 #include "ProjectModel.h"
+#include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
+#include "cropcloud/io.h"
 #include "cropcloud/plot_grid.h"
+#include "panels/ZRefPanel.h"
 #include "test_paths.h"
 #include "ui_fixture.h"
-#include "panels/ZRefPanel.h"
 #include "view/CloudView.h"
+#include "view/Colouring.h"
 #include "view/ScenePresenter.h"
 
 namespace cc::test {
@@ -97,6 +102,91 @@ void RealDataTest::feetMapsAreLabelledInFeet() {
     const auto boxes = w->window->zrefPanel()->findChildren<QDoubleSpinBox*>();
     QVERIFY(!boxes.isEmpty());
     for (const QDoubleSpinBox* b : boxes) QCOMPARE(b->suffix(), " " + c.unit);
+  }
+}
+
+namespace {
+void colourBy(ui::MainWindow& w, ui::ColourBy mode) {
+  QComboBox* box = w.viewActions()->colourBy();
+  box->setCurrentIndex(box->findData(int(mode)));
+  w.scene()->flush();
+  renderNow(w);
+}
+// Pixel box (widget coordinates, y down) of the map's local bounds.
+QRect projectedBox(ui::MainWindow& w) {
+  const Bounds b = localBounds(*w.model()->map());
+  QRect r;
+  for (int c = 0; c < 8; ++c) {
+    const QPoint p = w.view()->worldToWidget({c & 1 ? b.max.x() : b.min.x(), c & 2 ? b.max.y() : b.min.y(),
+                                              c & 4 ? b.max.z() : b.min.z()});
+    r = r.isNull() ? QRect(p, QSize(1, 1)) : r.united(QRect(p, QSize(1, 1)));
+  }
+  return r;
+}
+}  // namespace
+
+void RealDataTest::allZeroRgbFallsBackWithANote() {
+  // PDAL's 4_6_crop is point format 3 with every RGB field 0 (its README): black points on the dark background.
+  const QString file = real("pdal-4_6-crop/4_6_crop.las");
+  CC_REQUIRE_REAL(file);
+  auto w = makeWindow();
+  QVERIFY(openMapAndWait(*w, file));
+  QVERIFY(w->window->model()->map()->hasRgb());
+  colourBy(*w->window, ui::ColourBy::Rgb);
+  QVERIFY2(w->window->view()->notice().contains("RGB is all zero"), qPrintable(w->window->view()->notice()));
+  QVERIFY2(w->window->scene()->legendTitle().startsWith("Elevation"), qPrintable(w->window->scene()->legendTitle()));
+  // Autzen's RGB is real (8-bit values in 16-bit fields): shown, no note.
+  const QString autzen = real("autzen-als/autzen_trim.las");
+  QVERIFY(openMapAndWait(*w, autzen));
+  colourBy(*w->window, ui::ColourBy::Rgb);
+  QVERIFY2(w->window->view()->notice().isEmpty(), qPrintable(w->window->view()->notice()));
+  QCOMPARE(w->window->scene()->legendTitle(), QString("RGB"));
+}
+
+void RealDataTest::legendNumbersSuitTheRange() {
+  const QString forest = real(kChablais), lettuce = real("lettuce-cos/pc-plant.pcd");
+  CC_REQUIRE_REAL(forest);
+  const Map f = readMap(forest.toStdString()), l = readMap(lettuce.toStdString());
+  // Intensity 10..221 (whole numbers): no decimals. Forest elevations 1353..1401 m: tenths of a metre. The
+  // lettuce's 0.05..0.22 m: millimetres (two decimals printed 0.09 0.12 0.15 for steps of 3.3 cm).
+  QCOMPARE(ui::colourMap(f, ui::ColourBy::Intensity, nullptr, nullptr).labelFormat, QString("%.0f"));
+  QCOMPARE(ui::colourMap(f, ui::ColourBy::Elevation, nullptr, nullptr).labelFormat, QString("%.1f"));
+  QCOMPARE(ui::colourMap(l, ui::ColourBy::Elevation, nullptr, nullptr).labelFormat, QString("%.3f"));
+}
+
+void RealDataTest::planViewLeavesTheScaleBarFree() {
+  // The field maize plot is 4.2 x 12.9 m: in the plan view its height sets the zoom, and its end reached under
+  // the scale bar at the bottom of the view.
+  const QString file = real(kMaize);
+  CC_REQUIRE_REAL(file);
+  auto w = makeWindow();
+  QVERIFY(openMapAndWait(*w, file));
+  w->window->viewActions()->topView()->setChecked(true);
+  renderNow(*w->window);
+  const QRect box = projectedBox(*w->window);
+  const int h = w->window->view()->height();
+  QVERIFY2(box.bottom() < h - 40, qPrintable(QString("the map reaches y = %1 of %2").arg(box.bottom()).arg(h)));
+  QVERIFY2(box.top() > 0, qPrintable(QString("the map's far end is cut at y = %1").arg(box.top())));
+  QVERIFY2(box.height() > 0.75 * h, qPrintable(QString("the map is only %1 of %2 px tall").arg(box.height()).arg(h)));
+}
+
+void RealDataTest::classNamesDoNotCoverTheMap() {
+  // Chablais's classes 2, 4 and 15: "4 medium vegetation" is written left of the swatches, about 120 px wide.
+  const QString file = real(kChablais);
+  CC_REQUIRE_REAL(file);
+  auto w = makeWindow();
+  QVERIFY(openMapAndWait(*w, file));
+  w->window->viewActions()->topView()->setChecked(true);
+  for (bool reset : {false, true}) {
+    colourBy(*w->window, ui::ColourBy::Classification);
+    if (reset) w->window->view()->resetView(), renderNow(*w->window);
+    const QRect box = projectedBox(*w->window);
+    const int width = w->window->view()->width();
+    const int labelsFrom = int(0.88 * width) - 120;  // the legend's bar starts at 88 % of the width
+    QVERIFY2(box.right() < labelsFrom, qPrintable(QString("the map reaches x = %1, the class names start at %2")
+                                                      .arg(box.right()).arg(labelsFrom)));
+    QVERIFY(box.left() >= 0);
+    colourBy(*w->window, ui::ColourBy::Elevation);
   }
 }
 

@@ -13,12 +13,14 @@
 #include <vtkCaptionActor2D.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLookupTable.h>
 #include <vtkObjectFactory.h>
 #include <vtkOrientationMarkerWidget.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkScalarsToColors.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include "cropcloud/units.h"
@@ -52,6 +54,19 @@ void styleText(vtkTextProperty* t, int size) {
   t->BoldOff();
 }
 
+// A long legend title ("Height above z-ref (US ft)") on two lines, broken at the space nearest its middle, so it
+// stays inside the view's right edge above a legend a tenth of the view wide.
+QString wrappedTitle(const QString& t) {
+  if (t.size() <= 14) return t;
+  int best = -1;
+  for (int i = 0; i < t.size(); ++i)
+    if (t[i] == ' ' && (best < 0 || std::abs(i - t.size() / 2) < std::abs(best - t.size() / 2))) best = i;
+  if (best < 0) return t;
+  QString w = t;
+  w[best] = '\n';
+  return w;
+}
+
 }  // namespace
 
 CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
@@ -75,12 +90,22 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   legend_->SetWidth(0.09);
   legend_->SetHeight(0.6);
   legend_->SetLabelFormat("%.2f");
+  legend_->SetVerticalTitleSeparation(8);  // the title sat on the top label
   legend_->UnconstrainedFontSizeOn();
   styleText(legend_->GetTitleTextProperty(), 14);
   styleText(legend_->GetLabelTextProperty(), 12);
   legend_->SetAnnotationTextProperty(legend_->GetLabelTextProperty());
   legend_->VisibilityOff();
   renderer_->AddActor2D(legend_);
+
+  // What the colouring could not show, and why ("RGB is all zero in this file"), top left.
+  notice_ = vtkSmartPointer<vtkTextActor>::New();
+  styleText(notice_->GetTextProperty(), 13);
+  notice_->GetTextProperty()->SetVerticalJustificationToTop();
+  notice_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  notice_->SetPosition(0.015, 0.975);
+  notice_->VisibilityOff();
+  renderer_->AddActor2D(notice_);
 
   scale_.attach(renderer_);
   // The scale bar follows every zoom: recompute it just before each frame.
@@ -143,16 +168,42 @@ void CloudView::setMapData(std::shared_ptr<const Map> map, const PointGeometry& 
 
 void CloudView::setColouring(const Colouring& c) {
   points_.setColours(c.rgb);
+  const double oldMargin = legendMargin();
+  legendStrip_ = legendStripFor(c);
   legend_->SetVisibility(c.lut != nullptr);
+  notice_->SetInput(c.note.toStdString().c_str());
+  notice_->SetVisibility(!c.note.isEmpty());
   if (c.lut) {
     legend_->SetLookupTable(c.lut);
-    legend_->SetTitle(c.title.toStdString().c_str());
+    legend_->SetTitle(wrappedTitle(c.title).toStdString().c_str());
+    legend_->SetLabelFormat(c.labelFormat.toStdString().c_str());
+
   }
+  // A wider or narrower strip: zoom so the map keeps filling the part of the view left free.
+  if (legendMargin() != oldMargin) renderer_->GetActiveCamera()->Zoom((1 - legendMargin()) / (1 - oldMargin));
   applyLegendMargin();
   requestRender();
 }
 
-double CloudView::legendMargin() const { return legend_->GetVisibility() ? kLegendMargin : 0.0; }
+double CloudView::legendStripFor(const Colouring& c) const {
+  // Category names ("4 medium vegetation") are drawn left of the swatches, outside the bar's box: the strip must
+  // hold them too, or they are written over the map's points.
+  auto* lut = vtkLookupTable::SafeDownCast(c.lut);
+  if (!lut || !lut->GetIndexedLookup()) return kLegendMargin;
+  size_t longest = 0;
+  for (vtkIdType k = 0; k < lut->GetNumberOfAnnotatedValues(); ++k)
+    longest = std::max(longest, lut->GetAnnotation(k).size());
+  const int* size = renderWindow()->GetSize();
+  const double W = std::max(200, size[0] > 32 ? size[0] : width());
+  const double labelPx = 7.5 * double(longest) + 16;  // 12 px text
+  return std::clamp(1 - legend_->GetPosition()[0] + labelPx / W, kLegendMargin, 0.45);
+}
+
+QString CloudView::notice() const {
+  return notice_->GetVisibility() ? QString::fromUtf8(notice_->GetInput() ? notice_->GetInput() : "") : QString();
+}
+
+double CloudView::legendMargin() const { return legend_->GetVisibility() ? legendStrip_ : 0.0; }
 
 void CloudView::applyLegendMargin() {
   // A lens shift: the camera keeps its position and focal point (so rotating and picking are unchanged), but
@@ -202,10 +253,28 @@ void CloudView::resetView() {
   const double aspect =
       (1 - legendMargin()) * std::max(1.0, static_cast<double>(width())) / std::max(1, height());
   if (!top_) cam->Zoom(1.5 * std::min(1.0, aspect / 1.6));
-  if (top_ && hasMap) cam->SetParallelScale(0.55 * std::max(b.max.y() - b.min.y(), (b.max.x() - b.min.x()) / aspect));
+  if (top_ && hasMap) fitPlanInView(b);
   if (!top_ && hasMap) fitBoundsInView(b);
   renderer_->ResetCameraClippingRange();
   requestRender();
+}
+
+void CloudView::fitPlanInView(const Bounds& b) {
+  // The map fills the part of the view above the scale bar's strip and left of the legend, so neither covers
+  // points (a long plot, taller than wide, reached the bottom edge under the bar).
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const int* size = renderWindow()->GetSize();
+  const double W = std::max(32, size[0]), H = std::max(32, size[1]);
+  const double freeW = W * (1 - legendMargin()), freeH = H - kScaleBarStripPx;
+  const double perPixel = std::max((b.max.x() - b.min.x()) / (0.92 * freeW), (b.max.y() - b.min.y()) / (0.92 * freeH));
+  if (!(perPixel > 0)) return;
+  cam->SetParallelScale(0.5 * H * perPixel);
+  // Down by half the strip: the map's centre sits in the middle of the free part.
+  double fp[3], pos[3];
+  cam->GetFocalPoint(fp), cam->GetPosition(pos);
+  const double dy = 0.5 * kScaleBarStripPx * perPixel;
+  cam->SetFocalPoint(fp[0], fp[1] - dy, fp[2]);
+  cam->SetPosition(pos[0], pos[1] - dy, pos[2]);
 }
 
 void CloudView::fitBoundsInView(const Bounds& b) {
@@ -235,12 +304,12 @@ void CloudView::fitBoundsInView(const Bounds& b) {
     const Eigen::Vector3d dir = (f - e).normalized();
     const Eigen::Vector3d right = dir.cross(u0).normalized(), upv = right.cross(dir);
     const double perPixel = 2 * std::tan(cam->GetViewAngle() * M_PI / 360.0) * (f - e).norm() / H;
-    const double dx = usableW / 2 - (x0 + x1) / 2, dy = H / 2 - (y0 + y1) / 2;
+    const double dx = usableW / 2 - (x0 + x1) / 2, dy = (H + kScaleBarStripPx) / 2 - (y0 + y1) / 2;
     const Eigen::Vector3d shift = -(dx * right + dy * upv) * perPixel;
     const Eigen::Vector3d f2 = f + shift, e2 = e + shift;
     cam->SetFocalPoint(f2.data());
     cam->SetPosition(e2.data());
-    cam->Zoom(std::clamp(std::min(0.92 * usableW / (x1 - x0), 0.85 * H / (y1 - y0)), 0.5, 4.0));
+    cam->Zoom(std::clamp(std::min(0.92 * usableW / (x1 - x0), 0.88 * (H - kScaleBarStripPx) / (y1 - y0)), 0.5, 4.0));
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include <vtkRenderer.h>
 class vtkScalarBarActor;
+class vtkTextActor;
 class vtkOrientationMarkerWidget;
 class vtkInteractorStyle;
 class vtkObject;
@@ -45,6 +46,8 @@ class CloudView : public QVTKOpenGLNativeWidget {
   // Renders now and writes a PNG; false when the file could not be written.
   bool saveScreenshot(const QString& path);
   std::string scaleBarLabel() const { return scale_.label(); }
+  // The colouring's note shown in the view's top-left corner ("" when none).
+  QString notice() const;
   void requestRender();
 
  signals:
@@ -63,11 +66,17 @@ class CloudView : public QVTKOpenGLNativeWidget {
   // Share of the view's width (as a fraction of the half-width lens shift) kept free for the colour legend.
   static constexpr double kLegendMargin = 0.13;
   double legendMargin() const;
+  double legendStripFor(const Colouring& c) const;
   void applyLegendMargin();
+  // Pixels at the bottom of the view kept for the scale bar and its label.
+  static constexpr double kScaleBarStripPx = 44;
+  void fitPlanInView(const Bounds& b);
   void fitBoundsInView(const Bounds& b);
   double worldPerPixelAt(double depth) const;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkScalarBarActor> legend_;
+  vtkSmartPointer<vtkTextActor> notice_;
+  double legendStrip_ = kLegendMargin;
   vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
   ScaleBar scale_;
   std::vector<vtkSmartPointer<vtkInteractorStyle>> styles_;

@@ -87,7 +87,11 @@ Colouring continuous(size_t n, const V& value, const QString& title) {
       std::copy(table[k], table[k] + 3, out + 3 * i);
     }
   });
-  return {rgb, f, title};
+  // Six labels: enough decimals to tell neighbours apart, whether the span is 60 m of forest, 0.2 m of lettuce or
+  // 200 intensity steps (which get none).
+  const double step = (hi - lo) / 5;
+  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(step))), 0, 6);
+  return {rgb, f, title, QString("%.%1f").arg(decimals)};
 }
 
 Colouring continuous(const std::vector<float>& v, const QString& title) {
@@ -187,7 +191,7 @@ QString className(int c) {
       {4, "medium vegetation"}, {5, "high vegetation"}, {6, "building"}, {7, "noise"},
       {9, "water"}, {17, "bridge"}};
   auto it = names.find(c);
-  return QString("%1 %2").arg(c).arg(it == names.end() ? "class" : it->second);
+  return QString("%1 %2").arg(c).arg(it == names.end() ? "other" : it->second);
 }
 
 Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* heights,
@@ -201,14 +205,19 @@ Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* hei
     return categorical(std::vector<int>(map.classification.begin(), map.classification.end()), "Class", true);
   if ((mode == ColourBy::Cluster || mode == ColourBy::Plot) && labels && labels->size() == map.size())
     return categorical(*labels, colourByName(mode), false);
-  if (mode == ColourBy::Rgb && map.hasRgb()) {
+  QString note = colourByName(mode) + " not available";
+  uint16_t mx = 0;
+  if (mode == ColourBy::Rgb && map.hasRgb())
+    for (const auto& c : map.rgb) mx = std::max({mx, c[0], c[1], c[2]});
+  // Some writers fill the RGB fields of formats 2/3/7 with zeros: black points on the dark background, with no
+  // hint why. Elevation instead, saying so.
+  if (mode == ColourBy::Rgb && map.hasRgb() && mx == 0) note = "RGB is all zero in this file";
+  if (mode == ColourBy::Rgb && map.hasRgb() && mx > 0) {
     auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
     rgb->SetNumberOfComponents(3);
     rgb->SetNumberOfTuples(static_cast<vtkIdType>(map.size()));
     unsigned char* out = rgb->GetPointer(0);
     // LAS stores 16-bit channels, but many writers put 8-bit values in them: scale by the actual maximum.
-    uint16_t mx = 0;
-    for (const auto& c : map.rgb) mx = std::max({mx, c[0], c[1], c[2]});
     const double s = mx > 255 ? 255.0 / 65535.0 : 1.0;
     for (size_t i = 0; i < map.size(); ++i)
       for (int k = 0; k < 3; ++k) out[3 * i + k] = static_cast<unsigned char>(map.rgb[i][k] * s);
@@ -217,7 +226,7 @@ Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* hei
   const double z0 = map.offset.z();
   const auto* pts = map.points.data();
   Colouring c = continuous(map.size(), [pts, z0](size_t i) { return static_cast<float>(pts[i].z() + z0); }, "Elevation (" + unit + ")");
-  if (mode != ColourBy::Elevation) c.title += " - " + colourByName(mode) + " not available";
+  if (mode != ColourBy::Elevation) c.note = note + ": coloured by elevation";
   return c;
 }
 

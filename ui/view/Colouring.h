@@ -21,10 +21,12 @@ struct Colouring {
   vtkSmartPointer<vtkUnsignedCharArray> rgb;  // 3 components per point
   vtkSmartPointer<vtkScalarsToColors> lut;    // for the legend; null = no legend (RGB)
   QString title;
+  QString labelFormat = "%.2f";  // printf format of the legend's numbers (continuous modes)
+  QString note;                  // why the mode asked for is not what is shown; "" when it is
 };
 
 // heights: per point height above ground (Height mode); labels: per point category, -1 = none (Cluster/Plot).
-// Falls back to Elevation when the mode's data is missing, and says so in the title.
+// Falls back to Elevation when the mode's data is missing (or RGB is all zero), and says why in the note.
 Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* heights,
                     const std::vector<int>* labels);
 
