@@ -18,6 +18,20 @@
 #include "view/CloudView.h"
 #include "view/Colouring.h"
 #include "view/ScenePresenter.h"
+#include "actions/ToolActions.h"
+#include "jobs/JobRunner.h"
+#include "panels/SelectionDocks.h"
+#include "panels/SelectionPanel.h"
+#include <QElapsedTimer>
+#include <QFontMetrics>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QValueAxis>
+#include "jobs/SelectionResults.h"
+#include "panels/HistogramPanel.h"
+#include <QPushButton>
+#include <QSpinBox>
+#include <cstdio>
 
 namespace cc::test {
 namespace {
@@ -188,6 +202,52 @@ void RealDataTest::classNamesDoNotCoverTheMap() {
     QVERIFY(box.left() >= 0);
     colourBy(*w->window, ui::ColourBy::Elevation);
   }
+}
+
+void RealDataTest::histogramLabelsFitTheDock() {
+  // A box over the middle of the Chablais forest, local ground, percentile heights: heights 0..30 m in the
+  // Height histogram dock beside the view.
+  const QString file = real(kChablais);
+  CC_REQUIRE_REAL(file);
+  auto w = makeWindow();
+  QVERIFY(openMapAndWait(*w, file));
+  ui::MainWindow& mw = *w->window;
+  mw.tools()->select()->trigger();
+  renderNow(mw);
+  const Eigen::Vector2d o = mw.model()->map()->offset.head<2>();
+  const Eigen::Vector3d a = localOf(mw, o + Eigen::Vector2d(20, 20)), b = localOf(mw, o + Eigen::Vector2d(50, 50));
+  pressAt(mw, a);
+  moveTo(mw, 0.5 * (a + b));
+  releaseAt(mw, b);
+  QCOMPARE(int(mw.model()->project().selections.size()), 1);
+  ui::SelectionPanel* panel = mw.selection()->panel();
+  panel->groundMethod()->setCurrentIndex(panel->groundMethod()->findData("local"));
+  QTest::mouseClick(panel->fitGroundButton(), Qt::LeftButton);
+  QElapsedTimer t;
+  t.start();
+  while ((mw.jobs()->busy() || !mw.selection()->results()->result(0)) && t.elapsed() < 60000 && w->errors.isEmpty())
+    QTest::qWait(30);
+  QTest::mouseClick(panel->heightsButton(), Qt::LeftButton);
+  while ((mw.jobs()->busy() || !mw.selection()->results()->result(0)->hasStats) && t.elapsed() < 60000 &&
+         w->errors.isEmpty())
+    QTest::qWait(30);
+  QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
+  QTest::qWait(100);
+  QtCharts::QChart* chart = mw.selection()->histogram()->chartView()->chart();
+  const auto axes = chart->axes(Qt::Horizontal);
+  QCOMPARE(axes.size(), 1);
+  auto* x = qobject_cast<QtCharts::QValueAxis*>(axes[0]);
+  QVERIFY(x);
+  // Every tick label, printed with the axis's format, side by side within the plot area's width.
+  const QFontMetrics fm(x->labelsFont());
+  int total = 0;
+  for (int k = 0; k < x->tickCount(); ++k) {
+    const double v = x->min() + k * (x->max() - x->min()) / (x->tickCount() - 1);
+    total += fm.horizontalAdvance(QString::asprintf(x->labelFormat().toLatin1().constData(), v)) + 6;
+  }
+  QVERIFY2(total <= chart->plotArea().width(),
+           qPrintable(QString("%1 tick labels (%2) need %3 px, the plot is %4 px wide")
+                          .arg(x->tickCount()).arg(x->labelFormat()).arg(total).arg(chart->plotArea().width())));
 }
 
 }  // namespace cc::test

@@ -15,6 +15,7 @@ class RealDataTest : public QObject {
   void legendNumbersSuitTheRange();
   void planViewLeavesTheScaleBarFree();
   void classNamesDoNotCoverTheMap();
+  void histogramLabelsFitTheDock();
 };
 
 }  // namespace cc::test

@@ -13,6 +13,7 @@
 #include "ProjectModel.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/heights.h"
+#include "cropcloud/units.h"
 #include "jobs/SelectionResults.h"
 
 using namespace QtCharts;
@@ -132,7 +133,8 @@ void HistogramPanel::draw(std::vector<float> heights, std::vector<std::pair<doub
                 .arg(lines_[k].first)
                 .arg(lines_[k].second, 0, 'f', 3);
   note_->setTextFormat(Qt::RichText);
-  note_->setText(tr("%1, %L2 points<br>%3 m").arg(title.toHtmlEscaped()).arg(heights.size()).arg(keys.join("&nbsp; ")));
+  const QString unit = model_->hasMap() ? QString::fromStdString(crsLengthUnit(model_->map()->crs).symbol) : "m";
+  note_->setText(tr("%1, %L2 points<br>%3 %4").arg(title.toHtmlEscaped()).arg(heights.size()).arg(keys.join("&nbsp; ")).arg(unit));
   const auto [lo, hi] = std::minmax_element(heights.begin(), heights.end());
   const int bins = binCount(heights.size());
   binStart_ = *lo;
@@ -155,11 +157,14 @@ void HistogramPanel::draw(std::vector<float> heights, std::vector<std::pair<doub
   area->setBorderColor(QColor(90, 105, 125));
   chart_->addSeries(area);
   auto* x = new QValueAxis;
-  x->setTitleText(tr("Height (m)"));
-  x->setLabelFormat("%.2f");
+  x->setTitleText(tr("Height (%1)").arg(unit));
+  // As many ticks as labels fit in the dock (about 55 px each), with the decimals their step needs: fixed two
+  // decimals and six ticks were cut to "14..." "22..." in a dock 220 px wide over a 30 m forest.
+  x->setTickCount(std::clamp(view_->width() / 55, 3, 6));
   x->setRange(binStart_, binStart_ + bins * binWidth_);
   x->applyNiceNumbers();
-  x->setTickCount(6);
+  const double step = (x->max() - x->min()) / std::max(1, x->tickCount() - 1);
+  x->setLabelFormat(QString("%.%1f").arg(step > 0 ? std::clamp(-int(std::floor(std::log10(step) + 1e-9)), 0, 4) : 2));
   auto* y = new QValueAxis;
   y->setTitleText(tr("Points"));
   y->setLabelFormat("%d");
