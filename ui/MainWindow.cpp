@@ -2,6 +2,7 @@
 
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
@@ -19,6 +20,7 @@
 #include "actions/ToolActions.h"
 #include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
+#include "cropcloud/units.h"
 #include "jobs/JobRunner.h"
 #include "panels/AnnotationsPanel.h"
 #include "panels/DatedMapsPanel.h"
@@ -34,6 +36,17 @@
 #include "view/ScenePresenter.h"
 
 namespace cc::ui {
+namespace {
+// Every length spin box of the window (those built with a " m" suffix) says the map's unit: a tolerance or a pot
+// height typed on a map in feet is in feet, since the core works in the map's coordinates.
+void showLengthUnit(QWidget* root, const QString& unit) {
+  for (QDoubleSpinBox* box : root->findChildren<QDoubleSpinBox*>()) {
+    if (!box->property("ccLength").toBool() && box->suffix() != " m") continue;
+    box->setProperty("ccLength", true);
+    box->setSuffix(" " + unit);
+  }
+}
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -57,6 +70,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(model_, &ProjectModel::modifiedChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::pathChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::mapChanged, this, &MainWindow::updateTitle);
+  connect(model_, &ProjectModel::mapChanged, this,
+          [this] { showLengthUnit(this, QString::fromStdString(crsLengthUnit(model_->map()->crs).symbol)); });
   // A project saved with a fitted ground stores the method, not the model: refit it when the project opens.
   connect(model_, &ProjectModel::projectReset, this, [this] {
     const ZRef z = model_->project().zref;

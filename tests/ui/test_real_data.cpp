@@ -116,6 +116,14 @@ void RealDataTest::feetMapsAreLabelledInFeet() {
     const auto boxes = w->window->zrefPanel()->findChildren<QDoubleSpinBox*>();
     QVERIFY(!boxes.isEmpty());
     for (const QDoubleSpinBox* b : boxes) QCOMPARE(b->suffix(), " " + c.unit);
+    // The length boxes of the other docks too (selection tolerance and pot height, plot sizes, band width).
+    int lengths = 0;
+    for (const QDoubleSpinBox* b : w->window->findChildren<QDoubleSpinBox*>()) {
+      if (b->suffix().isEmpty() || b->suffix().contains("°")) continue;
+      QVERIFY2(b->suffix() == " " + c.unit, qPrintable(c.file + ": a box says '" + b->suffix() + "'"));
+      ++lengths;
+    }
+    QVERIFY(lengths > 8);
   }
 }
 
