@@ -17,6 +17,7 @@
 #include "ui_fixture.h"
 #include "view/CloudView.h"
 #include "view/Colouring.h"
+#include "view/ScaleBar.h"
 #include "view/ScenePresenter.h"
 #include "actions/ToolActions.h"
 #include "jobs/JobRunner.h"
@@ -256,6 +257,23 @@ void RealDataTest::histogramLabelsFitTheDock() {
   QVERIFY2(total <= chart->plotArea().width(),
            qPrintable(QString("%1 tick labels (%2) need %3 px, the plot is %4 px wide")
                           .arg(x->tickCount()).arg(x->labelFormat()).arg(total).arg(chart->plotArea().width())));
+}
+
+void RealDataTest::scaleBarReadsAtAnySize() {
+  // A sixth of a 600 px view, rounded down to 1, 2 or 5 x 10^k: from a leaf's millimetres to the 1e9 m extent
+  // of the LAZ corpus's random-coordinate file (pf6_rand_c20k), always plain digits and a unit.
+  ui::ScaleBar bar;
+  const struct {
+    double unitsPerPixel;
+    const char* unit;
+    std::string label;
+  } cases[] = {{0.00005, "m", "5 mm"}, {0.0003, "m", "2 cm"}, {0.02, "m", "2 m"},     {5, "m", "500 m"},
+               {50, "m", "5 km"},      {2e7, "m", "2000000 km"}, {1.5, "ft", "100 ft"}, {0.1, "US ft", "10 US ft"}};
+  for (const auto& c : cases) {
+    bar.setUnit(c.unit);
+    bar.update(c.unitsPerPixel, 600, 400);
+    QCOMPARE(QString::fromStdString(bar.label()), QString::fromStdString(c.label));
+  }
 }
 
 }  // namespace cc::test

@@ -16,6 +16,7 @@ class RealDataTest : public QObject {
   void planViewLeavesTheScaleBarFree();
   void classNamesDoNotCoverTheMap();
   void histogramLabelsFitTheDock();
+  void scaleBarReadsAtAnySize();
 };
 
 }  // namespace cc::test

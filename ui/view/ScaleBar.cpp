@@ -55,10 +55,12 @@ void ScaleBar::update(double mpp, int width, int height) {
   bar_->SetPoints(pts);
   bar_->SetLines(line);
   char label[48];
-  if (unit_ != "m") std::snprintf(label, sizeof label, "%g %s", length, unit_.c_str());
-  else if (length >= 1000) std::snprintf(label, sizeof label, "%g km", length / 1000);
-  else if (length >= 1) std::snprintf(label, sizeof label, "%g m", length);
-  else std::snprintf(label, sizeof label, "%g cm", length * 100);
+  // %.12g: a map with coordinates of 1e9 (random test files) gave "1e+06 km".
+  if (unit_ != "m") std::snprintf(label, sizeof label, "%.12g %s", length, unit_.c_str());
+  else if (length >= 1000) std::snprintf(label, sizeof label, "%.12g km", length / 1000);
+  else if (length >= 1) std::snprintf(label, sizeof label, "%.12g m", length);
+  else if (length >= 0.01) std::snprintf(label, sizeof label, "%.12g cm", length * 100);
+  else std::snprintf(label, sizeof label, "%.12g mm", length * 1000);
   label_ = label;
   text_->SetInput(label);
   text_->SetPosition(width / 2.0, y0 + 6);
