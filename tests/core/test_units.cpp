@@ -1,6 +1,9 @@
 // crsLengthUnit: the unit a map's CRS names, against the units the data providers document (autzen: international
-// foot; PDAL 4_6_crop: US survey foot; Lambert-93: metre), and the feet key surviving a LAS rewrite.
+// foot; PDAL 4_6_crop: US survey foot; Lambert-93: metre), the feet key surviving a LAS rewrite, and the list of
+// readable types an unknown extension gets.
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "cropcloud/io.h"
 #include "cropcloud/units.h"
@@ -58,4 +61,17 @@ TEST(Units, RealFilesSayTheUnitTheirProvidersDocument) {
   EXPECT_EQ(crsLengthUnit(readMap(real + "/pdal-4_6-crop/4_6_crop.las").crs).symbol, "US ft");
   EXPECT_EQ(crsLengthUnit(readMap(real + "/chablais3-forest-inventory/las_chablais3.laz").crs).symbol, "m");
   EXPECT_EQ(crsLengthUnit(readMap(real + "/lidr-topography/Topography.laz").crs).symbol, "m");
+}
+
+TEST(Units, UnknownExtensionListsLaz) {
+  // The inventory's .rda next to the Chablais map: the hint names every type readMap opens, .laz included.
+  const std::string path = test::scratchDir("units_ext") + "/inventory.rda";
+  { std::ofstream(path) << "RDX3\n"; }
+  try {
+    readMap(path);
+    FAIL() << "an .rda file was read as a map";
+  } catch (const Error& e) {
+    EXPECT_NE(e.hint().find(".laz"), std::string::npos) << e.hint();
+    EXPECT_NE(e.hint().find(".las"), std::string::npos) << e.hint();
+  }
 }

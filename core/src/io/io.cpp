@@ -42,7 +42,7 @@ Map readMap(const std::string& path, Progress& progress) {
   else if (isAsciiExtension(ext))
     m = readAscii(path, progress);
   else
-    throwInput(path, "unknown file type '." + ext + "'", "supported: .las .pcd .ply .xyz .txt .csv .asc .pts");
+    throwInput(path, "unknown file type '." + ext + "'", "supported: .las .laz .pcd .ply .xyz .txt .csv .asc .pts");
   m.sourcePath = path;
   m.validate();
   return m;
