@@ -26,7 +26,9 @@ double halfMaxWidth(const std::vector<double>& prof, size_t centre, double binM)
   auto edge = [&](int dir) {
     for (size_t s = 1; s < n; ++s) {
       const double a = prof[(centre + n + dir * int(s - 1)) % n], b = prof[(centre + n + dir * int(s)) % n];
-      if (b < half) return (double(s) - 1 + (a - half) / std::max(a - b, 1e-12)) * binM;
+      // The crossing between a and b; a centre already below half has none on this side (a - b can be ~0 there,
+      // which gave extents of -6e12 m on a field maize scan).
+      if (b < half) return (double(s) - 1 + std::clamp((a - half) / std::max(a - b, 1e-12), 0.0, 1.0)) * binM;
     }
     return double(n) * binM;
   };
@@ -118,8 +120,11 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
       lowest = std::min(lowest, s), plateau = std::max(plateau, s);
     }
     if (!(plateau > 0) || lowest > kGapShare * plateau) return false;
+    // No plateau at the phase: not a plot pitch (plants or drill rows repeating inside one plot).
+    const double extent = std::min(halfMaxWidth(fsum, 0, fb), bestP);
+    if (!(extent > binM)) return false;
     out.pitchM = bestP;
-    out.extentM = std::min(halfMaxWidth(fsum, 0, fb), bestP);
+    out.extentM = extent;
     out.centre0 = f.lo + c;
     return true;
   };
