@@ -25,6 +25,7 @@
 #include "panels/SelectionPanel.h"
 #include <QElapsedTimer>
 #include <QFontMetrics>
+#include "panels/PlotsPanel.h"
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QValueAxis>
@@ -191,6 +192,19 @@ void RealDataTest::planViewLeavesTheScaleBarFree() {
   QVERIFY2(box.bottom() < h - 40, qPrintable(QString("the map reaches y = %1 of %2").arg(box.bottom()).arg(h)));
   QVERIFY2(box.top() > 0, qPrintable(QString("the map's far end is cut at y = %1").arg(box.top())));
   QVERIFY2(box.height() > 0.75 * h, qPrintable(QString("the map is only %1 of %2 px tall").arg(box.height()).arg(h)));
+  // Detected plots (the plants' tops, over 16 of them) coloured by plot have no legend: the freed strip must not
+  // zoom the map into the scale bar.
+  QTest::mouseClick(w->window->plotsPanel()->detectButton(), Qt::LeftButton);
+  QElapsedTimer t;
+  t.start();
+  while ((w->window->jobs()->busy() || !w->window->model()->plotGrid()) && t.elapsed() < 60000 && w->errors.isEmpty())
+    QTest::qWait(30);
+  QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
+  QVERIFY(w->window->model()->plotGrid().has_value());
+  QVERIFY(w->window->model()->plotGrid()->rows * w->window->model()->plotGrid()->cols > 16);
+  colourBy(*w->window, ui::ColourBy::Plot);
+  const QRect after = projectedBox(*w->window);
+  QVERIFY2(after.bottom() < h - 40, qPrintable(QString("without a legend the map reaches y = %1 of %2").arg(after.bottom()).arg(h)));
 }
 
 void RealDataTest::classNamesDoNotCoverTheMap() {

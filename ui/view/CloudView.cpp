@@ -179,8 +179,9 @@ void CloudView::setColouring(const Colouring& c) {
     legend_->SetLabelFormat(c.labelFormat.toStdString().c_str());
 
   }
-  // A wider or narrower strip: zoom so the map keeps filling the part of the view left free.
-  if (legendMargin() != oldMargin) renderer_->GetActiveCamera()->Zoom((1 - legendMargin()) / (1 - oldMargin));
+  // A wider strip: zoom out so the map keeps within the part of the view left free. A narrower one (no legend)
+  // only re-centres it: zooming in would grow a tall map into the scale bar's strip.
+  if (legendMargin() > oldMargin) renderer_->GetActiveCamera()->Zoom((1 - legendMargin()) / (1 - oldMargin));
   applyLegendMargin();
   requestRender();
 }
