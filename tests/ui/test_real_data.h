@@ -1,6 +1,7 @@
 // The desktop application on the real third-party maps of ../shared/data/real (forest and terrain ALS, a field
-// maize TLS scan, a lettuce): opening another map starts a new project, and each map opens framed, with a legend
-// and a scale bar in the file's own unit that cover no points, and says why a colour mode cannot be shown. Every test skips with a message when the folder is absent.
+// maize TLS scan, a lettuce): opening another map starts a new project; each map opens framed, with a legend and a
+// scale bar in the file's own unit that cover no points; a colour mode that cannot be shown says why; histogram
+// ticks fit their dock. Tests of real files skip with a message when the folder is absent.
 #pragma once
 #include <QObject>
 
