@@ -27,6 +27,8 @@
 #include "panels/GrowthChartPanel.h"
 #include "panels/LayersPanel.h"
 #include "panels/PlotsPanel.h"
+#include "panels/ResultTableModel.h"
+#include "panels/SelectionTables.h"
 #include "panels/SelectionDocks.h"
 #include "panels/TreesPanel.h"
 #include "panels/ZRefPanel.h"
@@ -37,7 +39,7 @@
 
 namespace cc::ui {
 namespace {
-// Every length spin box of the window (those built with a " m" suffix) says the map's unit: a tolerance or a pot
+// Every length spin box of the window (those built with a " m" suffix) and table header says the map's unit: a tolerance or a pot
 // height typed on a map in feet is in feet, since the core works in the map's coordinates.
 void showLengthUnit(QWidget* root, const QString& unit) {
   for (QDoubleSpinBox* box : root->findChildren<QDoubleSpinBox*>()) {
@@ -45,6 +47,9 @@ void showLengthUnit(QWidget* root, const QString& unit) {
     box->setProperty("ccLength", true);
     box->setSuffix(" " + unit);
   }
+  // The tables' headers too ("Canopy height (ft)").
+  for (ResultTableModel* t : root->findChildren<ResultTableModel*>()) t->setLengthUnit(unit);
+  for (LabelledTableModel* t : root->findChildren<LabelledTableModel*>()) t->setLengthUnit(unit);
 }
 }  // namespace
 

@@ -26,6 +26,8 @@
 #include <QElapsedTimer>
 #include <QFontMetrics>
 #include "panels/PlotsPanel.h"
+#include "panels/ResultTableModel.h"
+#include "panels/TreesPanel.h"
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QValueAxis>
@@ -126,6 +128,11 @@ void RealDataTest::feetMapsAreLabelledInFeet() {
       ++lengths;
     }
     QVERIFY(lengths > 8);
+    // And the tables' headers.
+    const auto* trees = w->window->treesPanel()->treesTable();
+    QStringList titles;
+    for (int k = 0; k < trees->columnCount(); ++k) titles << trees->headerData(k, Qt::Horizontal, Qt::DisplayRole).toString();
+    QVERIFY2(titles.contains("Canopy height (" + c.unit + ")"), qPrintable(c.file + ": " + titles.join(", ")));
   }
 }
 

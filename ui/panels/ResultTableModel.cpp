@@ -71,9 +71,24 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
 
 QVariant ResultTableModel::headerData(int section, Qt::Orientation o, int role) const {
   if (o != Qt::Horizontal || section < 0 || section >= static_cast<int>(columns_.size())) return {};
-  if (role == Qt::DisplayRole) return columns_[section].title;
+  if (role == Qt::DisplayRole) return titleInUnit(columns_[section].title, unit_);
   if (role == Qt::UserRole) return columns_[section].csvName;
   return {};
+}
+
+void ResultTableModel::setLengthUnit(const QString& unit) {
+  if (unit == unit_) return;
+  unit_ = unit;
+  if (!columns_.empty()) emit headerDataChanged(Qt::Horizontal, 0, static_cast<int>(columns_.size()) - 1);
+}
+
+QString titleInUnit(const QString& title, const QString& unit) {
+  if (unit == "m") return title;
+  QString t = title;
+  t.replace("(m)", "(" + unit + ")");
+  t.replace(QString::fromUtf8("(m²)"), "(" + unit + QString::fromUtf8("²)"));
+  t.replace(QString::fromUtf8("(m³)"), "(" + unit + QString::fromUtf8("³)"));
+  return t;
 }
 
 }  // namespace cc::ui

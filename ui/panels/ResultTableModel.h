@@ -8,6 +8,9 @@
 
 namespace cc::ui {
 
+// A column title in the map's length unit: "(m)", "(m²)" and "(m³)" become "(ft)", "(ft²)", "(ft³)" on a map in feet.
+QString titleInUnit(const QString& title, const QString& unit);
+
 struct ResultColumn {
   QString title;    // shown in the header ("Canopy height (m)")
   QString csvName;  // CSV header ("canopy_height")
@@ -32,6 +35,8 @@ class ResultTableModel : public QAbstractTableModel {
   QVariant headerData(int section, Qt::Orientation o, int role) const override;
   Qt::ItemFlags flags(const QModelIndex& index) const override;
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+  // The map's length unit symbol for the headers ("m" by default).
+  void setLengthUnit(const QString& unit);
 
  signals:
   // The user edited a cell of an editable column (a Check column gives "1" or "0").
@@ -41,6 +46,7 @@ class ResultTableModel : public QAbstractTableModel {
   std::vector<ResultColumn> columns_;
   std::vector<std::vector<double>> rows_;
   std::vector<std::vector<QString>> text_;
+  QString unit_ = "m";
 };
 
 }  // namespace cc::ui

@@ -1,5 +1,7 @@
 #include "panels/SelectionTables.h"
 
+#include "panels/ResultTableModel.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QClipboard>
@@ -79,8 +81,14 @@ QVariant LabelledTableModel::data(const QModelIndex& index, int role) const {
 
 QVariant LabelledTableModel::headerData(int section, Qt::Orientation o, int role) const {
   if (o != Qt::Horizontal || section < 0 || section >= static_cast<int>(columns_.size())) return {};
-  if (role == Qt::DisplayRole) return columns_[section].title;
+  if (role == Qt::DisplayRole) return titleInUnit(columns_[section].title, unit_);
   return {};
+}
+
+void LabelledTableModel::setLengthUnit(const QString& unit) {
+  if (unit == unit_) return;
+  unit_ = unit;
+  if (!columns_.empty()) emit headerDataChanged(Qt::Horizontal, 0, static_cast<int>(columns_.size()) - 1);
 }
 
 SelectionTablePanel::SelectionTablePanel(Kind kind, ProjectModel* model, SelectionResults* results, QWidget* parent)
