@@ -2,6 +2,7 @@
 
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
@@ -19,6 +20,7 @@
 #include "actions/ToolActions.h"
 #include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
+#include "cropcloud/units.h"
 #include "jobs/JobRunner.h"
 #include "panels/AnnotationsPanel.h"
 #include "panels/DatedMapsPanel.h"
@@ -26,6 +28,8 @@
 #include "panels/GrowthComparisonPanel.h"
 #include "panels/LayersPanel.h"
 #include "panels/PlotsPanel.h"
+#include "panels/ResultTableModel.h"
+#include "panels/SelectionTables.h"
 #include "panels/SelectionDocks.h"
 #include "panels/TreesPanel.h"
 #include "panels/ZRefPanel.h"
@@ -35,6 +39,20 @@
 #include "view/ScenePresenter.h"
 
 namespace cc::ui {
+namespace {
+// Every length spin box of the window (those built with a " m" suffix) and table header says the map's unit: a tolerance or a pot
+// height typed on a map in feet is in feet, since the core works in the map's coordinates.
+void showLengthUnit(QWidget* root, const QString& unit) {
+  for (QDoubleSpinBox* box : root->findChildren<QDoubleSpinBox*>()) {
+    if (!box->property("ccLength").toBool() && box->suffix() != " m") continue;
+    box->setProperty("ccLength", true);
+    box->setSuffix(" " + unit);
+  }
+  // The tables' headers too ("Canopy height (ft)").
+  for (ResultTableModel* t : root->findChildren<ResultTableModel*>()) t->setLengthUnit(unit);
+  for (LabelledTableModel* t : root->findChildren<LabelledTableModel*>()) t->setLengthUnit(unit);
+}
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -58,6 +76,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(model_, &ProjectModel::modifiedChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::pathChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::mapChanged, this, &MainWindow::updateTitle);
+  connect(model_, &ProjectModel::mapChanged, this,
+          [this] { showLengthUnit(this, QString::fromStdString(crsLengthUnit(model_->map()->crs).symbol)); });
   // A project saved with a fitted ground stores the method, not the model: refit it when the project opens.
   connect(model_, &ProjectModel::projectReset, this, [this] {
     const ZRef z = model_->project().zref;

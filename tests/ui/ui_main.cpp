@@ -22,6 +22,7 @@
 #include "test_annotate.h"
 #include "test_plot_edit.h"
 #include "test_plots.h"
+#include "test_real_data.h"
 #include "test_selection.h"
 #include "test_viewer_detail.h"
 
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
   run(cc::test::GrowthHandTest());
   run(cc::test::GrowthAlignTest());
   run(cc::test::ViewerDetailTest());
+  run(cc::test::RealDataTest());
   if (ran == 0) {
     std::fprintf(stderr, "ui_tests: no test class of that name\n");
     return 1;
