@@ -25,11 +25,11 @@ void markSomeTrees(ui::ProjectModel* m) {
   const auto& truth = orchardFile().scene.trees;
   m->undoStack()->push(new ui::SetZRefCommand(m, ZRef{ZRef::Mode::Level, orchardFile().scene.groundZ, {}, {}},
                                               std::nullopt, "level"));
-  m->undoStack()->push(new ui::AddTreeCommand(m, TreeMark{1, truth[0].centre, truth[0].crownDiameterM / 2}));
-  m->undoStack()->push(new ui::AddTreeCommand(m, TreeMark{1, truth[1].centre, truth[1].crownDiameterM / 2}));
+  m->undoStack()->push(new ui::AddTreeCommand(m, TreeMark{1, truth[0].centre, truth[0].crownDiameterM / 2, {}, false}));
+  m->undoStack()->push(new ui::AddTreeCommand(m, TreeMark{1, truth[1].centre, truth[1].crownDiameterM / 2, {}, false}));
   m->undoStack()->push(new ui::SetActiveFurrowCommand(m, 2));
   const auto& t = truth.back();
-  m->undoStack()->push(new ui::AddTreeCommand(m, TreeMark{2, t.centre, t.crownDiameterM / 2}));
+  m->undoStack()->push(new ui::AddTreeCommand(m, TreeMark{2, t.centre, t.crownDiameterM / 2, {}, false}));
 }
 }  // namespace
 

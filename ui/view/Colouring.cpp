@@ -91,7 +91,7 @@ Colouring continuous(size_t n, const V& value, const QString& title) {
   // 200 intensity steps (which get none).
   const double step = (hi - lo) / 5;
   const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(step))), 0, 6);
-  return {rgb, f, title, QString("%.%1f").arg(decimals)};
+  return {rgb, f, title, QString("%.%1f").arg(decimals), {}};
 }
 
 Colouring continuous(const std::vector<float>& v, const QString& title) {
@@ -166,8 +166,8 @@ Colouring categorical(const std::vector<int>& labels, const QString& title, bool
   }
   // A legend of more swatches than fit the view's height is unreadable; with many plots or clusters the ids
   // are on the map (plot labels) or in the tables instead.
-  if (present.size() > kMaxLegendCategories) return {rgb, nullptr, title};
-  return {rgb, lut, title};
+  if (present.size() > kMaxLegendCategories) return {rgb, nullptr, title, "%.2f", {}};
+  return {rgb, lut, title, "%.2f", {}};
 }
 
 }  // namespace
@@ -221,7 +221,7 @@ Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* hei
     const double s = mx > 255 ? 255.0 / 65535.0 : 1.0;
     for (size_t i = 0; i < map.size(); ++i)
       for (int k = 0; k < 3; ++k) out[3 * i + k] = static_cast<unsigned char>(map.rgb[i][k] * s);
-    return {rgb, nullptr, "RGB"};
+    return {rgb, nullptr, "RGB", "%.2f", {}};
   }
   const double z0 = map.offset.z();
   const auto* pts = map.points.data();
