@@ -169,8 +169,7 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
   const std::vector<size_t> rounds = roundRanges(start, buckets, n > gOneRoundPoints.load() ? 2 : 1);
   size_t cap = 0;
   for (size_t r = 0; r + 1 < rounds.size(); ++r) cap = std::max(cap, start[rounds[r + 1]] - start[rounds[r]]);
-  // One spare word per piece: the scatter of a round writes other rounds' words there, branch-free and race-free.
-  std::unique_ptr<uint64_t[]> words = detail::freshArray<uint64_t>(cap + pieces);
+  std::unique_ptr<uint64_t[]> words = detail::freshArray<uint64_t>(cap);
   const uint64_t* w = words.get();
   auto keyAt = [w, payloadBits](size_t s) { return w[s] >> payloadBits; };
 
@@ -186,13 +185,12 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
         [&](size_t c0, size_t c1) {
           for (size_t c = c0; c < c1; ++c) {
             uint32_t* h = count.data() + c * buckets;
-            const size_t spare = cap + c;
             for (size_t k = c * kPiece; k < pieceEnd(c); ++k) {
               const uint64_t key = keyOf(map.points[idx[k]]);
               const size_t b = size_t(key >> below);
-              const bool in = b - b0 < b1 - b0;
-              words[in ? h[b] - base : spare] = key << payloadBits | (increasing ? idx[k] : k);
-              h[b] += in;
+              // A branch, not a select: maps come in scan order, so runs of points fall in one round, and the
+              // branch-free form (writing other rounds' words to a spare slot) timed a third slower.
+              if (b - b0 < b1 - b0) words[h[b]++ - base] = key << payloadBits | (increasing ? idx[k] : k);
             }
           }
         },
