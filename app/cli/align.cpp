@@ -14,18 +14,6 @@
 namespace cc::cli {
 namespace {
 
-// The points a ground model calls ground: what stays put between flights over a growing crop.
-Indices groundSelection(const Map& m, const std::string& method, const std::string& path, Progress& progress) {
-  const GroundModel g = fitGroundByName(m, allIndices(m), method, progress);
-  Indices idx;
-  for (uint32_t i = 0; i < g.isGround.size(); ++i)
-    if (g.isGround[i]) idx.push_back(i);
-  if (idx.size() < 3)
-    throwInput(path, "the " + method + " ground model found " + std::to_string(idx.size()) +
-                         " ground points, too few to align on", "try another --ground model, or --classes");
-  return idx;
-}
-
 nlohmann::json resultJson(const IcpResult& r, const Eigen::Vector3d& pivot) {
   nlohmann::json j;
   j["transform"] = nlohmann::json::array();
@@ -115,9 +103,9 @@ void addAlign(CLI::App& app, Runner& run) {
       if (!o->ground.empty() && !o->classes.empty())
         throwUsage("--ground/--classes", "choose the points by --classes or by a --ground model, not both");
       const Indices refSel = o->ground.empty() ? pointsOfClasses(ref, o->classes, o->ref)
-                                               : groundSelection(ref, o->ground, o->ref, progress);
+                                               : groundPointsOf(ref, o->ground, o->ref, progress);
       const Indices movSel = o->ground.empty() ? pointsOfClasses(mov, o->classes, o->map)
-                                               : groundSelection(mov, o->ground, o->map, progress);
+                                               : groundPointsOf(mov, o->ground, o->map, progress);
       const IcpResult r = alignIcp(ref, refSel, mov, movSel, p, progress);
       const Bounds b = originalBounds(ref);
       const Eigen::Vector3d pivot = 0.5 * (b.min + b.max);

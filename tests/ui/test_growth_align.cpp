@@ -140,6 +140,21 @@ void GrowthAlignTest::alignedFlightGivesTruthAndRunsTable() {
   undo->redo();
   QCOMPARE(model->project().mapTransforms[1], stored);
 
+  // On the ground the local model finds in each map (for files without ground classes): the height and the tilt
+  // come back; a flat orchard floor cannot fix x, y or the heading, so those are not checked.
+  ui::AlignOptions onGround = o;
+  onGround.groundMethod = "local";
+  maps->aligner()->align(1, onGround);
+  QVERIFY(waitIdle(*w));
+  QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
+  const Eigen::Matrix4d byGround = model->project().mapTransforms[1] * motion;
+  const Eigen::Vector3d up = byGround.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ();
+  QVERIFY2(std::acos(std::min(1.0, up.z())) * 180 / M_PI < 0.05, qPrintable(QString::number(up.z(), 'g', 12)));
+  const double dz = (byGround.topLeftCorner<3, 3>() * centre + byGround.topRightCorner<3, 1>() - centre).z();
+  QVERIFY2(std::abs(dz) < 0.01, qPrintable(QString("%1 m left in z at the centre").arg(dz)));
+  undo->undo();
+  QCOMPARE(model->project().mapTransforms[1], stored);
+
   // Growth of the trees over the first two maps (the third, far away, is removed): each tree's height on the aligned
   // second sampling against the generator's truth, as issue 5's bar (RMSE < 10 cm).
   undo->push(new ui::RemoveDatedMapCommand(model, 2));

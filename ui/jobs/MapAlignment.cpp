@@ -13,6 +13,7 @@
 #include "ProjectModel.h"
 #include "commands/GrowthCommands.h"
 #include "cropcloud/error.h"
+#include "cropcloud/ground.h"
 #include "cropcloud/io.h"
 #include "jobs/JobRunner.h"
 
@@ -77,6 +78,13 @@ QString MapAligner::matrixText(const Eigen::Matrix4d& t) {
 void MapAligner::requestAlign(int index) {
   QDialog dialog(dialogParent_);
   dialog.setWindowTitle(tr("Align to first map"));
+  auto* points = new QComboBox(&dialog);
+  points->addItem(tr("the classes below (empty = every point)"), QString());
+  for (const std::string& m : groundMethodNames())
+    points->addItem(tr("the ground the %1 model finds in each map").arg(QString::fromStdString(m)),
+                    QString::fromStdString(m));
+  points->setToolTip(tr("A growing crop's canopy differs between flights, its soil does not: align on the ground "
+                        "(its class, or the ground a model finds when the files carry no classes)"));
   auto* classes = new QLineEdit(&dialog);
   classes->setPlaceholderText(tr("every point"));
   classes->setToolTip(tr("LAS classes to align on, e.g. 2 (ground) for a growing crop; empty = every point"));
@@ -94,7 +102,10 @@ void MapAligner::requestAlign(int index) {
   connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
   auto* form = new QFormLayout(&dialog);
+  form->addRow(tr("Align on:"), points);
   form->addRow(tr("Classes:"), classes);
+  connect(points, qOverload<int>(&QComboBox::currentIndexChanged), classes,
+          [points, classes] { classes->setEnabled(points->currentData().toString().isEmpty()); });
   form->addRow(tr("Pairing distance:"), distance);
   form->addRow(tr("Coarse start:"), coarse);
   form->addRow(buttons);
@@ -106,6 +117,8 @@ void MapAligner::requestAlign(int index) {
     emit failed(tr("Align to first map"), QString::fromStdString(e.what()));
     return;
   }
+  o.groundMethod = points->currentData().toString().toStdString();
+  if (!o.groundMethod.empty()) o.classes.clear();
   o.maxDistanceM = distance->value();
   o.coarse = static_cast<CoarseAlignment>(coarse->currentData().toInt());
   align(index, o);
@@ -125,14 +138,17 @@ void MapAligner::align(int index, const AlignOptions& options) {
   params.maxCorrespondenceM = options.maxDistanceM;
   params.coarse = options.coarse;
   const std::vector<int> classes = options.classes;
+  const std::string ground = options.groundMethod;
   jobs_->run<IcpResult>(
       tr("Aligning %1 to %2").arg(fileName(movPath), fileName(refPath)),
       [=](Progress& progress) {
         const std::shared_ptr<const Map> ref = shown ? shown : std::make_shared<const Map>(readMap(refPath, progress));
         const Map mov = readMap(movPath, progress);
         if (mov.empty()) throwInput(movPath, "the map holds no points");
-        return alignIcp(*ref, pointsOfClasses(*ref, classes, refPath), mov, pointsOfClasses(mov, classes, movPath),
-                        params, progress);
+        auto pointsOf = [&](const Map& m, const std::string& path) {
+          return ground.empty() ? pointsOfClasses(m, classes, path) : groundPointsOf(m, ground, path, progress);
+        };
+        return alignIcp(*ref, pointsOf(*ref, refPath), mov, pointsOf(mov, movPath), params, progress);
       },
       [this, index, movName, refPath, shown](IcpResult& r) {
         const Project& now = model_->project();

@@ -5,6 +5,7 @@
 #pragma once
 #include <QObject>
 #include <QString>
+#include <string>
 #include <vector>
 
 #include "cropcloud/register.h"
@@ -17,6 +18,7 @@ class ProjectModel;
 
 struct AlignOptions {
   std::vector<int> classes;                          // ICP on these classes only (2 = ground); empty = every point
+  std::string groundMethod;  // non-empty: ICP on the points this ground model finds in each map (classes unused)
   double maxDistanceM = IcpParams{}.maxCorrespondenceM;  // pairs farther apart are never matched (align's 0.5 m)
   CoarseAlignment coarse = CoarseAlignment::None;   // the start before ICP, as align --coarse
 };

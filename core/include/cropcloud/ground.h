@@ -122,6 +122,11 @@ GroundModel fitGroundByName(const Map& map, const Indices& idx, const std::strin
                             Progress& progress = noProgress());
 // Method names fitGroundByName accepts.
 std::vector<std::string> groundMethodNames();
+// Every point of map that the named model, fitted on the whole map, calls ground: what stays put between flights
+// over a growing crop (`align --ground`, the GUI's Align to first map). Throws Input naming mapName when the model
+// finds fewer than 3.
+Indices groundPointsOf(const Map& map, const std::string& method, const std::string& mapName,
+                       Progress& progress = noProgress());
 
 // A plane model from n.p + d = 0 (normal flipped to face up, normalised).
 GroundModel planeModel(const Eigen::Vector3d& normal, double d, const std::string& method);

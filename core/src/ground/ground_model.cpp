@@ -85,4 +85,15 @@ GroundModel fitGroundByName(const Map& map, const Indices& idx, const std::strin
   throwUsage("--method", "unknown ground method '" + method + "'", "use one of: " + names);
 }
 
+Indices groundPointsOf(const Map& map, const std::string& method, const std::string& mapName, Progress& progress) {
+  const GroundModel g = fitGroundByName(map, allIndices(map), method, progress);
+  Indices idx;
+  for (uint32_t i = 0; i < g.isGround.size(); ++i)
+    if (g.isGround[i]) idx.push_back(i);
+  if (idx.size() < 3)
+    throwInput(mapName, "the " + method + " ground model found " + std::to_string(idx.size()) +
+                            " ground points, too few to align on", "try another ground model, or ground classes");
+  return idx;
+}
+
 }  // namespace cc
