@@ -101,7 +101,20 @@ TEST(VoxelGridEquivalence, TheWholeMapCallMatchesAStableGrouping) {
 
 // Large selections sort in two rounds of bucket ranges; lowered thresholds run them here, including a round
 // boundary inside the first bucket range and rounds of very unequal sizes (a few far points).
+TEST(VoxelGridEquivalence, EightByteWordsMatchAStableGrouping) {
+  const int before = detail::setVoxelSplitWordBits(0);
+  const Map m = fieldCloud(4000, 3);
+  const Selections s = selectionsOf(m, 4);
+  for (double leaf : {0.02, 0.3}) {
+    expectMatchesGrouping(m, s.all, leaf, "8-byte all, leaf " + std::to_string(leaf));
+    expectMatchesGrouping(m, s.all, leaf, "8-byte whole map, leaf " + std::to_string(leaf), true);
+    expectMatchesGrouping(m, s.shuffled, leaf, "8-byte shuffled, leaf " + std::to_string(leaf));
+  }
+  detail::setVoxelSplitWordBits(before);
+}
+
 TEST(VoxelGridEquivalence, SelectionsSortedInTwoRoundsMatchAStableGrouping) {
+  const int split = detail::setVoxelSplitWordBits(0);  // rounds are for 8-byte words
   const Map m = fieldCloud(400000, 11);
   const Selections s = selectionsOf(m, 12);
   for (size_t oneRound : {size_t(1000), size_t(300000)}) {
@@ -115,6 +128,7 @@ TEST(VoxelGridEquivalence, SelectionsSortedInTwoRoundsMatchAStableGrouping) {
     expectMatchesGrouping(tiny, allIndices(tiny), 0.3, "tiny" + r, true);
     detail::setVoxelOneRoundPoints(before);
   }
+  detail::setVoxelSplitWordBits(split);
 }
 
 TEST(VoxelGridEquivalence, CloudsOfSeveralParallelPiecesMatchAStableGrouping) {
@@ -141,10 +155,12 @@ TEST(VoxelGridThreads, SameBitsOnOneTwoAndThreeThreads) {
       setMaxThreads(3);
       const Map three = voxelGrid(m, *idx, {leaf});
       const size_t before = detail::setVoxelOneRoundPoints(1000);
+      const int split = detail::setVoxelSplitWordBits(0);
       const Map rounds = voxelGrid(m, *idx, {leaf});
       setMaxThreads(1);
       const Map roundsOne = voxelGrid(m, *idx, {leaf});
       detail::setVoxelOneRoundPoints(before);
+      detail::setVoxelSplitWordBits(split);
       setMaxThreads(0);
       EXPECT_TRUE(sameBits(one, rounds)) << "leaf " << leaf << ", two rounds";
       EXPECT_TRUE(sameBits(one, roundsOne)) << "leaf " << leaf << ", two rounds on one thread";

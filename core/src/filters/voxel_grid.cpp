@@ -2,13 +2,15 @@
 // buckets by the key's top bits, each bucket is then radix-sorted in cache and averaged. Both run in fixed pieces
 // on the core's threads; a sort has one answer and every voxel is summed by one thread in selection order, so the
 // result is the same for any thread count. Keys too wide to pack with the point take the plain pair sort.
-// Memory (issue 3: <= 32 bytes a point for the whole pipeline): a whole map needs no index array, and a large
-// selection is sorted in two rounds of bucket ranges, so the 8-byte words exist for only half of it at a time.
+// Memory (issue 3: <= 32 bytes a point for the whole pipeline): a whole map needs no index array, and the words
+// take 5 bytes a point where they fit in 40 bits below the bucket bits (8-byte words of a large selection are
+// sorted in two rounds of bucket ranges instead, so they exist for only half of it at a time).
 #include <xmmintrin.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "cropcloud/error.h"
@@ -92,9 +94,10 @@ PieceScan scanPiece(const Map& map, const Sel& idx, size_t b, size_t e) {
 
 // Averages the runs of equal keys in sorted positions [a, e) into points[v...], first point of each run into
 // first[v...] when first is given. indexAt(s) is the map index at sorted position s, keyAt(s) its key.
+// Returns the voxel after the last one written.
 template <class KeyAt, class IndexAt>
-void averageRuns(const Map& map, size_t a, size_t e, size_t v, KeyAt keyAt, IndexAt indexAt,
-                 Eigen::Vector3f* points, uint32_t* first) {
+size_t averageRuns(const Map& map, size_t a, size_t e, size_t v, KeyAt keyAt, IndexAt indexAt,
+                   Eigen::Vector3f* points, uint32_t* first) {
   while (a < e) {
     const uint64_t key = keyAt(a);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -109,6 +112,7 @@ void averageRuns(const Map& map, size_t a, size_t e, size_t v, KeyAt keyAt, Inde
     ++v;
     a = b;
   }
+  return v;
 }
 
 struct Voxels {
@@ -131,14 +135,50 @@ std::vector<size_t> roundRanges(const std::vector<size_t>& start, size_t buckets
   return bound;
 }
 
-// Words are key << payloadBits | payload, payload the map index (selection increasing) or the selection position:
-// either way ascending payload within a key is selection order, and every word is distinct.
-template <class Sel>
+// Where the scatter leaves each bucket's words until they are sorted. Words hold the cell key without the bucket's
+// top bits (shared by the bucket) above the payload. Most maps' words fit in 40 bits and are kept as a 4-byte low
+// and a 1-byte high part, 5 bytes a point in one pass; wider ones take 8 bytes, in two rounds for large selections.
+struct WideWords {
+  std::unique_ptr<uint64_t[]> w;
+  explicit WideWords(size_t n) : w(detail::freshArray<uint64_t>(n)) {}
+  void put(size_t i, uint64_t x) { w[i] = x; }
+  uint64_t get(size_t i) const { return w[i]; }
+  // Words [a, e) as one array to sort or read: in place here.
+  uint64_t* open(size_t a, size_t e, std::vector<uint64_t>& buffer) {
+    (void)e, (void)buffer;
+    return w.get() + a;
+  }
+  void close(size_t a, size_t e, const uint64_t* words) { (void)a, (void)e, (void)words; }
+};
+struct SplitWords {
+  std::unique_ptr<uint8_t[]> bytes;  // 5 bytes a word, little-endian, and 3 spare at the end for 8-byte loads
+  explicit SplitWords(size_t n) : bytes(detail::freshArray<uint8_t>(5 * n + 3)) {}
+  void put(size_t i, uint64_t x) { std::memcpy(bytes.get() + 5 * i, &x, 5); }
+  uint64_t get(size_t i) const {
+    uint64_t x;
+    std::memcpy(&x, bytes.get() + 5 * i, 8);
+    return x & ((uint64_t(1) << 40) - 1);
+  }
+  uint64_t* open(size_t a, size_t e, std::vector<uint64_t>& buffer) {
+    buffer.resize(e - a);
+    for (size_t i = a; i < e; ++i) buffer[i - a] = get(i);
+    return buffer.data();
+  }
+  void close(size_t a, size_t e, const uint64_t* words) {
+    for (size_t i = a; i < e; ++i) put(i, words[i - a]);
+  }
+};
+std::atomic<int> gSplitWordBits{40};
+
+// Words are (key below the bucket bits) << payloadBits | payload, payload the map index (selection increasing) or
+// the selection position: either way ascending payload within a key is selection order, every word is distinct.
+template <class Store, class Sel>
 Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bits, bool increasing,
                     int payloadBits, bool wantFirst, Progress& progress) {
   const size_t n = idx.size();
   const uint64_t payloadMask = (uint64_t(1) << payloadBits) - 1;
   const int top = std::min(bits, kTopBits), below = bits - top;
+  const uint64_t belowMask = (uint64_t(1) << below) - 1;
   const size_t buckets = size_t(1) << top, pieces = (n + kPiece - 1) / kPiece;
   auto pieceEnd = [&](size_t c) { return std::min(n, (c + 1) * kPiece); };
 
@@ -166,12 +206,11 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
   start[buckets] = n;
   progress.check(0.3, "voxel grid");
 
-  const std::vector<size_t> rounds = roundRanges(start, buckets, n > gOneRoundPoints.load() ? 2 : 1);
+  const bool split = std::is_same_v<Store, SplitWords>;
+  const std::vector<size_t> rounds = roundRanges(start, buckets, !split && n > gOneRoundPoints.load() ? 2 : 1);
   size_t cap = 0;
   for (size_t r = 0; r + 1 < rounds.size(); ++r) cap = std::max(cap, start[rounds[r + 1]] - start[rounds[r]]);
-  std::unique_ptr<uint64_t[]> words = detail::freshArray<uint64_t>(cap);
-  const uint64_t* w = words.get();
-  auto keyAt = [w, payloadBits](size_t s) { return w[s] >> payloadBits; };
+  Store store(cap);
 
   // Voxels are at most the points; the reservation is address space until the rounds write into it.
   Voxels out;
@@ -190,7 +229,7 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
               const size_t b = size_t(key >> below);
               // A branch, not a select: maps come in scan order, so runs of points fall in one round, and the
               // branch-free form (writing other rounds' words to a spare slot) timed a third slower.
-              if (b - b0 < b1 - b0) words[h[b]++ - base] = key << payloadBits | (increasing ? idx[k] : k);
+              if (b - b0 < b1 - b0) store.put(h[b]++ - base, (key & belowMask) << payloadBits | (increasing ? idx[k] : k));
             }
           }
         },
@@ -210,12 +249,17 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
         tasks,
         [&](size_t t0, size_t t1) {
           detail::RadixScratch scratch;
+          std::vector<uint64_t> buffer;
           for (size_t t = t0; t < t1; ++t) {
-            for (size_t b = taskBucket[t]; b < taskBucket[t + 1]; ++b)
-              detail::radixSortWords(words.get() + start[b] - base, start[b + 1] - start[b], payloadBits, scratch);
             size_t v = 0;
-            const size_t a = start[taskBucket[t]] - base, e = start[taskBucket[t + 1]] - base;
-            for (size_t s = a; s < e; ++s) v += s == a || keyAt(s) != keyAt(s - 1);
+            for (size_t b = taskBucket[t]; b < taskBucket[t + 1]; ++b) {
+              const size_t a = start[b] - base, e = start[b + 1] - base;
+              if (a == e) continue;
+              uint64_t* w = store.open(a, e, buffer);
+              detail::radixSortWords(w, e - a, payloadBits, scratch);
+              for (size_t s = 0; s < e - a; ++s) v += s == 0 || (w[s] >> payloadBits) != (w[s - 1] >> payloadBits);
+              store.close(a, e, w);
+            }
             voxelsIn[t] = v;
           }
         },
@@ -230,21 +274,26 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
         tasks,
         [&](size_t t0, size_t t1) {
           for (size_t t = t0; t < t1; ++t) {
-            const size_t a = start[taskBucket[t]] - base, e = start[taskBucket[t + 1]] - base;
-            if (std::is_same_v<Sel, AllPoints> || increasing) {
-              averageRuns(map, a, e, firstVoxel[t], keyAt, [&](size_t s) { return uint32_t(w[s] & payloadMask); },
-                          out.points.data(), out.first.get());
-            } else {
-              averageRuns(
-                  map, a, e, firstVoxel[t], keyAt,
-                  [&](size_t s) {
-                    if constexpr (!std::is_same_v<Sel, AllPoints>)
-                      if (s + 2 * kAhead < e)
-                        _mm_prefetch(reinterpret_cast<const char*>(&idx[w[s + 2 * kAhead] & payloadMask]),
-                                     _MM_HINT_T0);
-                    return idx[w[s] & payloadMask];
-                  },
-                  out.points.data(), out.first.get());
+            size_t v = firstVoxel[t];
+            for (size_t b = taskBucket[t]; b < taskBucket[t + 1]; ++b) {
+              const size_t a = start[b] - base, e = start[b + 1] - base;
+              auto keyAt = [&store, payloadBits](size_t s) { return store.get(s) >> payloadBits; };
+              if (std::is_same_v<Sel, AllPoints> || increasing) {
+                v = averageRuns(map, a, e, v, keyAt,
+                                [&store, payloadMask](size_t s) { return uint32_t(store.get(s) & payloadMask); },
+                                out.points.data(), out.first.get());
+              } else {
+                v = averageRuns(
+                    map, a, e, v, keyAt,
+                    [&](size_t s) {
+                      if constexpr (!std::is_same_v<Sel, AllPoints>)
+                        if (s + 2 * kAhead < e)
+                          _mm_prefetch(reinterpret_cast<const char*>(&idx[store.get(s + 2 * kAhead) & payloadMask]),
+                                       _MM_HINT_T0);
+                      return idx[store.get(s) & payloadMask];
+                    },
+                    out.points.data(), out.first.get());
+              }
             }
           }
         },
@@ -329,8 +378,11 @@ Map voxelGridOf(const Map& map, const Sel& idx, const VoxelGridParams& params, P
                    !map.numberOfReturns.empty() || !map.rgb.empty() || !map.gpsTime.empty();
   for (const auto& f : map.extra) wantFirst |= !f.values.empty();
   const int payloadBits = detail::bitsFor(increasing ? idx.back() : n - 1);
-  Voxels vox = bits + payloadBits <= 64
-                   ? voxelsPacked(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, progress)
+  const int wordBits = bits - std::min(bits, kTopBits) + payloadBits;
+  Voxels vox = wordBits <= gSplitWordBits.load()
+                   ? voxelsPacked<SplitWords>(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, progress)
+               : bits + payloadBits <= 64
+                   ? voxelsPacked<WideWords>(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, progress)
                    : voxelsWide(map, idx, keyOf, bits, wantFirst, progress);
   progress.check(0.9, "voxel grid");
 
@@ -363,6 +415,7 @@ Map voxelGridOf(const Map& map, const Sel& idx, const VoxelGridParams& params, P
 }  // namespace
 
 size_t detail::setVoxelOneRoundPoints(size_t points) { return gOneRoundPoints.exchange(points); }
+int detail::setVoxelSplitWordBits(int bits) { return gSplitWordBits.exchange(bits); }
 
 Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params, Progress& progress) {
   return voxelGridOf(map, idx, params, progress);
