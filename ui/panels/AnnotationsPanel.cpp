@@ -44,14 +44,8 @@ AnnotationsPanel::AnnotationsPanel(ProjectModel* model, AnnotateTool* tool, QWid
                                  {tr("Trees"), "trees", 0, K::Text}},
                                 this);
   connect(table_, &ResultTableModel::cellEdited, this, &AnnotationsPanel::editCell);
-  sorted_ = new QSortFilterProxyModel(this);
-  sorted_->setSourceModel(table_);
-  sorted_->setSortRole(Qt::EditRole);
-  view_ = new QTableView(this);
-  view_->setModel(sorted_);
-  view_->setSortingEnabled(true);
+  view_ = makeSortedResultTable(table_, QAbstractItemView::SingleSelection, this, &sorted_);
   view_->sortByColumn(Number, Qt::AscendingOrder);
-  setUpResultTable(view_, QAbstractItemView::SingleSelection);
   view_->horizontalHeader()->setStretchLastSection(true);
 
   marker_ = new QPushButton(tr("Marker"), this);

@@ -29,13 +29,7 @@ GrowthComparisonPanel::GrowthComparisonPanel(ProjectModel* model, GrowthChartPan
                                    {tr("LiDAR growth (m)"), 4},
                                    {tr("Difference (%)"), 2}},
                                   this);
-  sorted_ = new QSortFilterProxyModel(this);
-  sorted_->setSourceModel(table_);
-  sorted_->setSortRole(Qt::EditRole);
-  view_ = new QTableView(this);
-  view_->setModel(sorted_);
-  view_->setSortingEnabled(true);
-  setUpResultTable(view_, QAbstractItemView::ExtendedSelection);
+  view_ = makeSortedResultTable(table_, QAbstractItemView::ExtendedSelection, this, &sorted_);
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
   export_ = new QPushButton(tr("Export CSV..."), this);

@@ -73,14 +73,8 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   cols.push_back({tr("Flag"), kAnnotationColumnNames[2], 0, ResultColumn::Kind::Check, true});
   table_ = new ResultTableModel(cols, this);
   connect(table_, &ResultTableModel::cellEdited, this, &PlotsPanel::editCell);
-  sorted_ = new QSortFilterProxyModel(this);
-  sorted_->setSourceModel(table_);
-  sorted_->setSortRole(Qt::EditRole);
-  view_ = new QTableView(this);
-  view_->setModel(sorted_);
-  view_->setSortingEnabled(true);
+  view_ = makeSortedResultTable(table_, QAbstractItemView::SingleSelection, this, &sorted_);
   view_->sortByColumn(1, Qt::AscendingOrder);  // by plot number, as the CSV lists them
-  setUpResultTable(view_, QAbstractItemView::SingleSelection);
 
   count_ = new QSpinBox(this);
   count_->setRange(0, 100000);

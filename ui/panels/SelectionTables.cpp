@@ -94,13 +94,7 @@ void LabelledTableModel::setLengthUnit(const QString& unit) {
 SelectionTablePanel::SelectionTablePanel(Kind kind, ProjectModel* model, SelectionResults* results, QWidget* parent)
     : QWidget(parent), kind_(kind), model_(model), results_(results) {
   table_ = new LabelledTableModel({}, this);
-  sorted_ = new QSortFilterProxyModel(this);
-  sorted_->setSourceModel(table_);
-  sorted_->setSortRole(Qt::EditRole);
-  view_ = new QTableView(this);
-  view_->setModel(sorted_);
-  view_->setSortingEnabled(true);
-  setUpResultTable(view_, QAbstractItemView::ExtendedSelection);
+  view_ = makeSortedResultTable(table_, QAbstractItemView::ExtendedSelection, this, &sorted_);
   summary_ = new QLabel(this);
   export_ = new QPushButton(tr("Export CSV..."), this);
   connect(export_, &QPushButton::clicked, this, [this] {
@@ -143,7 +137,7 @@ void SelectionTablePanel::refresh() {
       LabelledTableModel::Row row;
       row.selection = owner[i];
       row.text = QStringList{QString::fromStdString(sel[owner[i]].name), QString::fromStdString(res[i]->groundName)};
-      row.values = {double(s.count), s.maxM, s.meanM};
+      row.values = std::vector<double>{double(s.count), s.maxM, s.meanM};
       for (double p : ps) {
         double v = std::numeric_limits<double>::quiet_NaN();
         for (size_t j = 0; j < s.percentiles.size(); ++j)

@@ -6,6 +6,7 @@
 #include <QClipboard>
 #include <QHeaderView>
 #include <QItemSelectionModel>
+#include <QSortFilterProxyModel>
 #include <QTableView>
 #include <fstream>
 #include <set>
@@ -33,6 +34,19 @@ void setUpResultTable(QTableView* view, QAbstractItemView::SelectionMode mode) {
   QObject::connect(copy, &QAction::triggered, view, [view] { QApplication::clipboard()->setText(tableAsTsv(view)); });
   view->addAction(copy);
   view->setContextMenuPolicy(Qt::ActionsContextMenu);
+}
+
+QTableView* makeSortedResultTable(QAbstractItemModel* source, QAbstractItemView::SelectionMode mode, QWidget* parent,
+                                  QSortFilterProxyModel** proxy) {
+  auto* sorted = new QSortFilterProxyModel(parent);
+  sorted->setSourceModel(source);
+  sorted->setSortRole(Qt::EditRole);
+  auto* view = new QTableView(parent);
+  view->setModel(sorted);
+  view->setSortingEnabled(true);
+  setUpResultTable(view, mode);
+  *proxy = sorted;
+  return view;
 }
 
 QString tableAsTsv(const QTableView* view) {
