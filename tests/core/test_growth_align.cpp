@@ -46,15 +46,8 @@ TEST(GrowthAlign, BadTransformsAreInputErrors) {
            R"({"schema_version":1,"maps":["/a.las"],"map_transforms":[[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]]})",
            R"({"schema_version":1,"maps":["/a.las"],"map_transforms":[[[1,0,0,0],[0,1,0,0],[0,0,1,0]]]})",
            R"({"schema_version":1,"maps":["/a.las"],"map_transforms":[null,null]})",
-           R"({"schema_version":1,"maps":["/a.las"],"map_transforms":["identity"]})"}) {
-    try {
-      projectFromJson(bad, "p.cropcloud");
-      ADD_FAILURE() << "accepted " << bad;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::Input) << bad;
-      EXPECT_EQ(e.file(), "p.cropcloud");
-    }
-  }
+           R"({"schema_version":1,"maps":["/a.las"],"map_transforms":["identity"]})"})
+    test::expectProjectRejected(bad);
 }
 
 TEST(GrowthAlign, ADisplacedFlightMeasuresAsTheUndisplacedOneOnceAligned) {

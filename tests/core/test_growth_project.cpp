@@ -8,6 +8,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/growth.h"
 #include "cropcloud/project.h"
+#include "test_util.h"
 
 using namespace cc;
 
@@ -36,15 +37,8 @@ TEST(GrowthProject, BadDatesInTheFileAreInputErrors) {
   for (const char* bad : {R"({"schema_version":1,"maps":["/a.las"],"map_dates":["2024-02-30"]})",
                           R"({"schema_version":1,"maps":["/a.las"],"map_dates":["2024-05-15","2024-05-22"]})",
                           R"({"schema_version":1,"maps":["/a.las"],"map_dates":[20240515]})",
-                          R"({"schema_version":1,"maps":["/a.las"],"growth_region":[[0,0],[1,1]]})"}) {
-    try {
-      projectFromJson(bad, "p.cropcloud");
-      ADD_FAILURE() << "accepted " << bad;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::Input) << bad;
-      EXPECT_EQ(e.file(), "p.cropcloud");
-    }
-  }
+                          R"({"schema_version":1,"maps":["/a.las"],"growth_region":[[0,0],[1,1]]})"})
+    test::expectProjectRejected(bad);
   // A short list is padded: maps added later have no date yet.
   const Project q = projectFromJson(R"({"schema_version":1,"maps":["/a.las","/b.las"],"map_dates":["2024-05-15"]})", "p");
   EXPECT_EQ(q.mapDates, (std::vector<std::string>{"2024-05-15", ""}));
@@ -100,15 +94,8 @@ TEST(GrowthProject, BadHandHeightsInTheFileAreInputErrors) {
   for (const char* bad : {R"({"schema_version":1,"maps":["/a.las"],"map_hand_heights_m":[0.5,0.6]})",
                           R"({"schema_version":1,"maps":["/a.las"],"map_hand_heights_m":["0.5"]})",
                           R"({"schema_version":1,"maps":["/a.las"],"map_hand_heights_m":[-0.1]})",
-                          R"({"schema_version":1,"maps":["/a.las"],"map_hand_heights_m":0.5})"}) {
-    try {
-      projectFromJson(bad, "p.cropcloud");
-      ADD_FAILURE() << "accepted " << bad;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::Input) << bad;
-      EXPECT_EQ(e.file(), "p.cropcloud");
-    }
-  }
+                          R"({"schema_version":1,"maps":["/a.las"],"map_hand_heights_m":0.5})"})
+    test::expectProjectRejected(bad);
 }
 
 TEST(GrowthProject, EveryRegionIsComparedInOrder) {

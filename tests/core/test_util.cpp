@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cropcloud/project.h"
 #include "test_paths.h"
 
 namespace cc::test {
@@ -42,6 +43,16 @@ ErrorKind errorKindOf(const std::function<void()>& f) {
   }
   ADD_FAILURE() << "no cc::Error thrown";
   return ErrorKind::Cancelled;
+}
+
+void expectProjectRejected(const std::string& json) {
+  try {
+    projectFromJson(json, "p.cropcloud");
+    ADD_FAILURE() << "accepted " << json;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input) << json;
+    EXPECT_EQ(e.file(), "p.cropcloud") << json;
+  }
 }
 
 std::string sharedData(const std::string& sub) {

@@ -22,6 +22,8 @@ std::string sharedData(const std::string& sub);
 
 // The kind of the cc::Error that f throws; a test failure and ErrorKind::Cancelled when it throws none.
 ErrorKind errorKindOf(const std::function<void()>& f);
+// projectFromJson(json, "p.cropcloud") must refuse json with an Input error naming p.cropcloud.
+void expectProjectRejected(const std::string& json);
 
 }  // namespace cc::test
 
