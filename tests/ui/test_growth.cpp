@@ -93,11 +93,7 @@ void GrowthTest::weeklyPastureChartFollowsTruth() {
 
   QVERIFY(maps->setRegionFromGeoJson(wk.region));
   QCOMPARE(growth->subjectBox()->count(), 1);
-  growth->compute();
-  QElapsedTimer t;
-  t.start();
-  while ((w->window->jobs()->busy() || !growth->hasTable()) && t.elapsed() < 120000 && w->errors.isEmpty())
-    QTest::qWait(50);
+  computeGrowthAndWait(*w, growth);
   QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
   QVERIFY(growth->hasTable());
 
@@ -177,13 +173,7 @@ void GrowthTest::selectedPlotsGetOneLineEach() {
   QElapsedTimer t;
   t.start();
   while (w->window->jobs()->busy() && t.elapsed() < 60000) QTest::qWait(50);  // the plots table's own job
-  growth->compute();
-  // Under load the plots table's job can start late and, when it lands, clear a growth table computed before it
-  // (the grid's table changed): compute again once the runner is idle, as a user would press Compute again.
-  while ((w->window->jobs()->busy() || !growth->hasTable()) && t.elapsed() < 120000 && w->errors.isEmpty()) {
-    if (!w->window->jobs()->busy() && !growth->hasTable()) growth->compute();
-    QTest::qWait(50);
-  }
+  computeGrowthAndWait(*w, growth);
   QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
   QVERIFY(growth->hasTable());
   QCOMPARE(growth->regionList()->count(), 20);

@@ -117,11 +117,7 @@ void GrowthHandTest::handComparisonMatchesRunAndTruth() {
   undo->push(new ui::SetGrowthRegionCommand(model, ring, "region"));
   QVERIFY(!cmp->hasComparison());
   QVERIFY(cmp->summary()->text().contains("Compute growth"));
-  growth->compute();
-  QElapsedTimer t;
-  t.start();
-  while ((w->window->jobs()->busy() || !growth->hasTable()) && t.elapsed() < 120000 && w->errors.isEmpty())
-    QTest::qWait(50);
+  computeGrowthAndWait(*w, growth);
   QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
   QVERIFY(growth->hasTable());
   QVERIFY(cmp->hasComparison());

@@ -9,6 +9,8 @@
 
 #include "DocumentController.h"
 #include "ProjectModel.h"
+#include "jobs/JobRunner.h"
+#include "panels/GrowthChartPanel.h"
 #include "cropcloud/io.h"
 #include "test_paths.h"
 #include "view/CloudView.h"
@@ -99,5 +101,16 @@ void send(ui::MainWindow& w, QEvent::Type type, const Eigen::Vector3d& local) {
 void pressAt(ui::MainWindow& w, const Eigen::Vector3d& l) { send(w, QEvent::MouseButtonPress, l); }
 void moveTo(ui::MainWindow& w, const Eigen::Vector3d& l) { send(w, QEvent::MouseMove, l); }
 void releaseAt(ui::MainWindow& w, const Eigen::Vector3d& l) { send(w, QEvent::MouseButtonRelease, l); }
+
+bool computeGrowthAndWait(Window& w, ui::GrowthChartPanel* growth) {
+  growth->compute();
+  QElapsedTimer t;
+  t.start();
+  while ((w.window->jobs()->busy() || !growth->hasTable()) && t.elapsed() < 120000 && w.errors.isEmpty()) {
+    if (!w.window->jobs()->busy() && !growth->hasTable()) growth->compute();
+    QTest::qWait(50);
+  }
+  return growth->hasTable();
+}
 
 }  // namespace cc::test

@@ -30,6 +30,10 @@ std::unique_ptr<Window> makeWindow();
 // Opens a map / project through the document controller and waits for the job; returns whether it loaded.
 bool openMapAndWait(Window& w, const QString& path);
 bool openProjectAndWait(Window& w, const QString& path);
+// Presses Compute on the growth panel and waits (2 min at most) for its table or an error dialog. A job that lands
+// late (the plots table's) can clear a growth table computed before it; then Compute is pressed again, as a user
+// would. Returns whether the panel has a table.
+bool computeGrowthAndWait(Window& w, ui::GrowthChartPanel* growth);
 
 // Local frame of the loaded map for an original-frame XY (z at the overlay level).
 Eigen::Vector3d localOf(const ui::MainWindow& w, const Eigen::Vector2d& original);
