@@ -8,6 +8,7 @@
 #include "cli/common.h"
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/io.h"
 
 namespace cc::cli {
@@ -108,6 +109,9 @@ void addGround(CLI::App& app, Runner& run) {
         j["points"] = uint64_t(m.size());
         j["ground_points"] = uint64_t(g.groundPoints);
         j["residual_rms"] = g.residualRms;
+        const GroundQuality q = assessGround(m, all, g, {}, progress);
+        j["quality"] = nlohmann::json::parse(groundQualityJson(q));
+        j["problem"] = q.problem;
         if (g.kind == GroundModel::Kind::Plane) {
           // n.(p_local) + d = 0 and p_local = p - offset, so d_original = d - n.offset.
           j["plane"] = {{"normal", {g.normal.x(), g.normal.y(), g.normal.z()}}, {"d", g.d - g.normal.dot(m.offset)}};

@@ -67,4 +67,43 @@ inline LabelledScene hillyField(uint64_t seed = 5) {
   return s;
 }
 
+// A segmented potted maize plant as phenotyping platforms export it: the soil removed, a stem standing at z = 0 and
+// 4-6 leaves rising from it at 30-70 degrees then drooping, sampled about every millimetre on the surfaces a scanner
+// sees (0.5 mm noise). heightM: the highest noiseless point above the stem base (the truth a z-ref at 0 must give).
+struct SegmentedPlant {
+  Map map;
+  double heightM = 0;
+};
+inline SegmentedPlant segmentedMaizePlant(uint64_t seed = 3, double scale = 1.0) {
+  SegmentedPlant s;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> noise(0, 0.0005);
+  auto add = [&](double x, double y, double z) {
+    s.heightM = std::max(s.heightM, z);
+    s.map.points.emplace_back(float(scale * (x + noise(rng))), float(scale * (y + noise(rng))),
+                              float(scale * (z + noise(rng))));
+  };
+  const double stemH = 0.12 + 0.08 * u(rng), stemR = 0.006 + 0.004 * u(rng);
+  for (int k = 0; k < 6000; ++k) {
+    const double a = 2 * M_PI * u(rng), z = stemH * u(rng);
+    add(stemR * std::cos(a), stemR * std::sin(a), z);
+  }
+  const int leaves = 4 + int(3 * u(rng));
+  for (int l = 0; l < leaves; ++l) {
+    const double z0 = stemH * (0.25 + 0.75 * u(rng)), az = 2 * M_PI * u(rng), rise = (30 + 40 * u(rng)) * M_PI / 180;
+    const double len = 0.12 + 0.15 * u(rng), width = 0.015 + 0.015 * u(rng), droop = 1.5 + 2 * u(rng);
+    const int n = int(len * width * 0.64 / 1e-6);  // ~1 point per mm^2
+    for (int k = 0; k < n; ++k) {
+      const double t = len * u(rng), across = (u(rng) - 0.5) * width * std::sin(M_PI * std::max(t, 0.01) / len);
+      // Along the leaf the angle falls from `rise` by droop x (t / len)^2 radians: the tip bends down.
+      const double phi = rise - droop * (t / len) * (t / len) * 0.5;
+      const double r = t * std::cos(0.5 * (rise + phi)), z = z0 + t * std::sin(0.5 * (rise + phi));
+      add(r * std::cos(az) - across * std::sin(az), r * std::sin(az) + across * std::cos(az), std::max(z, 0.0));
+    }
+  }
+  s.heightM *= scale;
+  return s;
+}
+
 }  // namespace cc::test

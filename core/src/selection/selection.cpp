@@ -5,6 +5,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/geo.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/selection.h"
 
 namespace cc {
@@ -31,6 +32,8 @@ SelectionResult analyseSelection(const Map& map, const std::vector<Eigen::Vector
   if (!routine.groundMethod.empty()) {
     progress.check(0.05, "fitting the ground of the selection");
     fitted = fitGroundByName(map, r.points, routine.groundMethod, progress);
+    // Heights above a ground that cannot be the soil would look right and be wrong; a fit alone is shown as it is.
+    if (needsGround) requireSoilGround(assessGround(map, r.points, fitted, {}, progress), "the selection's heights");
     ground = &fitted;
     r.groundName = routine.groundMethod;
     r.groundResidualRms = fitted.residualRms;

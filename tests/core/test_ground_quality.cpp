@@ -1,0 +1,193 @@
+// Ground sanity (issue 14): every model reports tilt, ground share, residual and soil footprint; a fitted ground that
+// cannot be the soil under the plants (scans without soil, a plane up a wall, every point taken as ground) is
+// refused, the soil of every generated field is accepted, and a z-ref gives a soil-free scan its true height. Truth
+// comes from the generators (their soil labels, the plant's highest noiseless point), never from the code under test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/ground_scenes.h"
+#include "core/test_util.h"
+#include "cropcloud/error.h"
+#include "cropcloud/ground_quality.h"
+#include "cropcloud/io.h"
+#include "cropcloud/synth.h"
+
+namespace cc {
+namespace {
+
+// The map without its generated soil (classification 2): what a platform exports after segmenting the plants.
+Map withoutSoil(const Map& m) {
+  Indices keep;
+  for (uint32_t i = 0; i < m.size(); ++i)
+    if (m.classification[i] != 2) keep.push_back(i);
+  return m.subset(keep);
+}
+
+std::vector<std::pair<std::string, Map>> fields(uint64_t seed) {
+  std::vector<std::pair<std::string, Map>> out;
+  WheatPlotsParams w;
+  w.common.seed = seed, w.common.points = 150000, w.rows = 4, w.cols = 5;
+  out.emplace_back("wheat-plots", makeWheatPlots(w).map);
+  OrchardParams o;
+  o.common.seed = seed, o.common.points = 100000;
+  out.emplace_back("orchard", makeOrchard(o).map);
+  LettucePotsParams l;
+  l.common.seed = seed, l.common.points = 100000;
+  out.emplace_back("lettuce-pots", makeLettucePots(l).map);
+  PastureParams p;
+  p.common.seed = seed, p.common.points = 100000;
+  out.emplace_back("pasture", makePasture(p).map);
+  CabbageStripParams c;
+  c.common.seed = seed, c.common.points = 120000;
+  out.emplace_back("cabbage-strip", makeCabbageStrip(c).map);
+  MaizeRowsParams mr;
+  mr.common.seed = seed;
+  out.emplace_back("maize-rows", makeMaizeRows(mr).map);
+  return out;
+}
+
+TEST(GroundQuality, TheSoilOfEveryGeneratedFieldIsAccepted) {
+  for (uint64_t seed : {17u, 29u})
+    for (const auto& [name, map] : fields(seed))
+      for (const char* method : {"auto", "local", "ransac-plane"}) {
+        const GroundModel g = fitGroundByName(map, allIndices(map), method);
+        const GroundQuality q = assessGround(map, allIndices(map), g);
+        EXPECT_TRUE(q.problem.empty()) << name << " seed " << seed << " " << method << ": " << q.problem;
+        EXPECT_LT(q.tiltDeg, 3) << name << " " << method;  // the generators tilt their fields by at most 1.5 deg
+        EXPECT_GT(q.footprintShare, 0.8) << name << " " << method;
+        EXPECT_LT(q.lowestSurfaceSteepShare, 0.05) << name << " " << method;
+      }
+}
+
+TEST(GroundQuality, ScansWithoutSoilAreRefusedWhateverTheModel) {
+  std::vector<std::pair<std::string, Map>> scans;
+  for (uint64_t seed : {5u, 8u}) {
+    OrchardParams o;
+    o.common.seed = seed, o.common.points = 100000;
+    scans.emplace_back("orchard without soil", withoutSoil(makeOrchard(o).map));
+    LettucePotsParams l;
+    l.common.seed = seed, l.common.points = 100000;
+    scans.emplace_back("pots without their floor", withoutSoil(makeLettucePots(l).map));
+  }
+  for (uint64_t seed : {1u, 2u, 3u, 4u})
+    scans.emplace_back("segmented maize plant", test::segmentedMaizePlant(seed).map);
+  for (const auto& [name, map] : scans)
+    for (const char* method : {"auto", "local", "ransac-plane", "weighted-sum"}) {
+      const Indices all = allIndices(map);
+      const GroundModel g = fitGroundByName(map, all, method);
+      const GroundQuality q = assessGround(map, all, g);
+      EXPECT_FALSE(q.problem.empty()) << name << " " << method << " accepted: tilt " << q.tiltDeg << ", share "
+                                      << q.groundShare << ", lowest surface steep " << q.lowestSurfaceSteepShare;
+      try {
+        fitSoilGround(map, all, method, "plant heights");
+        ADD_FAILURE() << name << " " << method << ": fitSoilGround did not refuse";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::Processing);
+        EXPECT_NE(std::string(e.what()).find("plant heights"), std::string::npos) << e.what();
+        EXPECT_NE(e.hint().find("--zref"), std::string::npos) << e.hint();
+      }
+    }
+}
+
+TEST(GroundQuality, AZRefGivesASoilFreeScanItsHeightInAnyUnit) {
+  for (uint64_t seed : {1u, 6u})
+    for (double scale : {1.0, 1000.0}) {  // metres, and the same plant in millimetres
+      const test::SegmentedPlant plant = test::segmentedMaizePlant(seed, scale);
+      ZRef level;
+      level.mode = ZRef::Mode::Level;
+      level.levelZ = 0;  // the stem base, original frame
+      std::vector<std::string> notes;
+      const GroundModel g = groundForHeights(plant.map, allIndices(plant.map), level, "auto", "plant heights", &notes);
+      double top = -INFINITY;
+      for (const auto& p : plant.map.points) top = std::max(top, g.heightOf(p));
+      EXPECT_NEAR(top, plant.heightM, 0.03 * plant.heightM) << "seed " << seed << " scale " << scale;
+      EXPECT_TRUE(notes.empty()) << notes.front();
+    }
+}
+
+TEST(GroundQuality, AZRefAboveMostPointsOrFarBelowTheMapIsNoted) {
+  const test::SegmentedPlant plant = test::segmentedMaizePlant(2);
+  ZRef z;
+  z.mode = ZRef::Mode::Level;
+  std::vector<std::string> notes;
+  z.levelZ = 0.9 * plant.heightM;
+  groundForHeights(plant.map, allIndices(plant.map), z, "auto", "plant heights", &notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("below the z-ref"), std::string::npos) << notes[0];
+  notes.clear();
+  z.levelZ = -100;  // a level typed in another frame
+  groundForHeights(plant.map, allIndices(plant.map), z, "auto", "plant heights", &notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("below the lowest point"), std::string::npos) << notes[0];
+}
+
+TEST(GroundQuality, AModelThatTakesEveryPointAsGroundIsRefused) {
+  // weighted-sum needs soil to be most of the points (ground.h): on a wheat trial it takes nearly all of them.
+  WheatPlotsParams w;
+  w.common.points = 150000, w.rows = 4, w.cols = 5;
+  const Map map = makeWheatPlots(w).map;
+  const GroundQuality q = assessGround(map, allIndices(map), fitGroundByName(map, allIndices(map), "weighted-sum"));
+  EXPECT_GT(q.groundShare, 0.98);
+  EXPECT_NE(q.problem.find("as ground"), std::string::npos) << q.problem;
+}
+
+TEST(GroundQuality, APlaneSteeperThan30DegreesIsRefusedWhileTheTerrainModelTakesTheSlope) {
+  // A bare 35-degree hillside with bushes: soil everywhere, but no field a plane model is meant for.
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::Vector3d> pts;
+  const double slope = std::tan(35 * M_PI / 180);
+  for (int k = 0; k < 40000; ++k) {
+    const double x = 30 * u(rng), y = 30 * u(rng);
+    const bool bush = std::fmod(x, 6.0) < 1.5 && std::fmod(y, 6.0) < 1.5;
+    pts.emplace_back(x, y, slope * x + (bush ? 0.5 + u(rng) : 0.01 * (u(rng) - 0.5)));
+  }
+  Map map = mapFromOriginal(pts);
+  const Indices all = allIndices(map);
+  const GroundQuality plane = assessGround(map, all, fitGroundByName(map, all, "ransac-plane"));
+  EXPECT_NEAR(plane.tiltDeg, 35, 1);
+  EXPECT_NE(plane.problem.find("tilted 35 deg"), std::string::npos) << plane.problem;
+  const GroundQuality local = assessGround(map, all, fitGroundByName(map, all, "local"));
+  EXPECT_TRUE(local.problem.empty()) << local.problem;
+}
+
+TEST(GroundQuality, TheFiguresAreThoseOfTheModel) {
+  const test::LabelledScene s = test::hillyField();
+  const Indices all = allIndices(s.map);
+  // A plane model built by hand: tilt from its normal, ground share from its flags.
+  GroundModel g = planeModel({std::sin(20 * M_PI / 180), 0, std::cos(20 * M_PI / 180)}, 0, "test");
+  g.isGround = s.isGround;
+  size_t truth = 0;
+  for (uint8_t v : s.isGround) truth += v;
+  const GroundQuality q = assessGround(s.map, all, g);
+  EXPECT_NEAR(q.tiltDeg, 20, 1e-9);
+  EXPECT_EQ(q.groundPoints, truth);
+  EXPECT_DOUBLE_EQ(q.groundShare, double(truth) / double(s.map.size()));
+  // Soil flagged on the western half only: soil found in half the footprint.
+  for (size_t i = 0; i < s.map.size(); ++i) g.isGround[i] = s.map.points[i].x() < 30;
+  EXPECT_NEAR(assessGround(s.map, all, g).footprintShare, 0.5, 0.03);
+}
+
+TEST(GroundQualityReal, SegmentedPlantScansAreRefusedAndAirborneTerrainAccepted) {
+  CC_REQUIRE_SHARED(real, "real");
+  for (const char* f : {"maize-potted-polycam/15.2.23_19_labeled.ply", "maize-potted-polycam/15.2.23_20_edited.txt",
+                        "maize-potted-polycam/28.2.23_3_edited.txt", "lettuce-cos/pc-plant.pcd"}) {
+    const Map m = readMap(real + "/" + f);
+    for (const char* method : {"auto", "ransac-plane"}) {
+      const GroundQuality q = assessGround(m, allIndices(m), fitGroundByName(m, allIndices(m), method));
+      EXPECT_FALSE(q.problem.empty()) << f << " " << method;
+    }
+  }
+  for (const char* f :
+       {"lidr-topography/Topography.las", "chablais3-forest-inventory/las_chablais3.las", "autzen-als/autzen_trim.las",
+        "pdal-4_6-crop/4_6_crop.las", "lidr-megaplot/Megaplot.las", "lidr-mixedconifer/MixedConifer.las"}) {
+    const Map m = readMap(real + "/" + f);
+    const GroundQuality q = assessGround(m, allIndices(m), fitGroundByName(m, allIndices(m), "local"));
+    EXPECT_TRUE(q.problem.empty()) << f << ": " << q.problem;
+  }
+}
+
+}  // namespace
+}  // namespace cc
