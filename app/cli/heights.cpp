@@ -1,4 +1,5 @@
-// cropcloud-cli heights MAP --regions REGIONS.geojson [--ground METHOD] [--per-region] [--percentiles ...]
+// cropcloud-cli heights MAP --regions REGIONS.geojson [--ground METHOD | --zref Z | --zref-points CSV] [--per-region]
+//   [--percentiles ...]
 //   [--pot-height H] --table OUT.csv
 // One row per polygon: id, point count, ground elevation at the polygon's centroid (original frame) and the height
 // statistics of seed 000. The ground is fitted once on the whole map by default (METHOD "auto": the ground helper
@@ -9,9 +10,11 @@
 
 #include "cli/common.h"
 #include "cli/csv_out.h"
+#include "cli/ground_args.h"
 #include "cli/plot_table.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/ground.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/heights.h"
 #include "cropcloud/io.h"
 
@@ -20,7 +23,8 @@ namespace cc::cli {
 void addHeights(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("heights", "Height statistics above ground per polygon of a GeoJSON file");
   struct Opts {
-    std::string map, regions, grid, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5";
+    std::string map, regions, grid, table, percentiles = "50,75,90,95,97.5,99,99.5";
+    GroundArgs ground{"auto"};
     double potHeight = 0;
     bool perRegion = false;
   };
@@ -31,7 +35,7 @@ void addHeights(CLI::App& app, Runner& run) {
   // The plots table (see `plots`) recomputed from an edited grid file; a different table shape, same columns as plots.
   auto* gridOpt = cmd->add_option("--grid", o->grid, "Plot grid JSON (from plots --grid-out): one row per plot");
   regionsOpt->excludes(gridOpt);
-  cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
+  addGroundArgs(*cmd, o->ground, "Ground model (--grid: the field model the plot planes start from)");
   cmd->add_flag("--per-region", o->perRegion, "Fit the ground inside each polygon instead of once on the map");
   cmd->add_option("--percentiles", o->percentiles, "Comma-separated percentiles in [0, 100]")->capture_default_str();
   cmd->add_option("--pot-height", o->potHeight, "Subtract a known pot height from every height (seed 001), m");
@@ -41,11 +45,14 @@ void addHeights(CLI::App& app, Runner& run) {
       if (!o->grid.empty()) {
         PlotTableOptions t;
         t.ground = o->ground;
+        if (o->perRegion) throwUsage("--per-region", "applies to --regions, not --grid");
         t.percentiles = parseNumberList(o->percentiles, "--percentiles");
         t.table = o->table;
         return runHeightsFromGrid(o->map, o->grid, t);
       }
       if (o->regions.empty()) throwUsage("--regions", "give --regions REGIONS.geojson or --grid GRID.json");
+      if (o->perRegion && o->ground.zrefGiven())
+        throwUsage("--per-region", "fits a ground model inside each polygon: give --ground METHOD, not a z-ref");
       StderrProgress progress;
       HeightStatsParams hp;
       hp.percentiles = parseNumberList(o->percentiles, "--percentiles");
@@ -54,7 +61,7 @@ void addHeights(CLI::App& app, Runner& run) {
       const Map m = readMap(o->map, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
       GroundModel whole;
-      if (!o->perRegion) whole = fitGroundByName(m, allIndices(m), o->ground, progress);
+      if (!o->perRegion) whole = groundForHeights(m, o->ground, "region heights", progress);
       std::vector<std::string> header = {"id", "n_points", "ground_z", "h_max", "h_mean"};
       for (double p : hp.percentiles) header.push_back(percentileColumnName(p));
       std::vector<std::vector<std::string>> rows;
@@ -89,9 +96,11 @@ void addHeights(CLI::App& app, Runner& run) {
           }
           GroundModel g;
           try {
-            g = fitGroundByName(m, idx, o->ground, noProgress());
+            g = fitSoilGround(m, idx, o->ground.method, "region " + regions[r].id, noProgress());
           } catch (const Error& e) {
-            throwProcessing("region " + regions[r].id, e.problem(), "try without --per-region");
+            if (e.kind() == ErrorKind::Cancelled) throw;
+            throwProcessing("region " + regions[r].id, e.problem(),
+                            "try without --per-region, or give the soil level with --zref");
           }
           rows.push_back(row(regions[r], regionHeights(m, idx, g, hp), &g));
         }

@@ -11,6 +11,7 @@
 
 #include "cli/common.h"
 #include "cli/csv_out.h"
+#include "cli/ground_args.h"
 #include "cropcloud/cluster.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
@@ -21,7 +22,8 @@ namespace cc::cli {
 void addPlants(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("plants", "Detect single plants and measure height, crown width, area, volume");
   struct Opts {
-    std::string map, table, ground = "auto";
+    std::string map, table;
+    GroundArgs ground{"auto"};
     double tolerance = 0.075, plantingDistance = 0, potHeight = 0, minHeight = -1;
     size_t minPoints = 5, maxPoints = 0;
     int kmeans = 0;
@@ -41,7 +43,7 @@ void addPlants(CLI::App& app, Runner& run) {
   cmd->add_option("--pot-height", o->potHeight, "Known pot height subtracted from plant heights, m (seed 001)");
   cmd->add_option("--min-height", o->minHeight,
                   "Canopy = points higher than this above ground, m (default: pot height + 0.02, else 0.05)");
-  cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
+  addGroundArgs(*cmd, o->ground, "Ground model the heights are measured above");
   cmd->add_option("--table", o->table, "Output CSV")->required();
   cmd->callback([&run, o] {
     run = [o] {
@@ -57,14 +59,14 @@ void addPlants(CLI::App& app, Runner& run) {
       if (o->stemPeaks && o->kmeans > 0) throwUsage("--stem-peaks", "cannot be combined with --kmeans");
       const Map m = readMap(o->map, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
-      const GroundModel g = fitGroundByName(m, allIndices(m), o->ground, progress);
+      const GroundModel g = groundForHeights(m, o->ground, "plant heights", progress);
       const double minH = o->minHeight >= 0 ? o->minHeight : (o->potHeight > 0 ? o->potHeight + 0.02 : 0.05);
       Indices canopy;
       for (uint32_t i = 0; i < m.size(); ++i)
         if (g.heightOf(m.points[i]) > minH) canopy.push_back(i);
       if (canopy.empty())
         throwProcessing("plants", "no point is higher than " + num(minH, 3) + " m above the ground",
-                        "lower --min-height or check the ground model");
+                        "lower --min-height, or say where the soil is with --zref or --zref-points");
       std::vector<Indices> plants;
       std::vector<Eigen::Vector3d> stemPositions;
       if (o->stemPeaks) {

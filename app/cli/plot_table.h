@@ -4,21 +4,25 @@
 #include <string>
 #include <vector>
 
+#include "cli/ground_args.h"
 #include "cropcloud/plots.h"
 
 namespace cc::cli {
 
 struct PlotTableOptions {
-  std::string ground = "local";  // field ground model (fitGroundByName); a single RANSAC plane can lock onto a canopy layer
-  std::string plotGround = "plot-plane";  // plot-plane | field
+  // Field ground model (a single RANSAC plane can lock onto a canopy layer), or the user's z-ref.
+  GroundArgs ground{"local"};
+  std::string plotGround;  // plot-plane | field; empty = plot-plane above a fitted model, field above a z-ref
   double groundRing = PlotMeasureParams{}.groundRingM;  // ground between plots the plot plane is fitted to, m
   std::vector<double> percentiles{50, 75, 90, 95, 97.5, 99, 99.5};
   std::string design, table, longTable, geojson;
 };
 
-// Adds --ground, --plot-ground, --ground-ring, --percentiles, --design, --long, --geojson (not --table: the caller owns it).
+// Adds --ground, --zref, --zref-points, --plot-ground, --ground-ring, --percentiles, --design, --long, --geojson (not --table: the caller owns it).
 void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o);
 PlotMeasureParams measureParams(const PlotTableOptions& o);
+// The field ground of the table (groundForHeights of ground_args.h).
+GroundModel plotFieldGround(const Map& map, const PlotTableOptions& o, const std::string& context, Progress& progress);
 // Joins the design (if any; unmatched keys to stderr) and writes the table, long table and GeoJSON requested.
 void writePlotTables(PlotTable& table, const PlotTableOptions& o);
 // heights MAP --grid GRID.json --table PLOTS.csv: the plots table recomputed from a grid file.

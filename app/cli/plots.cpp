@@ -13,17 +13,12 @@
 namespace cc::cli {
 
 void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
-  cmd.add_option("--ground", o.ground, "Field ground model: " + [] {
-    std::string s;
-    for (const auto& n : groundMethodNames()) s += (s.empty() ? "" : ", ") + n;
-    return s;
-  }())->capture_default_str();
+  addGroundArgs(cmd, o.ground, "Field ground model (no z-ref given)");
   cmd.add_option("--plot-ground", o.plotGround,
                  "plot-plane: a plane per plot through the ground between the plots within 0.5 m of it (its own "
                  "points at ground level where plots touch; seed 000); "
-                 "field: the field model itself")
-      ->check(CLI::IsMember({"plot-plane", "field"}))
-      ->capture_default_str();
+                 "field: the field model itself (default with --zref/--zref-points: heights above the z-ref)")
+      ->check(CLI::IsMember({"plot-plane", "field"}));
   cmd.add_option("--ground-ring", o.groundRing,
                  "plot-plane: width of the ground between plots around each box the plane is fitted to, m; 0 = the "
                  "box's own points at ground level (plots on raised beds, whose alleys lie lower)")
@@ -38,7 +33,8 @@ void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
 PlotMeasureParams measureParams(const PlotTableOptions& o) {
   PlotMeasureParams p;
   p.percentiles = o.percentiles;
-  p.groundMode = o.plotGround == "field" ? PlotGroundMode::FieldModel : PlotGroundMode::PlotPlane;
+  const std::string mode = o.plotGround.empty() ? (o.ground.zrefGiven() ? "field" : "plot-plane") : o.plotGround;
+  p.groundMode = mode == "field" ? PlotGroundMode::FieldModel : PlotGroundMode::PlotPlane;
   p.groundRingM = o.groundRing;
   return p;
 }
@@ -62,11 +58,15 @@ void writePlotTables(PlotTable& table, const PlotTableOptions& o) {
   if (!o.geojson.empty()) writeTextFile(o.geojson, plotTableGeoJson(table));
 }
 
+GroundModel plotFieldGround(const Map& map, const PlotTableOptions& o, const std::string& context, Progress& progress) {
+  return groundForHeights(map, o.ground, context, progress);
+}
+
 int runHeightsFromGrid(const std::string& mapPath, const std::string& gridPath, const PlotTableOptions& o) {
   StderrProgress progress;
   const PlotGrid grid = readPlotGrid(gridPath);
   const Map map = readMap(mapPath, progress);
-  const GroundModel ground = fitGroundByName(map, allIndices(map), o.ground, progress);
+  const GroundModel ground = plotFieldGround(map, o, "plot heights", progress);
   PlotTable table = measurePlots(map, grid, ground, measureParams(o), progress);
   writePlotTables(table, o);
   std::cerr << "wrote " << table.plots.size() << " plots to " << o.table << "\n";
@@ -117,7 +117,7 @@ void addPlots(CLI::App& app, Runner& run) {
       dp.kmeansSeed = o->seed;
       StderrProgress progress;
       const Map map = readMap(o->map, progress);
-      const GroundModel ground = fitGroundByName(map, allIndices(map), o->table.ground, progress);
+      const GroundModel ground = plotFieldGround(map, o->table, "plot detection", progress);
       const PlotDetection det = detectPlots(map, ground, dp, progress);
       writePlotGrid(det.grid, o->gridOut);
       if (!o->corners.empty()) writeTextFile(o->corners, plotCornersCsv(det.grid));

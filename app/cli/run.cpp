@@ -22,6 +22,7 @@
 #include "cropcloud/annotations.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/ground.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plot_grid.h"
@@ -48,7 +49,8 @@ GroundModel projectZRef(const Project& p, const Map& m, const std::string& proje
     case ZRef::Mode::Points:
       return zrefPlane(p.zref, m);
     case ZRef::Mode::Ground:
-      return fitGroundByName(m, allIndices(m), p.zref.groundMethod.empty() ? "auto" : p.zref.groundMethod, progress);
+      return fitSoilGround(m, allIndices(m), p.zref.groundMethod.empty() ? "auto" : p.zref.groundMethod,
+                           "the project's z-ref", progress);
     case ZRef::Mode::None:
       break;
   }
@@ -138,9 +140,10 @@ void addRun(CLI::App& app, Runner& run) {
         const PlotGrid grid = plotGridFromJson(p.plotGridJson, o->project);
         // The defaults of `heights --grid`, whose table this is; a project fitted on a named ground model keeps it.
         PlotTableOptions t;
-        t.ground = p.zref.mode == ZRef::Mode::Ground && !p.zref.groundMethod.empty() ? p.zref.groundMethod : "auto";
+        t.ground.method =
+            p.zref.mode == ZRef::Mode::Ground && !p.zref.groundMethod.empty() ? p.zref.groundMethod : "auto";
         t.table = (fs::path(o->out) / "plots.csv").string();
-        const GroundModel field = fitGroundByName(m, allIndices(m), t.ground, progress);
+        const GroundModel field = fitSoilGround(m, allIndices(m), t.ground.method, "plot heights", progress);
         PlotTable table = measurePlots(m, grid, field, measureParams(t), progress);
         joinAnnotations(table, p);
         writePlotTables(table, t);

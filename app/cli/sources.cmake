@@ -1,6 +1,7 @@
 # One subcommand per file; keep one file per line so parallel additions merge cleanly.
 list(APPEND CLI_SOURCES
   cli/common.cpp
+  cli/ground_args.cpp
   cli/info.cpp
   cli/convert.cpp
   cli/synth.cpp

@@ -4,11 +4,11 @@
 // radius in the original frame). z_ref is a level (--zref, original z), a plane through picked ground points
 // (--zref-points x,y,z: least squares through 3 or more, horizontal through the mean of 1 or 2), or a ground
 // model fitted on the map (default: auto).
-#include <Eigen/Eigenvalues>
 #include <iostream>
 
 #include "cli/common.h"
 #include "cli/csv_out.h"
+#include "cli/ground_args.h"
 #include "cropcloud/eval.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
@@ -26,50 +26,26 @@ double cell(const CsvTable& t, size_t row, const std::string& col) {
   return v;
 }
 
-// Seed 002's z_ref from picked points (local frame of map).
-GroundModel zrefFromPoints(const Map& m, const CsvTable& t) {
-  std::vector<Eigen::Vector3d> p;
-  for (size_t r = 0; r < t.rows.size(); ++r)
-    p.push_back(Eigen::Vector3d(cell(t, r, "x"), cell(t, r, "y"), cell(t, r, "z")) - m.offset);
-  if (p.empty()) throwInput(t.path, "no z_ref points");
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& q : p) mean += q;
-  mean /= double(p.size());
-  if (p.size() < 3) return planeModel({0, 0, 1}, -mean.z(), "zref");
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& q : p) cov += (q - mean) * (q - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  if (!(es.eigenvalues()(1) > 1e-12 * std::max(es.eigenvalues()(2), 1e-300)))
-    throwInput(t.path, "the z_ref points are collinear: they do not define a plane", "pick points around the trees");
-  const Eigen::Vector3d n = es.eigenvectors().col(0);
-  return planeModel(n, -n.dot(mean), "zref");
-}
-
 }  // namespace
 
 void addTrees(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("trees", "Orchard canopy height, crown diameter, tree and furrow spacing (seed 002)");
   struct Opts {
-    std::string map, centres, zrefPoints, ground, table, furrows;
-    double zref = 0;
+    std::string map, centres, table, furrows;
+    GroundArgs ground{"auto"};
     double canopyMin = 0.3;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("MAP", o->map, "Point-cloud file")->required();
   cmd->add_option("--centres", o->centres, "CSV with furrow,tree,x,y,radius (original frame, metres)")->required();
-  auto* zr = cmd->add_option("--zref", o->zref, "z_ref as a level: original-frame elevation");
-  auto* zp = cmd->add_option("--zref-points", o->zrefPoints, "CSV with x,y,z of picked ground points");
-  auto* gr = cmd->add_option("--ground", o->ground, "Ground model as z_ref: auto, ransac-plane, weighted-sum, local");
-  zr->excludes(zp)->excludes(gr);
-  zp->excludes(gr);
+  addGroundArgs(*cmd, o->ground, "Ground model as z_ref when no z-ref is given");
   cmd->add_option("--canopy-min-height", o->canopyMin,
                   "Points this far above z_ref count as canopy for the measured crown diameter, m")
       ->capture_default_str();
   cmd->add_option("--table", o->table, "Output CSV, one row per tree")->required();
   cmd->add_option("--furrows", o->furrows, "Output CSV, one row per furrow");
-  cmd->callback([&run, o, zr, zp] {
-    const bool level = zr->count() > 0, picks = zp->count() > 0;
-    run = [o, level, picks] {
+  cmd->callback([&run, o] {
+    run = [o] {
       StderrProgress progress;
       const CsvTable centres = readCsvTable(o->centres);
       const Map m = readMap(o->map, progress);
@@ -86,13 +62,7 @@ void addTrees(CLI::App& app, Runner& run) {
         t.radiusM = cell(centres, r, "radius");
         in.push_back(t);
       }
-      GroundModel zref;
-      if (level)
-        zref = planeModel({0, 0, 1}, -(o->zref - m.offset.z()), "zref");
-      else if (picks)
-        zref = zrefFromPoints(m, readCsvTable(o->zrefPoints));
-      else
-        zref = fitGroundByName(m, allIndices(m), o->ground.empty() ? "auto" : o->ground, progress);
+      const GroundModel zref = groundForHeights(m, o->ground, "tree canopy heights", progress);
       const XYGridIndex index(m);
       TreeParams tp;
       tp.canopyMinHeightM = o->canopyMin;
