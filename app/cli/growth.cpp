@@ -1,5 +1,6 @@
 // cropcloud-cli growth MAP1 MAP2 ... (--region REGION.geojson [--perimeter-width W] | --grid GRID.json)
-//   [--dates D1,D2,...] [--hand H1,H2,... --comparison CMP.csv] --table OUT.csv
+//   [--dates D1,D2,...] [--ground METHOD | --zref Z | --zref-points CSV] [--hand H1,H2,... --comparison CMP.csv]
+//   --table OUT.csv
 // Growth over time (issue 6, seed 000's pasture): the same regions measured on several dated maps of one field,
 // the long table of heights and growth between consecutive maps, and optionally seed 000's comparison with hand
 // measurements (table 4.5). Maps are read one at a time, in the order given.
@@ -11,6 +12,7 @@
 
 #include "cli/common.h"
 #include "cli/csv_out.h"
+#include "cli/ground_args.h"
 #include "cropcloud/error.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/growth.h"
@@ -55,7 +57,8 @@ void addGrowth(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("growth", "Heights and growth of the same regions over several dated maps (seed 000)");
   struct Opts {
     std::vector<std::string> maps;
-    std::string region, grid, dates, table, hand, comparison, ground = "auto";
+    std::string region, grid, dates, table, hand, comparison;
+    GroundArgs ground{"auto"};
     std::string percentiles = "50,75,90,95,97.5,99,99.5";
     double perimeterWidth = PastureGrowthParams{}.perimeterWidthM;
   };
@@ -69,7 +72,7 @@ void addGrowth(CLI::App& app, Runner& run) {
                   "Width of the mowed band outside the region that gives each date's ground plane, m")
       ->capture_default_str();
   cmd->add_option("--dates", o->dates, "One ISO date per map (YYYY-MM-DD,...); default: the LAS header dates");
-  cmd->add_option("--ground", o->ground, "--grid: field ground model fitted on each map")->capture_default_str();
+  addGroundArgs(*cmd, o->ground, "--grid: field ground model fitted on each map (a z-ref applies to every map)");
   cmd->add_option("--percentiles", o->percentiles, "Comma-separated percentiles in [0, 100]")->capture_default_str();
   cmd->add_option("--hand", o->hand, "Hand-measured mean height per map, m (seed 000 table 4.3's first row)");
   cmd->add_option("--comparison", o->comparison, "With --hand: percent difference per statistic (seed 000 table 4.5)");
@@ -103,9 +106,10 @@ void addGrowth(CLI::App& app, Runner& run) {
       } else {
         req.gridJson = readText(o->grid);
         plotGridFromJson(req.gridJson, o->grid);  // names the file in the error
-        req.groundMethod = o->ground;
+        req.groundMethod = o->ground.method;
         req.plotPercentiles = pct;
       }
+      if (o->ground.zrefGiven()) req.zref = zrefOf(o->ground);  // heights above it on every map
       StderrProgress progress;
       const GrowthTable t = computeGrowth(req, progress);
       writeTextFile(o->table, growthTableCsv(t));

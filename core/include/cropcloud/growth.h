@@ -47,14 +47,18 @@ struct DateHeights {
 
 // Seed 000's pasture on one map: each region's perimeter plane, then its points' height statistics. mapName names
 // the map in errors. Throws Input when a region lies outside the map or holds no point of it, or when its band holds
-// fewer than 3 points; Usage for a region of several polygons or a bad width.
+// fewer than 3 points; Usage for a region of several polygons or a bad width. zref (optional: the user's level or
+// picked plane in this map's local frame) replaces the perimeter planes, for maps whose band holds no soil.
 DateHeights pastureHeightsOnMap(const Map& map, const std::vector<Region>& regions, const PastureGrowthParams& params,
-                                const std::string& mapName, Progress& progress = noProgress());
+                                const std::string& mapName, Progress& progress = noProgress(),
+                                const GroundModel* zref = nullptr);
 
-// The plot grid on one map: measurePlots with the field ground model (fitGroundByName(groundMethod)) of that map;
-// one region per enabled plot in plot-number order.
+// The plot grid on one map: measurePlots with the field ground of that map (groundForHeights: zref when it is a level
+// or picked points, heights then above it; else the named model, refused when it cannot be the soil); one region per
+// enabled plot in plot-number order. mapName names the map in a refusal.
 DateHeights plotHeightsOnMap(const Map& map, const PlotGrid& grid, const std::string& groundMethod,
-                             const std::vector<double>& percentiles, Progress& progress = noProgress());
+                             const std::vector<double>& percentiles, Progress& progress = noProgress(),
+                             const ZRef& zref = {}, const std::string& mapName = "the map");
 
 // The tree set on one map above that map's z-ref: one statistic, "max" (seed 002's canopy height, max above z_ref);
 // NaN for a tree whose cylinder holds no point on this date.
@@ -114,8 +118,11 @@ struct GrowthRequest {
   PastureGrowthParams pasture;
   std::string gridJson;               // plots (PlotGrid JSON); groundMethod fits each map's field model
   std::string groundMethod = "auto";
-  std::vector<TreeMark> trees;        // trees, measured above each map's z-ref:
-  ZRef zref;                          //   Level/Points as a plane; Ground/None: fitGroundByName on that map
+  std::vector<TreeMark> trees;        // trees, measured above each map's z-ref
+  // The z-ref: Level/Points as a plane on every map (trees, plots and pasture regions are then measured above it,
+  // for maps without soil); Ground: that model on each map (trees); None: groundMethod (plots, trees) or the
+  // perimeter planes (pasture). Fitted models are refused when they cannot be the soil.
+  ZRef zref;
   std::vector<double> plotPercentiles = {50, 75, 90, 95, 97.5, 99, 99.5};
 };
 // Validates the request (before reading any points), then reads and measures each map in turn.

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "cropcloud/error.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/growth.h"
 #include "cropcloud/heights.h"
 #include "cropcloud/plots.h"
@@ -52,7 +53,7 @@ std::vector<std::string> growthStatisticNames(const std::vector<double>& percent
 }
 
 DateHeights pastureHeightsOnMap(const Map& map, const std::vector<Region>& regions, const PastureGrowthParams& params,
-                                const std::string& mapName, Progress& progress) {
+                                const std::string& mapName, Progress& progress, const GroundModel* zref) {
   if (!(params.perimeterWidthM > 0) || !std::isfinite(params.perimeterWidthM))
     throwUsage("--perimeter-width", "the perimeter band width must be a positive number of metres");
   if (regions.empty()) throwUsage("--region", "no region to measure");
@@ -70,6 +71,15 @@ DateHeights pastureHeightsOnMap(const Map& map, const std::vector<Region>& regio
     if (idx.empty())
       throwInput(mapName, "region '" + r.id + "' holds no point of this map",
                  "check that the region outlines the sward of this field");
+    if (zref) {
+      GroundModel g = *zref;
+      g.isGround.clear();
+      const HeightStats s = regionHeights(map, idx, g, hp);
+      out.counts.push_back(s.count);
+      out.values.push_back(statsRow(s));
+      out.grounds.push_back(std::move(g));
+      continue;
+    }
     PerimeterParams pp;
     pp.bandM = params.perimeterWidthM;
     pp.groundToleranceM = params.groundToleranceM;
@@ -86,7 +96,8 @@ DateHeights pastureHeightsOnMap(const Map& map, const std::vector<Region>& regio
     } catch (const Error& e) {
       if (e.kind() == ErrorKind::Cancelled || e.kind() == ErrorKind::Usage) throw;
       throwInput(mapName, "region '" + r.id + "': " + e.problem(),
-                 "the mowed perimeter must be in the map: widen --perimeter-width or check the region");
+                 "the mowed perimeter must be in the map: widen --perimeter-width or check the region; without soil "
+                 "in the band, give the soil level with --zref");
     }
     const HeightStats s = regionHeights(map, idx, g, hp);
     g.isGround.clear();
@@ -100,10 +111,14 @@ DateHeights pastureHeightsOnMap(const Map& map, const std::vector<Region>& regio
 }
 
 DateHeights plotHeightsOnMap(const Map& map, const PlotGrid& grid, const std::string& groundMethod,
-                             const std::vector<double>& percentiles, Progress& progress) {
-  const GroundModel field = fitGroundByName(map, allIndices(map), groundMethod, progress);
+                             const std::vector<double>& percentiles, Progress& progress, const ZRef& zref,
+                             const std::string& mapName) {
+  const GroundModel field =
+      groundForHeights(map, allIndices(map), zref, groundMethod, "plot heights on " + mapName, nullptr, progress);
   PlotMeasureParams mp;
   mp.percentiles = percentiles;
+  // The user's z-ref is the soil: heights above it, not above planes through the points near it.
+  if (zref.mode == ZRef::Mode::Level || zref.mode == ZRef::Mode::Points) mp.groundMode = PlotGroundMode::FieldModel;
   const PlotTable table = measurePlots(map, grid, field, mp, progress);
   DateHeights out;
   for (const PlotMeasurement& m : table.plots) {

@@ -1,6 +1,7 @@
 // computeGrowth: the request validated up front (so a bad date fails before minutes of reading), then each map read
 // and measured in turn, so only one map is in memory at a time.
 #include "cropcloud/error.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plots.h"
@@ -39,13 +40,7 @@ std::vector<TreeInput> treeInputs(const std::vector<TreeMark>& marks, const Map&
   return in;
 }
 
-GroundModel treeZRef(const GrowthRequest& r, const Map& map, Progress& progress) {
-  if (r.zref.mode == ZRef::Mode::Level || r.zref.mode == ZRef::Mode::Points) return zrefPlane(r.zref, map);
-  const std::string method = r.zref.mode == ZRef::Mode::Ground && !r.zref.groundMethod.empty()
-                                 ? r.zref.groundMethod
-                                 : r.groundMethod;
-  return fitGroundByName(map, allIndices(map), method, progress);
-}
+bool zrefIsPlane(const ZRef& z) { return z.mode == ZRef::Mode::Level || z.mode == ZRef::Mode::Points; }
 
 }  // namespace
 
@@ -98,11 +93,14 @@ GrowthTable computeGrowth(const GrowthRequest& r, Progress& progress) {
     if (!r.mapTransforms.empty() && r.mapTransforms[d] != Eigen::Matrix4d::Identity())
       map = transformMap(map, r.mapTransforms[d]);
     if (!r.regions.empty()) {
-      perDate.push_back(pastureHeightsOnMap(map, r.regions, r.pasture, names[d], share));
+      const GroundModel zref = zrefIsPlane(r.zref) ? zrefPlane(r.zref, map) : GroundModel{};
+      perDate.push_back(
+          pastureHeightsOnMap(map, r.regions, r.pasture, names[d], share, zrefIsPlane(r.zref) ? &zref : nullptr));
     } else if (!r.gridJson.empty()) {
-      perDate.push_back(plotHeightsOnMap(map, grid, r.groundMethod, r.plotPercentiles, share));
+      perDate.push_back(plotHeightsOnMap(map, grid, r.groundMethod, r.plotPercentiles, share, r.zref, names[d]));
     } else {
-      const GroundModel zref = treeZRef(r, map, share);
+      const GroundModel zref =
+          groundForHeights(map, allIndices(map), r.zref, r.groundMethod, "tree heights on " + names[d], nullptr, share);
       perDate.push_back(treeHeightsOnMap(map, treeInputs(r.trees, map), zref, share));
     }
   }
