@@ -20,6 +20,7 @@
 #include "actions/ToolActions.h"
 #include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/units.h"
 #include "jobs/JobRunner.h"
 #include "panels/AnnotationsPanel.h"
@@ -85,7 +86,7 @@ MainWindow::MainWindow(QWidget* parent)
     auto map = model_->map();
     jobs_->run<GroundModel>(
         tr("Refitting ground (%1)").arg(QString::fromStdString(z.groundMethod)),
-        [map, z](Progress& p) { return fitGroundByName(*map, allIndices(*map), z.groundMethod, p); },
+        [map, z](Progress& p) { return fitSoilGround(*map, allIndices(*map), z.groundMethod, "the z-ref", p); },
         [this, z](GroundModel& g) { model_->setZRef(z, g); },
         [this](const QString& msg) { dialogs_.error(tr("Ground fitting failed"), msg); });
   });
@@ -253,7 +254,7 @@ void MainWindow::fitGround(const QString& method) {
   const std::string m = method.toStdString();
   jobs_->run<GroundModel>(
       tr("Fitting ground (%1)").arg(method),
-      [map, m](Progress& p) { return fitGroundByName(*map, allIndices(*map), m, p); },
+      [map, m](Progress& p) { return fitSoilGround(*map, allIndices(*map), m, "the z-ref", p); },
       [this, m](GroundModel& g) {
         model_->undoStack()->push(new SetZRefCommand(model_, ZRef{ZRef::Mode::Ground, 0, {}, m}, g,
                                                      tr("Fit ground (%1)").arg(QString::fromStdString(m))));

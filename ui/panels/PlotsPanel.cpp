@@ -24,6 +24,7 @@
 #include "commands/ProjectCommands.h"
 #include "cropcloud/annotations.h"
 #include "cropcloud/map.h"
+#include "cropcloud/ground_quality.h"
 #include "cropcloud/plots.h"
 #include "jobs/JobRunner.h"
 #include "panels/ResultTableModel.h"
@@ -184,7 +185,7 @@ void PlotsPanel::detect() {
   jobs_->run<DetectResult>(
       tr("Detecting plots"),
       [map, ground, params](Progress& progress) {
-        const GroundModel g = ground ? *ground : fitGroundByName(*map, allIndices(*map), "local", progress);
+        const GroundModel g = ground ? *ground : fitSoilGround(*map, allIndices(*map), "local", "plot heights", progress);
         DetectResult r;
         r.detection = detectPlots(*map, g, params, progress);
         PlotMeasureParams mp;
@@ -276,7 +277,7 @@ void PlotsPanel::measureIfUnmeasured() {
   jobs_->run<PlotTable>(
       tr("Measuring plots"),
       [map, ground, grid](Progress& progress) {
-        const GroundModel field = ground ? *ground : fitGroundByName(*map, allIndices(*map), "local", progress);
+        const GroundModel field = ground ? *ground : fitSoilGround(*map, allIndices(*map), "local", "plot heights", progress);
         return measurePlots(*map, grid, field, PlotMeasureParams{}, progress);
       },
       [this, json](PlotTable& t) {
@@ -326,7 +327,7 @@ void PlotsPanel::commitGrid(const PlotGrid& g, const QString& text) {
         Edit e;
         e.ground = ground ? ground
                           : std::make_shared<const GroundModel>(
-                                fitGroundByName(*map, allIndices(*map), "local", progress));
+                                fitSoilGround(*map, allIndices(*map), "local", "plot heights", progress));
         PlotMeasureParams mp;
         mp.canopyThresholdM = threshold;
         e.table = measurePlots(*map, g, *e.ground, mp, progress);
