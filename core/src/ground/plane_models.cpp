@@ -1,5 +1,6 @@
 // zref (seed 002) and perimeter (seed 000's pasture) plane models.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "cropcloud/error.h"
@@ -85,6 +86,25 @@ GroundModel fitPerimeterPlane(const Map& map, const Indices& idx, const Perimete
   if (band.size() < 3)
     throwProcessing(stage, "only " + std::to_string(band.size()) + " points lie in the perimeter band",
                     "check that the polygon is in the map's frame and the band is wide enough");
+  // A band is the soil around the sward only where it surrounds it: points on a few sides (or on the outline of
+  // a map cropped to the region, where rounding puts some outside) give a plane through a corner.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& v : params.polygon) centre += v;
+  centre /= double(params.polygon.size());
+  constexpr int kSectors = 12;
+  std::array<size_t, kSectors> perSector{};
+  for (uint32_t i : band) {
+    const Eigen::Vector2d d = map.points[i].head<2>().cast<double>() - centre;
+    const int s = std::clamp(int((std::atan2(d.y(), d.x()) + M_PI) / (2 * M_PI) * kSectors), 0, kSectors - 1);
+    ++perSector[size_t(s)];
+  }
+  const size_t minPerSector = std::max<size_t>(3, band.size() / (10 * kSectors));
+  const int covered = int(std::count_if(perSector.begin(), perSector.end(), [&](size_t n) { return n >= minPerSector; }));
+  if (covered < kSectors / 2)
+    throwProcessing(stage, "the perimeter band holds soil on " + std::to_string(covered) + " of " +
+                               std::to_string(kSectors) + " sides around the region (" + std::to_string(band.size()) +
+                               " points): it does not surround it",
+                    "the map must hold the mowed band around the region; without it give the soil level (--zref)");
   const detail::LsqPlane lsq = detail::fitLsqPlane(map, band, stage);
   GroundModel g = planeModel(lsq.normal, lsq.d, stage);
   Indices ground;
