@@ -12,6 +12,7 @@ add_executable(ui_tests ui/ui_main.cpp ui/ui_fixture.cpp ui/ui_fixture.h ui/test
                         ui/test_viewer_detail.cpp ui/test_viewer_detail.h)
 target_sources(ui_tests PRIVATE ui/test_help.cpp ui/test_help.h)
 target_sources(ui_tests PRIVATE ui/test_real_data.cpp ui/test_real_data.h)
+target_sources(ui_tests PRIVATE ui/test_soil_free.cpp ui/test_soil_free.h)
 set_source_files_properties(ui/test_help.cpp PROPERTIES COMPILE_DEFINITIONS
     "CROPCLOUD_TEST_PROJECT_VERSION=\"${PROJECT_VERSION}\";CROPCLOUD_TEST_PCL_VERSION=\"${PCL_VERSION}\"")
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
