@@ -200,7 +200,10 @@ void RealDataTest::planViewLeavesTheScaleBarFree() {
   QVERIFY2(box.top() > 0, qPrintable(QString("the map's far end is cut at y = %1").arg(box.top())));
   QVERIFY2(box.height() > 0.75 * h, qPrintable(QString("the map is only %1 of %2 px tall").arg(box.height()).arg(h)));
   // Detected plots (the plants' tops, over 16 of them) coloured by plot have no legend: the freed strip must not
-  // zoom the map into the scale bar.
+  // zoom the map into the scale bar. The scan has hardly any soil left (its README), so no ground model can be
+  // fitted (refused since issue 14); its z starts at the soil, 0: the z-ref a user gives it.
+  ui::ProjectModel* model = w->window->model();
+  model->undoStack()->push(new ui::SetZRefCommand(model, ZRef{ZRef::Mode::Level, 0.0, {}, {}}, std::nullopt, "level"));
   QTest::mouseClick(w->window->plotsPanel()->detectButton(), Qt::LeftButton);
   QElapsedTimer t;
   t.start();

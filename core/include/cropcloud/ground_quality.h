@@ -49,8 +49,10 @@ struct GroundSanityParams {
 };
 
 // Figures of g fitted to the points idx of map, and the verdict under params.
+// lowestSurface: the local model fitted on idx when the caller has it (else fitted here unless g is local).
 GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel& g,
-                           const GroundSanityParams& params = {}, Progress& progress = noProgress());
+                           const GroundSanityParams& params = {}, Progress& progress = noProgress(),
+                           const GroundModel* lowestSurface = nullptr);
 
 // Throws Processing (exit 3 in the CLI, a dialog in the GUI) when q has a problem: names the model and context
 // ("plant heights", "plot heights", ...) and says what to give instead (--zref, --zref-points, another method).

@@ -4,6 +4,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
+#include "ground/plane_fit.h"
 
 namespace cc {
 
@@ -52,7 +53,10 @@ std::vector<float> heightsAboveGround(const Map& map, const Indices& idx, const 
 namespace cc {
 
 GroundModel fitAutoGround(const Map& map, const Indices& idx, Progress& progress) {
-  GroundModel local = fitLocalGround(map, idx, {}, progress);
+  return detail::autoGroundFrom(map, idx, fitLocalGround(map, idx, {}, progress), progress);
+}
+
+GroundModel detail::autoGroundFrom(const Map& map, const Indices& idx, GroundModel local, Progress& progress) {
   // How far the terrain model departs from its own best plane, against the ground's measured noise.
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();

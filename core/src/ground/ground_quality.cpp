@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cropcloud/error.h"
+#include "ground/plane_fit.h"
 
 namespace cc {
 namespace {
@@ -90,7 +91,7 @@ double gridSteepShare(const Map& map, const Indices& idx, const GroundModel& g, 
 }  // namespace
 
 GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel& g, const GroundSanityParams& sp,
-                           Progress& progress) {
+                           Progress& progress, const GroundModel* lowestSurface) {
   GroundQuality q;
   q.method = g.method;
   q.points = idx.size();
@@ -158,6 +159,8 @@ GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel
   // The scan's lowest surface: the local model's own DTM (fitted here unless g is that model).
   if (g.method == "local")
     q.lowestSurfaceSteepShare = q.steepShare;
+  else if (lowestSurface)
+    q.lowestSurfaceSteepShare = gridSteepShare(map, idx, *lowestSurface, nullptr);
   else
     q.lowestSurfaceSteepShare = gridSteepShare(map, idx, fitLocalGround(map, idx, {}, progress), nullptr);
 
@@ -199,6 +202,12 @@ void requireSoilGround(const GroundQuality& q, const std::string& context) {
 
 GroundModel fitSoilGround(const Map& map, const Indices& idx, const std::string& method, const std::string& context,
                           Progress& progress) {
+  if (method == "auto") {  // auto fits the local model anyway: it is also the scan's lowest surface
+    GroundModel local = fitLocalGround(map, idx, {}, progress);
+    GroundModel g = detail::autoGroundFrom(map, idx, local, progress);
+    requireSoilGround(assessGround(map, idx, g, {}, progress, &local), context);
+    return g;
+  }
   GroundModel g = fitGroundByName(map, idx, method, progress);
   requireSoilGround(assessGround(map, idx, g, {}, progress), context);
   return g;

@@ -26,4 +26,7 @@ void finishByTolerance(GroundModel& g, const Map& map, const Indices& idx, doubl
 
 void requireSelection(const Map& map, const Indices& idx, const std::string& stage);
 
+// fitAutoGround's choice given the local model already fitted on idx: local, or ransac-plane on a flat field.
+GroundModel autoGroundFrom(const Map& map, const Indices& idx, GroundModel local, Progress& progress);
+
 }  // namespace cc::detail
