@@ -29,7 +29,10 @@ find_package(Threads REQUIRED)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters sample_consensus segmentation features surface)
 
 set(CROPCLOUD_SOURCE_DATA_DIR ${CMAKE_SOURCE_DIR}/tests/data)
-get_filename_component(CROPCLOUD_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+# The shared folder (third-party data) beside the checkout; a worktree elsewhere can point at it with -D.
+if(NOT CROPCLOUD_SHARED_DIR)
+  get_filename_component(CROPCLOUD_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+endif()
 
 # The core's modules: each has core/src/<module>/sources.cmake and, optionally, tests/core/<module>.cmake.
 set(CROPCLOUD_CORE_MODULES
