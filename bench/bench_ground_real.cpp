@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   const File files[] = {{"lidr-topography/Topography.las", 1},
                         {"chablais3-forest-inventory/las_chablais3.las", 1},
                         {"autzen-als/autzen_trim.las", 3.2808},
+                        {"autzen-als/autzen_trim_7.las", 3.2808},
                         {"pdal-4_6-crop/4_6_crop.las", 3.2808},
                         {"lidr-megaplot/Megaplot.las", 1},
                         {"lidr-mixedconifer/MixedConifer.las", 1}};
