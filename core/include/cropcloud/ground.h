@@ -103,12 +103,18 @@ struct LocalGroundParams {
 // A slope-tolerant grid terrain model (the simple morphological filter of Pingel et al. 2013, then node refits):
 // lowest point per cell; progressive openings with windows up to maxWindowM flag cells that drop more than
 // maxSlope x window (planar slopes of any steepness survive an opening; only objects and sharp convex crests
-// drop); flagged cells are filled by push-pull interpolation; each node is then refitted as a least-squares plane
-// through the points within 3 sigma of the surface around it (sigma = RMS of the residuals below the surface,
-// which vegetation cannot reach), 3 passes. Ground = |z - bilinear DTM| <= toleranceSigmas x sigma.
+// drop); raised plateaus are flagged too (regions of the lowest surface that stand above everything around them
+// on steps of more than maxSlope x cell plus 3 sigma: roofs wider than any window, which an opening leaves
+// alone); flagged cells are filled by push-pull interpolation; each node is then refitted as a least-squares
+// plane through the points from max(3 sigma, maxSlope x cell) below the surface to 3 sigma above it (sigma = RMS
+// of the residuals below the surface, which vegetation cannot reach; nothing but ground lies under the terrain,
+// so a node that sits high comes down to the points under it), 3 passes. Ground = from max(tolerance,
+// maxSlope x cell) below the bilinear DTM to tolerance above it, tolerance = toleranceSigmas x sigma (a surface
+// of cells stays above the floor of hollows narrower than its nodes, ditches and stream beds).
 // Scale-free: cell from point spacing, window in cells, slope a ratio, tolerance from measured noise, so a map in
-// feet gives the same labels as the same map in metres. Measured on the real ALS files (bench_ground_real):
-// recall >= 0.92, specificity >= 0.99 on all six with the defaults.
+// feet gives the same labels as the same map in metres. Measured on the real ALS files (bench_ground_real,
+// against the providers' class 2): recall >= 0.98, specificity (of points over 1 m above their ground) >= 0.99
+// on all seven with the defaults.
 GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGroundParams& params = {},
                            Progress& progress = noProgress());
 

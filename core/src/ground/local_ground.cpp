@@ -16,6 +16,7 @@
 #include "filters/point_grid.h"
 #include "ground/dtm_grid.h"
 #include "ground/plane_fit.h"
+#include "ground/plateaus.h"
 
 namespace cc {
 namespace {
@@ -109,7 +110,7 @@ std::pair<double, size_t> sumOverPoints(const Frame& f, const CellPoints& cp, Fn
 }
 
 constexpr int kRefinePasses = 3;
-constexpr double kBandSigmas = 3;  // candidates for the node planes: within 3 sigma of the surface
+constexpr double kBandSigmas = 3;  // candidates for the node planes: up to 3 sigma above the surface
 // Smallest spread (variance across the weakest direction, in cells squared) of the candidates that still fixes a
 // plane's tilt; a 3 x 3 patch evenly covered has about 0.75.
 constexpr double kMinSpreadCells2 = 0.02;
@@ -262,25 +263,44 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
       std::swap(surface, opened);
     }
   }
-  Raster dtm = zmin;
-  for (size_t c = 0; c < object.size(); ++c)
-    if (object[c]) dtm.v[c] = NAN;
-  detail::fillGaps(dtm);
+  // What the terrain can do between neighbouring nodes at maxSlope: the reach of the node planes below the
+  // surface, and the step that walls and cliffs exceed.
+  const double drop = params.maxSlope * f.cell;
+  auto terrainFrom = [&](const std::vector<uint8_t>& flags) {
+    Raster r = zmin;
+    for (size_t c = 0; c < flags.size(); ++c)
+      if (flags[c]) r.v[c] = NAN;
+    detail::fillGaps(r);
+    return r;
+  };
+  // Vertical noise of the ground, measured below the surface only (residuals within reach below it): vegetation
+  // and objects add points above it, never below, so the negative residuals see the ground's own spread.
+  auto noiseBelow = [&](const Raster& surface, double reach) {
+    const auto [sum2, n] = sumOverPoints(f, cp, [&](const Eigen::Vector3f& p, double& s2, size_t& cnt) {
+      const double r = p.z() - bilinear(surface, f, p.x(), p.y());
+      if (r < 0 && r >= -reach) s2 += r * r, ++cnt;
+    });
+    return n ? std::sqrt(sum2 / double(n)) : 0.0;
+  };
+  Raster dtm = terrainFrom(object);
+  double sigma = noiseBelow(dtm, drop);
+  // Roofs wider than the largest window survive the opening; their walls still set them apart.
+  if (detail::flagRaisedPlateaus(zmin, object, drop + kBandSigmas * sigma) > 0) {
+    dtm = terrainFrom(object);
+    sigma = noiseBelow(dtm, drop);
+  }
   progress.check(0.6, "local ground: refining");
 
-  // Vertical noise of the ground, measured below the surface only: vegetation and objects add points above
-  // it, never below, so the negative residuals see the ground's own spread. Each pass refits the nodes through
-  // the points within the noise band, which lifts the surface from the cell minima onto the ground's centre.
-  double lo = params.maxSlope * f.cell, hi = lo, sigma = 0;
+  // Each pass refits the nodes through the points from `below` under the surface to `above` over it, which lifts
+  // the surface from the cell minima onto the ground's centre. Above: kBandSigmas x the noise, from the first pass
+  // on, so that low vegetation the opening kept (within drop over the minima) stays out. Below: the noise band or
+  // drop, whichever is more, since nothing but ground lies under the terrain: a node that sits high (over a hollow
+  // narrower than the planes, or on vegetation the opening kept) comes down to the points under it.
   std::vector<std::vector<std::array<double, 9>>> moments;
   for (int pass = 0; pass < kRefinePasses; ++pass) {
-    dtm = refineNodes(cp, f, dtm, lo, hi, moments);
-    const auto [sum2, n] = sumOverPoints(f, cp, [&](const Eigen::Vector3f& p, double& s2, size_t& cnt) {
-      const double r = p.z() - bilinear(dtm, f, p.x(), p.y());
-      if (r < 0 && r >= -lo) s2 += r * r, ++cnt;
-    });
-    sigma = n ? std::sqrt(sum2 / double(n)) : 0.0;
-    lo = hi = std::max(kBandSigmas * sigma, 1e-6 * f.cell);
+    const double above = std::max(kBandSigmas * sigma, 1e-6 * f.cell), below = std::max(drop, above);
+    dtm = refineNodes(cp, f, dtm, below, above, moments);
+    sigma = noiseBelow(dtm, below);
   }
   const double tol = params.groundToleranceM > 0 ? params.groundToleranceM : params.toleranceSigmas * sigma;
   cp = CellPoints();  // the labels below read the map itself
@@ -295,9 +315,15 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   g.y0 = f.y0 + 0.5 * f.cell;
   g.nx = f.nx, g.ny = f.ny;
   g.gridZ = dtm.v;
+  // Below the surface the band reaches at least drop: a surface of cells smooths hollows narrower than its
+  // nodes (a ditch, a stream bed) and stays above their floor, and only noise lies under the ground.
+  const double below = std::max(tol, drop);
   std::vector<uint8_t> isGround(idx.size());
   detail::parallelFor(idx.size(), [&](size_t a, size_t b) {
-    for (size_t k = a; k < b; ++k) isGround[k] = std::abs(g.heightOf(map.points[idx[k]])) <= tol;
+    for (size_t k = a; k < b; ++k) {
+      const double h = g.heightOf(map.points[idx[k]]);
+      isGround[k] = h <= tol && h >= -below;
+    }
   });
   Indices ground;
   for (size_t k = 0; k < idx.size(); ++k)
