@@ -6,13 +6,15 @@ configure_file(test_paths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.
 
 # Core tests: one executable; each module's tests are listed in core/<module>.cmake.
 set(CORE_TEST_SOURCES)
+set(CORE_TEST_LIBRARIES)  # extra libraries a module's tests need
 foreach(module ${CROPCLOUD_CORE_MODULES})
   include(${CMAKE_CURRENT_SOURCE_DIR}/core/${module}.cmake OPTIONAL)
 endforeach()
 add_executable(core_tests ${CORE_TEST_SOURCES})
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${PROJECT_SOURCE_DIR}/core/src)
-target_link_libraries(core_tests PRIVATE cropcloud_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(core_tests PRIVATE cropcloud_core GTest::gtest_main nlohmann_json::nlohmann_json
+                                         ${CORE_TEST_LIBRARIES})
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # CLI end-to-end tests run the real cropcloud-cli binary.
