@@ -4,7 +4,6 @@
 // candidates around it, which removes the low bias of cell minima on slopes. Every length is derived from the
 // map's own point spacing and vertical noise, so a map in feet gets the same result as the same map in metres.
 #include <algorithm>
-#include <Eigen/LU>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -125,14 +124,14 @@ float nodePlaneZ(const Frame& f, double here, double lo, double hi, double n, do
   const double minSpread = 0.5 * (cxx + cyy) - std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
   const double mean = sz / n;
   if (!(minSpread > kMinSpreadCells2 * f.cell * f.cell)) return float(mean);
-  Eigen::Matrix3d A;
-  A << n, sx, sy, sx, sxx, sxy, sy, sxy, syy;
-  const Eigen::Vector3d rhs(sz, sxz, syz);
-  Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
-  if (lu.rank() < 3) return float(mean);
+  // The plane z = mean + b (x - mx) + c (y - my) from the centred moments (a 2 x 2 system whose determinant,
+  // the product of the two spreads, the test above keeps positive), then its value at the node (0, 0).
+  const double cxz = sxz / n - mx * mean, cyz = syz / n - my * mean;
+  const double det = cxx * cyy - cxy * cxy;
+  const double b = (cxz * cyy - cyz * cxy) / det, c = (cyz * cxx - cxz * cxy) / det;
+  const double z = mean - b * mx - c * my;
   // Every candidate lies within [-lo, hi] of the current surface; a plane leaving that band at the node is
   // extrapolating from a lopsided patch (one cell of slope 1 allowed on top), so the node falls back to the mean.
-  const double z = lu.solve(rhs)(0);
   return float(std::isfinite(z) && z >= here - 2 * lo - f.cell && z <= here + 2 * hi + f.cell ? z : mean);
 }
 
@@ -285,10 +284,8 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   Raster dtm = terrainFrom(object);
   double sigma = noiseBelow(dtm, drop);
   // Roofs wider than the largest window survive the opening; their walls still set them apart.
-  if (detail::flagRaisedPlateaus(zmin, object, drop + kBandSigmas * sigma) > 0) {
-    dtm = terrainFrom(object);
-    sigma = noiseBelow(dtm, drop);
-  }
+  // (sigma stays: the roofs' own cell minima spread like the ground's.)
+  if (detail::flagRaisedPlateaus(zmin, object, drop + kBandSigmas * sigma) > 0) dtm = terrainFrom(object);
   progress.check(0.6, "local ground: refining");
 
   // Each pass refits the nodes through the points from `below` under the surface to `above` over it, which lifts
@@ -318,17 +315,29 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   // Below the surface the band reaches at least drop: a surface of cells smooths hollows narrower than its
   // nodes (a ditch, a stream bed) and stays above their floor, and only noise lies under the ground.
   const double below = std::max(tol, drop);
+  // Labels and the ground's residual sums in fixed pieces of the selection (sums added in piece order: the same
+  // on any number of threads); heights are computed once.
+  constexpr size_t kPiece = 16384;
+  const size_t pieces = (idx.size() + kPiece - 1) / kPiece;
   std::vector<uint8_t> isGround(idx.size());
-  detail::parallelFor(idx.size(), [&](size_t a, size_t b) {
-    for (size_t k = a; k < b; ++k) {
-      const double h = g.heightOf(map.points[idx[k]]);
-      isGround[k] = h <= tol && h >= -below;
+  std::vector<double> sum2(pieces, 0.0);
+  detail::parallelFor(pieces, [&](size_t a, size_t b) {
+    for (size_t piece = a; piece < b; ++piece) {
+      double s = 0;
+      for (size_t k = piece * kPiece; k < std::min(idx.size(), (piece + 1) * kPiece); ++k) {
+        const double h = g.heightOf(map.points[idx[k]]);
+        isGround[k] = h <= tol && h >= -below;
+        if (isGround[k]) s += h * h;
+      }
+      sum2[piece] = s;
     }
-  });
-  Indices ground;
+  }, 1);
+  g.isGround.assign(map.size(), 0);
   for (size_t k = 0; k < idx.size(); ++k)
-    if (isGround[k]) ground.push_back(idx[k]);
-  detail::finishModel(g, map, ground);
+    if (isGround[k]) g.isGround[idx[k]] = 1, ++g.groundPoints;
+  double total = 0;
+  for (double v : sum2) total += v;
+  g.residualRms = g.groundPoints ? std::sqrt(total / double(g.groundPoints)) : 0.0;
   return g;
 }
 
