@@ -96,7 +96,7 @@ struct LocalGroundParams {
   double cellSpacings = 2;      // automatic cell in point spacings (about 1-2 m on airborne lidar)
   double maxWindowM = 0;        // widest object to remove (crowns, buildings); 0 = windowCells x cell
   double windowCells = 24;
-  double maxSlope = 0.4;        // opening threshold (rise over run); chosen on the real files: 0.3-0.5 all pass
+  double maxSlope = 0.4;        // opening threshold (rise over run); on the real files 0.2-0.5 all pass the bar
   double groundToleranceM = 0;  // |z - DTM| at most this is ground; 0 = toleranceSigmas x measured ground noise
   double toleranceSigmas = 3;
 };
