@@ -11,6 +11,7 @@
 
 #include "core/als_scene.h"
 #include "cropcloud/ground.h"
+#include "cropcloud/threads.h"
 
 namespace cc {
 namespace {
@@ -73,6 +74,27 @@ TEST(GroundAls, SameLabelsInFeetAsInMetres) {
   size_t same = 0;
   for (size_t i = 0; i < s.map.size(); ++i) same += gm.isGround[i] == gf.isGround[i];
   EXPECT_GT(same, 0.995 * s.map.size());
+}
+
+// The raised-plateau step and the refits give the same grid and labels on 1, 2 and 3 threads, bit for bit. A
+// 0.25 m cell makes 480 x 480 nodes: enough rows for several parts in every parallel pass.
+TEST(GroundAls, SameResultOnAnyThreadCount) {
+  test::AlsSceneParams p;
+  p.seed = 24, p.sizeM = 120;
+  const test::AlsScene s = test::makeAlsScene(p);
+  LocalGroundParams lp;
+  lp.cellM = 0.25;
+  std::vector<GroundModel> runs;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    setMaxThreads(threads);
+    runs.push_back(fitLocalGround(s.map, allIndices(s.map), lp));
+  }
+  setMaxThreads(0);
+  for (size_t k = 1; k < runs.size(); ++k) {
+    EXPECT_EQ(runs[k].gridZ, runs[0].gridZ) << "threads " << k + 1;
+    EXPECT_EQ(runs[k].isGround, runs[0].isGround) << "threads " << k + 1;
+    EXPECT_EQ(runs[k].residualRms, runs[0].residualRms) << "threads " << k + 1;
+  }
 }
 
 // A hand-made tile on a tilted plane at 2 pulses per m2 (cells of about 1.4 m, so the largest opening window is
