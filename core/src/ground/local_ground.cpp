@@ -4,7 +4,6 @@
 // candidates around it, which removes the low bias of cell minima on slopes. Every length is derived from the
 // map's own point spacing and vertical noise, so a map in feet gets the same result as the same map in metres.
 #include <algorithm>
-#include <Eigen/LU>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -16,6 +15,7 @@
 #include "filters/point_grid.h"
 #include "ground/dtm_grid.h"
 #include "ground/plane_fit.h"
+#include "ground/plateaus.h"
 
 namespace cc {
 namespace {
@@ -109,7 +109,7 @@ std::pair<double, size_t> sumOverPoints(const Frame& f, const CellPoints& cp, Fn
 }
 
 constexpr int kRefinePasses = 3;
-constexpr double kBandSigmas = 3;  // candidates for the node planes: within 3 sigma of the surface
+constexpr double kBandSigmas = 3;  // candidates for the node planes: up to 3 sigma above the surface
 // Smallest spread (variance across the weakest direction, in cells squared) of the candidates that still fixes a
 // plane's tilt; a 3 x 3 patch evenly covered has about 0.75.
 constexpr double kMinSpreadCells2 = 0.02;
@@ -124,14 +124,14 @@ float nodePlaneZ(const Frame& f, double here, double lo, double hi, double n, do
   const double minSpread = 0.5 * (cxx + cyy) - std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
   const double mean = sz / n;
   if (!(minSpread > kMinSpreadCells2 * f.cell * f.cell)) return float(mean);
-  Eigen::Matrix3d A;
-  A << n, sx, sy, sx, sxx, sxy, sy, sxy, syy;
-  const Eigen::Vector3d rhs(sz, sxz, syz);
-  Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
-  if (lu.rank() < 3) return float(mean);
+  // The plane z = mean + b (x - mx) + c (y - my) from the centred moments (a 2 x 2 system whose determinant,
+  // the product of the two spreads, the test above keeps positive), then its value at the node (0, 0).
+  const double cxz = sxz / n - mx * mean, cyz = syz / n - my * mean;
+  const double det = cxx * cyy - cxy * cxy;
+  const double b = (cxz * cyy - cyz * cxy) / det, c = (cyz * cxx - cxz * cxy) / det;
+  const double z = mean - b * mx - c * my;
   // Every candidate lies within [-lo, hi] of the current surface; a plane leaving that band at the node is
   // extrapolating from a lopsided patch (one cell of slope 1 allowed on top), so the node falls back to the mean.
-  const double z = lu.solve(rhs)(0);
   return float(std::isfinite(z) && z >= here - 2 * lo - f.cell && z <= here + 2 * hi + f.cell ? z : mean);
 }
 
@@ -262,25 +262,42 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
       std::swap(surface, opened);
     }
   }
-  Raster dtm = zmin;
-  for (size_t c = 0; c < object.size(); ++c)
-    if (object[c]) dtm.v[c] = NAN;
-  detail::fillGaps(dtm);
+  // What the terrain can do between neighbouring nodes at maxSlope: the reach of the node planes below the
+  // surface, and the step that walls and cliffs exceed.
+  const double drop = params.maxSlope * f.cell;
+  auto terrainFrom = [&](const std::vector<uint8_t>& flags) {
+    Raster r = zmin;
+    for (size_t c = 0; c < flags.size(); ++c)
+      if (flags[c]) r.v[c] = NAN;
+    detail::fillGaps(r);
+    return r;
+  };
+  // Vertical noise of the ground, measured below the surface only (residuals within reach below it): vegetation
+  // and objects add points above it, never below, so the negative residuals see the ground's own spread.
+  auto noiseBelow = [&](const Raster& surface, double reach) {
+    const auto [sum2, n] = sumOverPoints(f, cp, [&](const Eigen::Vector3f& p, double& s2, size_t& cnt) {
+      const double r = p.z() - bilinear(surface, f, p.x(), p.y());
+      if (r < 0 && r >= -reach) s2 += r * r, ++cnt;
+    });
+    return n ? std::sqrt(sum2 / double(n)) : 0.0;
+  };
+  Raster dtm = terrainFrom(object);
+  double sigma = noiseBelow(dtm, drop);
+  // Roofs wider than the largest window survive the opening; their walls still set them apart.
+  // (sigma stays: the roofs' own cell minima spread like the ground's.)
+  if (detail::flagRaisedPlateaus(zmin, object, drop + kBandSigmas * sigma) > 0) dtm = terrainFrom(object);
   progress.check(0.6, "local ground: refining");
 
-  // Vertical noise of the ground, measured below the surface only: vegetation and objects add points above
-  // it, never below, so the negative residuals see the ground's own spread. Each pass refits the nodes through
-  // the points within the noise band, which lifts the surface from the cell minima onto the ground's centre.
-  double lo = params.maxSlope * f.cell, hi = lo, sigma = 0;
+  // Each pass refits the nodes through the points from `below` under the surface to `above` over it, which lifts
+  // the surface from the cell minima onto the ground's centre. Above: kBandSigmas x the noise, from the first pass
+  // on, so that low vegetation the opening kept (within drop over the minima) stays out. Below: the noise band or
+  // drop, whichever is more, since nothing but ground lies under the terrain: a node that sits high (over a hollow
+  // narrower than the planes, or on vegetation the opening kept) comes down to the points under it.
   std::vector<std::vector<std::array<double, 9>>> moments;
   for (int pass = 0; pass < kRefinePasses; ++pass) {
-    dtm = refineNodes(cp, f, dtm, lo, hi, moments);
-    const auto [sum2, n] = sumOverPoints(f, cp, [&](const Eigen::Vector3f& p, double& s2, size_t& cnt) {
-      const double r = p.z() - bilinear(dtm, f, p.x(), p.y());
-      if (r < 0 && r >= -lo) s2 += r * r, ++cnt;
-    });
-    sigma = n ? std::sqrt(sum2 / double(n)) : 0.0;
-    lo = hi = std::max(kBandSigmas * sigma, 1e-6 * f.cell);
+    const double above = std::max(kBandSigmas * sigma, 1e-6 * f.cell), below = std::max(drop, above);
+    dtm = refineNodes(cp, f, dtm, below, above, moments);
+    sigma = noiseBelow(dtm, below);
   }
   const double tol = params.groundToleranceM > 0 ? params.groundToleranceM : params.toleranceSigmas * sigma;
   cp = CellPoints();  // the labels below read the map itself
@@ -295,14 +312,32 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   g.y0 = f.y0 + 0.5 * f.cell;
   g.nx = f.nx, g.ny = f.ny;
   g.gridZ = dtm.v;
+  // Below the surface the band reaches at least drop: a surface of cells smooths hollows narrower than its
+  // nodes (a ditch, a stream bed) and stays above their floor, and only noise lies under the ground.
+  const double below = std::max(tol, drop);
+  // Labels and the ground's residual sums in fixed pieces of the selection (sums added in piece order: the same
+  // on any number of threads); heights are computed once.
+  constexpr size_t kPiece = 16384;
+  const size_t pieces = (idx.size() + kPiece - 1) / kPiece;
   std::vector<uint8_t> isGround(idx.size());
-  detail::parallelFor(idx.size(), [&](size_t a, size_t b) {
-    for (size_t k = a; k < b; ++k) isGround[k] = std::abs(g.heightOf(map.points[idx[k]])) <= tol;
-  });
-  Indices ground;
+  std::vector<double> sum2(pieces, 0.0);
+  detail::parallelFor(pieces, [&](size_t a, size_t b) {
+    for (size_t piece = a; piece < b; ++piece) {
+      double s = 0;
+      for (size_t k = piece * kPiece; k < std::min(idx.size(), (piece + 1) * kPiece); ++k) {
+        const double h = g.heightOf(map.points[idx[k]]);
+        isGround[k] = h <= tol && h >= -below;
+        if (isGround[k]) s += h * h;
+      }
+      sum2[piece] = s;
+    }
+  }, 1);
+  g.isGround.assign(map.size(), 0);
   for (size_t k = 0; k < idx.size(); ++k)
-    if (isGround[k]) ground.push_back(idx[k]);
-  detail::finishModel(g, map, ground);
+    if (isGround[k]) g.isGround[idx[k]] = 1, ++g.groundPoints;
+  double total = 0;
+  for (double v : sum2) total += v;
+  g.residualRms = g.groundPoints ? std::sqrt(total / double(g.groundPoints)) : 0.0;
   return g;
 }
 
