@@ -30,7 +30,7 @@ struct GroundQuality {
   // DTM nodes (the scan's lowest surface, cells of 2 point spacings) that rise more than 1:1 (and more than its
   // noise) to the node 3 cells on. Soil, hilly terrain included, does not (at most 1.7 % on the synthetic fields
   // at any density and noise, 0 on the real ALS files); the lower surfaces of leaves and crowns of a scan without
-  // soil do (10-32 %).
+  // soil do (9-33 %).
   double lowestSurfaceSteepShare = 0;
   // The verdict: empty when the model can be the soil under the plants, else what is wrong with it.
   std::string problem;
@@ -43,7 +43,7 @@ struct GroundSanityParams {
   double minFootprintShare = 0.2;  // soil in fewer of the footprint's cells: no soil under or around the plants
                                    // (dense forests: 35-75 %; one plane on hilly terrain: 3-13 %)
   double maxSteepShare = 0.05;     // a lowest surface or grid rising 1:1 at more of its nodes is no soil (fields
-                                   // <= 1.7 %, real ALS 0, scans without soil 10-32 %)
+                                   // <= 1.7 %, real ALS 0, scans without soil 9-33 %)
   double maxBelowShare = 0.1;      // more points 3 residuals below it: not the lowest surface (soil planes <= 4 %)
   double maxGridTiltDeg = 60;      // a terrain model tilted more on the whole lies on a wall or an upright plant
 };

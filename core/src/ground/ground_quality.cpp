@@ -50,7 +50,7 @@ std::string degrees(double d) {
 // dense scans (5 cm on 2 cm cells) rises 1:1 between 6.6 % of the nodes of a synthetic wheat trial; over 3 cells the
 // synthetic fields stay at or below 1.7 % at any density and noise tried, the real ALS files at 0, while the soil-free
 // scans (segmented potted maize and lettuce, a field maize TLS scan, synthetic orchards and pots without their soil)
-// read 10-32 %.
+// read 9-33 %.
 constexpr int kSteepStepNodes = 3;
 
 // Share of soil-bearing nodes (nearest to a ground point) of a grid model that rise more than 1:1 to the soil-bearing
