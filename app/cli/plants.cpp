@@ -77,7 +77,15 @@ void addPlants(CLI::App& app, Runner& run) {
       } else if (o->kmeans > 0) {
         KMeansParams kp;
         kp.k = o->kmeans;
-        const KMeansResult km = kMeans(m, canopy, kp, progress);
+        // k-means++ lands in a local optimum that depends on sub-millimetre detail (on lettuce pots seeds 2 and 6 of
+        // 6 merged two plants at a 1 mm LAS grid, others at a finer one): the best of 10 seeds by inertia, as
+        // scikit-learn's n_init.
+        KMeansResult km;
+        for (uint64_t seed = 1; seed <= 10; ++seed) {
+          kp.seed = seed;
+          KMeansResult r = kMeans(m, canopy, kp, progress);
+          if (seed == 1 || r.inertia < km.inertia) km = std::move(r);
+        }
         plants.resize(kp.k);
         for (size_t i = 0; i < canopy.size(); ++i) plants[km.labels[i]].push_back(canopy[i]);
       } else {
