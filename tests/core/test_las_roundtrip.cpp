@@ -154,9 +154,9 @@ TEST(LasRoundTrip, EmptyMapWritesAValidFile) {
 TEST(LasWriter, RejectsBadOptions) {
   const Map m = utmMap({}, 5);
   const std::string path = test::scratchDir("las_w_bad") + "/m.las";
-  WriteOptions zero;
-  zero.lasScale = 0;
-  EXPECT_THROW(writeLas(m, path, zero), Error);
+  WriteOptions negative;  // 0 asks for the automatic scale (lasQuantizationFor); a negative one is an error
+  negative.lasScale = -0.001;
+  EXPECT_THROW(writeLas(m, path, negative), Error);
   WriteOptions v3;
   v3.lasMinorVersion = 3;
   EXPECT_THROW(writeLas(m, path, v3), Error);

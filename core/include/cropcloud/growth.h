@@ -110,6 +110,7 @@ struct GrowthRequest {
   std::vector<std::string> mapNames;  // names in the table (default: the paths)
   std::vector<std::string> dates;     // one per map; empty = each map's LAS creation date
   std::vector<Eigen::Matrix4d> mapTransforms;  // one per map, applied after reading (alignment); empty = none
+  std::vector<std::string> mapUnits;  // one declared unit per map (units.h, "" = none); empty = none declared
   std::vector<Region> regions;        // pasture
   PastureGrowthParams pasture;
   std::string gridJson;               // plots (PlotGrid JSON); groundMethod fits each map's field model

@@ -39,6 +39,14 @@ struct Map {
   int lazCompressor = 0;       // LAZ: LASzip compressor 1-3; 0 when not compressed
   uint32_t lazChunkSize = 0;   // LAZ: points per chunk, 0xFFFFFFFF for variable chunks
   uint64_t droppedInvalid = 0;  // points with NaN/Inf coordinates dropped on load
+  // LAS/LAZ: the file's integer grid, original = X * lasScale + lasOffset per axis. The LAS writer keeps it (so
+  // LAS -> crop/voxel -> LAS loses nothing the file had); zero scale when the map did not come from LAS.
+  Eigen::Vector3d lasScale = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lasOffset = Eigen::Vector3d::Zero();
+  // How the unit of the coordinates was known (units.h): "crs" (the CRS names it; coordinates stay in it),
+  // "declared" (the user declared declaredUnit; converted to metres on read), "assumed" (nobody said: metres).
+  std::string unitSource = "assumed";
+  std::string declaredUnit;  // "mm", "cm", "m", "ft", "us-ft" as declared (--units, the project); "" = none
 
   size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }

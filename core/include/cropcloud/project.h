@@ -54,8 +54,13 @@ struct ItemNote {
 };
 
 struct Project {
-  static constexpr int kSchemaVersion = 1;
+  // 2 added map_units; a file is written with the lowest version that holds what it says (1 without units), since a
+  // reader of version 1 would take a millimetre map for metres.
+  static constexpr int kSchemaVersion = 2;
   std::vector<std::string> mapPaths;  // absolute paths of the maps; the first one is shown
+  // The unit each map was declared in (units.h: "mm", "cm", "m", "ft", "us-ft"; "" = none; parallel to mapPaths,
+  // empty = none declared): the GUI's answer to "which unit is this file in?", read the same way by `run`.
+  std::vector<std::string> mapUnits;
   // Growth over time (issue 6): each map's ISO date (parallel to mapPaths, "" = not set; empty = none set) and the
   // pasture region whose perimeter band gives each date's ground (seed 000), original frame; empty = none.
   std::vector<std::string> mapDates;

@@ -14,6 +14,7 @@
 #include "cropcloud/map.h"
 #include "cropcloud/progress.h"
 #include "cropcloud/traits.h"
+#include "cropcloud/units.h"
 
 namespace cc {
 
@@ -69,8 +70,9 @@ struct NamedSelectionResult {
   std::string name;
   const SelectionResult* result = nullptr;
 };
-std::string selectionStatsCsv(const std::vector<NamedSelectionResult>& results);
-std::string selectionPlantsCsv(const std::vector<NamedSelectionResult>& results);
+// digits: tableDigits of the map (units.h), so a seedling scan's lengths are not rounded to a field map's.
+std::string selectionStatsCsv(const std::vector<NamedSelectionResult>& results, const TableDigits& digits = {});
+std::string selectionPlantsCsv(const std::vector<NamedSelectionResult>& results, const TableDigits& digits = {});
 // Percentiles as the statistics table's columns: sorted union over the results with statistics.
 std::vector<double> selectionStatsPercentiles(const std::vector<NamedSelectionResult>& results);
 

@@ -48,6 +48,10 @@ Map Map::subset(const Indices& idx) const {
   m.lasVersionMinor = lasVersionMinor;
   m.lasPointFormat = lasPointFormat;
   m.crs = crs;
+  m.lasScale = lasScale;
+  m.lasOffset = lasOffset;
+  m.unitSource = unitSource;
+  m.declaredUnit = declaredUnit;
   for (uint32_t i : idx)
     if (i >= points.size()) throwUsage("selection", "index " + std::to_string(i) + " is past the map's end");
   pick(points, idx, m.points);

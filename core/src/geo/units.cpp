@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "cropcloud/error.h"
+
 namespace cc {
 namespace {
 
@@ -48,6 +50,24 @@ LengthUnit lengthUnitOfEpsg(int code, bool& known) {
 }
 
 std::string linearUnitTag(const LengthUnit& u) { return "linear unit: " + u.name; }
+
+const std::vector<std::string>& declarableUnitNames() {
+  static const std::vector<std::string> names = {"mm", "cm", "m", "ft", "us-ft"};
+  return names;
+}
+
+LengthUnit declaredLengthUnit(const std::string& name, const std::string& option) {
+  LengthUnit u;
+  bool known = true;
+  if (name == "mm") u.name = "millimetre", u.symbol = "mm", u.metres = 0.001;
+  else if (name == "cm") u.name = "centimetre", u.symbol = "cm", u.metres = 0.01;
+  else if (name == "m") u.name = "metre", u.symbol = "m", u.metres = 1;
+  else if (name == "ft") u = lengthUnitOfEpsg(9002, known);
+  else if (name == "us-ft") u = lengthUnitOfEpsg(9003, known);
+  else throwUsage(option, "'" + name + "' is not a unit", "give mm, cm, m, ft or us-ft");
+  u.fromCrs = false;
+  return u;
+}
 
 LengthUnit crsLengthUnit(const std::string& crs) {
   // The reader's tag for GeoTIFF keys.

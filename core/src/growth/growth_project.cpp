@@ -28,6 +28,10 @@ GrowthRequest projectGrowthRequest(const Project& p, GrowthSubject subject, cons
     if (p.mapTransforms.size() != p.mapPaths.size()) throwUsage("growth", "one alignment transform per map is needed");
     r.mapTransforms = p.mapTransforms;
   }
+  if (!p.mapUnits.empty()) {
+    if (p.mapUnits.size() != p.mapPaths.size()) throwUsage("growth", "one declared unit per map is needed");
+    r.mapUnits = p.mapUnits;
+  }
   r.groundMethod = p.zref.mode == ZRef::Mode::Ground && !p.zref.groundMethod.empty() ? p.zref.groundMethod : "auto";
   switch (subject) {
     case GrowthSubject::Region: {

@@ -5,6 +5,7 @@
 #include "cropcloud/io.h"
 #include "cropcloud/plots.h"
 #include "cropcloud/register.h"
+#include "cropcloud/units.h"
 
 namespace cc {
 namespace {
@@ -72,6 +73,10 @@ GrowthTable computeGrowth(const GrowthRequest& r, Progress& progress) {
   const std::vector<std::string> dates = resolveGrowthDates(r);
   if (!r.mapTransforms.empty() && r.mapTransforms.size() != r.mapPaths.size())
     throwUsage("growth", "one alignment transform per map is needed");
+  if (!r.mapUnits.empty() && r.mapUnits.size() != r.mapPaths.size())
+    throwUsage("growth", "one declared unit per map is needed");
+  for (const std::string& u : r.mapUnits)
+    if (!u.empty()) declaredLengthUnit(u);  // refused before any map is read
   PlotGrid grid;
   std::vector<std::string> ids, stats;
   if (!r.regions.empty()) {
@@ -93,7 +98,9 @@ GrowthTable computeGrowth(const GrowthRequest& r, Progress& progress) {
   const double n = double(r.mapPaths.size());
   for (size_t d = 0; d < r.mapPaths.size(); ++d) {
     ShareProgress share(progress, d / n, (d + 1) / n);
-    Map map = readMap(r.mapPaths[d], share);
+    ReadOptions read;
+    if (!r.mapUnits.empty()) read.units = r.mapUnits[d];
+    Map map = readMap(r.mapPaths[d], read, share);
     if (map.empty()) throwInput(r.mapPaths[d], "the map holds no points");
     if (!r.mapTransforms.empty() && r.mapTransforms[d] != Eigen::Matrix4d::Identity())
       map = transformMap(map, r.mapTransforms[d]);

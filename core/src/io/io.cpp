@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "cropcloud/error.h"
+#include "cropcloud/units.h"
 
 namespace cc {
 
@@ -27,7 +28,10 @@ bool isAsciiExtension(const std::string& ext) {
 }
 }  // namespace
 
-Map readMap(const std::string& path, Progress& progress) {
+Map readMap(const std::string& path, Progress& progress) { return readMap(path, ReadOptions{}, progress); }
+
+Map readMap(const std::string& path, const ReadOptions& options, Progress& progress) {
+  if (!options.units.empty()) declaredLengthUnit(options.units);  // a typo is refused before the file is read
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throwInput(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throwInput(path, "is a folder, not a point-cloud file");
@@ -45,15 +49,18 @@ Map readMap(const std::string& path, Progress& progress) {
     throwInput(path, "unknown file type '." + ext + "'", "supported: .las .laz .pcd .ply .xyz .txt .csv .asc .pts");
   m.sourcePath = path;
   m.validate();
+  applyDeclaredUnit(m, options.units);
   return m;
 }
 
-void writeMap(const Map& map, const std::string& path, const WriteOptions& opt, Progress& progress) {
+WriteReport writeMap(const Map& map, const std::string& path, const WriteOptions& opt, Progress& progress) {
   map.validate();
   const std::string ext = fileExtension(path);
-  if (ext == "las" || ext == "laz")  // writeLas compresses when the extension is .laz
-    writeLas(map, path, opt, progress);
-  else if (ext == "pcd")
+  WriteReport report;
+  if (ext == "las" || ext == "laz") {  // writeLas compresses when the extension is .laz
+    report.las = true;
+    report.quantization = writeLas(map, path, opt, progress);
+  } else if (ext == "pcd")
     writePcd(map, path, progress);
   else if (ext == "ply")
     writePly(map, path, progress);
@@ -61,6 +68,7 @@ void writeMap(const Map& map, const std::string& path, const WriteOptions& opt, 
     writeCsv(map, path, progress);
   else
     throwUsage(path, "unknown output type '." + ext + "'", "use .las .pcd .ply .csv .xyz .txt");
+  return report;
 }
 
 std::string temporaryPathFor(const std::string& path) {

@@ -1,1 +1,1 @@
-list(APPEND CORE_SOURCES src/io/io.cpp)
+list(APPEND CORE_SOURCES src/io/io.cpp src/io/map_units.cpp)

@@ -62,6 +62,8 @@ void beginMap(const Header& h, Map& m, size_t expectedPoints) {
   m.lasVersionMinor = h.versionMinor;
   m.lasPointFormat = h.layout.pointFormat;
   m.crs = h.crs;
+  m.lasScale = {h.scale[0], h.scale[1], h.scale[2]};
+  m.lasOffset = {h.offset[0], h.offset[1], h.offset[2]};
   m.extra.clear();
   for (const auto& f : h.layout.extra) m.extra.push_back(ScalarField{f.name, {}});
   m.points.reserve(expectedPoints);

@@ -1,5 +1,6 @@
-// cc::writeLas: LAS 1.2 (point formats 0-3) or 1.4 (6-7) with integer coordinates relative to the map offset,
-// so UTM-sized maps keep the chosen scale (1 mm by default). Extra fields become double extra bytes.
+// cc::writeLas: LAS 1.2 (point formats 0-3) or 1.4 (6-7) on the grid lasQuantizationFor chooses (the source
+// LAS's own, or one fine enough for the points), integers relative to an offset near the map's, so UTM-sized maps
+// keep that scale. Extra fields become double extra bytes.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -101,25 +102,30 @@ struct Quantized {
   std::array<uint64_t, 15> byReturn{};
 };
 
-int32_t quantize(float local, double scale, const std::string& path) {
-  const double q = std::nearbyint(static_cast<double>(local) / scale);
+// local + (map offset - LAS offset), over the LAS scale: the integer of one coordinate.
+struct Grid {
+  Eigen::Vector3d scale, shift;
+};
+
+int32_t quantize(float local, const Grid& g, int k, const std::string& path) {
+  const double q = std::nearbyint((static_cast<double>(local) + g.shift[k]) / g.scale[k]);
   if (!std::isfinite(q) || std::fabs(q) > std::numeric_limits<int32_t>::max())
     throwProcessing(path,
                     "a coordinate " + std::to_string(local) +
-                        " m from the map offset does not fit a LAS "
+                        " from the map offset does not fit a LAS "
                         "integer at scale " +
-                        std::to_string(scale),
+                        std::to_string(g.scale[k]),
                     "write with a coarser LAS scale");
   return static_cast<int32_t>(q);
 }
 
-Quantized scan(const Map& m, double scale, const std::string& path) {
+Quantized scan(const Map& m, const Grid& g, const std::string& path) {
   Quantized q;
   q.lo.fill(std::numeric_limits<int32_t>::max());
   q.hi.fill(std::numeric_limits<int32_t>::min());
   for (const auto& p : m.points)
     for (int k = 0; k < 3; ++k) {
-      const int32_t v = quantize(p[k], scale, path);
+      const int32_t v = quantize(p[k], g, k, path);
       q.lo[k] = std::min(q.lo[k], v);
       q.hi[k] = std::max(q.hi[k], v);
     }
@@ -131,7 +137,8 @@ Quantized scan(const Map& m, double scale, const std::string& path) {
   return q;
 }
 
-std::vector<uint8_t> buildHeader(const Map& m, const Layout& L, const Quantized& q, double scale, uint32_t vlrBytes,
+std::vector<uint8_t> buildHeader(const Map& m, const Layout& L, const Quantized& q, const LasQuantization& grid,
+                                 uint32_t vlrBytes,
                                  uint32_t vlrCount, uint16_t globalEncoding) {
   const size_t headerSize = L.v14 ? 375 : 227;
   std::vector<uint8_t> h(headerSize, 0);
@@ -157,10 +164,10 @@ std::vector<uint8_t> buildHeader(const Map& m, const Layout& L, const Quantized&
     for (int r = 0; r < 5; ++r) put<uint32_t>(&h[111 + 4 * r], static_cast<uint32_t>(q.byReturn[r]));
   }
   for (int k = 0; k < 3; ++k) {
-    put<double>(&h[131 + 8 * k], scale);
-    put<double>(&h[155 + 8 * k], m.offset[k]);
-    put<double>(&h[179 + 16 * k], q.hi[k] * scale + m.offset[k]);
-    put<double>(&h[187 + 16 * k], q.lo[k] * scale + m.offset[k]);
+    put<double>(&h[131 + 8 * k], grid.scale[k]);
+    put<double>(&h[155 + 8 * k], grid.offset[k]);
+    put<double>(&h[179 + 16 * k], q.hi[k] * grid.scale[k] + grid.offset[k]);
+    put<double>(&h[187 + 16 * k], q.lo[k] * grid.scale[k] + grid.offset[k]);
   }
   if (L.v14) {
     put<uint64_t>(&h[247], m.size());
@@ -169,10 +176,10 @@ std::vector<uint8_t> buildHeader(const Map& m, const Layout& L, const Quantized&
   return h;
 }
 
-void encodeRecord(const Map& m, size_t i, const Layout& L, double scale, const std::string& path, uint8_t* r) {
+void encodeRecord(const Map& m, size_t i, const Layout& L, const Grid& g, const std::string& path, uint8_t* r) {
   std::fill(r, r + L.recordLength, 0);
   const auto& p = m.points[i];
-  for (int k = 0; k < 3; ++k) put<int32_t>(r + 4 * k, quantize(p[k], scale, path));
+  for (int k = 0; k < 3; ++k) put<int32_t>(r + 4 * k, quantize(p[k], g, k, path));
   put<uint16_t>(r + 12, m.hasIntensity() ? m.intensity[i] : 0);
   const int ret = m.hasReturns() ? m.returnNumber[i] : 1;
   const int num = m.numberOfReturns.empty() ? (m.hasReturns() ? ret : 1) : m.numberOfReturns[i];
@@ -203,19 +210,19 @@ std::vector<uint8_t> extraBytesDescriptors(const Map& m) {
 
 }  // namespace
 
-void writeLas(const Map& map, const std::string& path, const WriteOptions& opt, Progress& progress) {
+LasQuantization writeLas(const Map& map, const std::string& path, const WriteOptions& opt, Progress& progress) {
   map.validate();
-  if (!std::isfinite(opt.lasScale) || opt.lasScale <= 0.0)
-    throwUsage("LAS scale", "must be a positive number, got " + std::to_string(opt.lasScale));
   if (opt.lasMinorVersion != 2 && opt.lasMinorVersion != 4)
     throwUsage("LAS version", "1." + std::to_string(opt.lasMinorVersion) + " cannot be written", "use 1.2 or 1.4");
   if (!map.offset.allFinite()) throwProcessing(path, "the map offset is not finite");
   const Layout L = chooseLayout(map, opt);
   if (L.recordLength > 65535)
     throwUsage(path, std::to_string(map.extra.size()) + " extra fields do not fit a LAS point record");
-  const double scale = opt.lasScale;
+  progress.check(0.0, "choosing the LAS scale");
+  const LasQuantization grid = lasQuantizationFor(map, opt);
+  const Grid g{grid.scale, map.offset - grid.offset};
   progress.check(0.0, "checking coordinates");
-  const Quantized q = scan(map, scale, path);
+  const Quantized q = scan(map, g, path);
 
   std::vector<uint8_t> vlrs;
   uint32_t vlrCount = 0;
@@ -246,12 +253,12 @@ void writeLas(const Map& map, const std::string& path, const WriteOptions& opt, 
     ++vlrCount;
   }
   std::vector<uint8_t> header =
-      buildHeader(map, L, q, scale, static_cast<uint32_t>(vlrs.size()), vlrCount, globalEncoding);
+      buildHeader(map, L, q, grid, static_cast<uint32_t>(vlrs.size()), vlrCount, globalEncoding);
   if (laz) {
     header[104] |= 0x80;
-    writeLazFile(map, path, header, vlrs, lazInfo, [&](size_t i, uint8_t* r) { encodeRecord(map, i, L, scale, path, r); },
+    writeLazFile(map, path, header, vlrs, lazInfo, [&](size_t i, uint8_t* r) { encodeRecord(map, i, L, g, path, r); },
                  progress);
-    return;
+    return grid;
   }
 
   writeAtomically(path, [&](const std::string& tmp) {
@@ -265,7 +272,7 @@ void writeLas(const Map& map, const std::string& path, const WriteOptions& opt, 
       for (size_t done = 0; ok && done < map.size();) {
         progress.check(static_cast<double>(done) / static_cast<double>(map.size()), "writing LAS");
         const size_t n = std::min(perBlock, map.size() - done);
-        for (size_t i = 0; i < n; ++i) encodeRecord(map, done + i, L, scale, path, &block[i * L.recordLength]);
+        for (size_t i = 0; i < n; ++i) encodeRecord(map, done + i, L, g, path, &block[i * L.recordLength]);
         ok = std::fwrite(block.data(), 1, n * L.recordLength, f) == n * L.recordLength;
         done += n;
       }
@@ -276,6 +283,7 @@ void writeLas(const Map& map, const std::string& path, const WriteOptions& opt, 
     if (std::fclose(f) != 0 || !ok) throwProcessing(path, "writing failed (disk full?)");
   });
   progress.check(1.0, "writing LAS");
+  return grid;
 }
 
 }  // namespace cc

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
 
@@ -98,8 +99,9 @@ std::vector<uint8_t> vlrBytes(const std::string& user, uint16_t id, const std::s
 }
 
 // The counts and bounds of the written records, and where the sections ended up.
-void patchHeader(std::vector<uint8_t>& hdr, const las::Header& h, int pf, const RecordStats& s,
-                 uint64_t evlrStart, uint32_t evlrCount, uint64_t waveformStart, const std::string& path) {
+void patchHeader(std::vector<uint8_t>& hdr, const las::Header& h, const std::array<double, 3>& offset, int pf,
+                 const RecordStats& s, uint64_t evlrStart, uint32_t evlrCount, uint64_t waveformStart,
+                 const std::string& path) {
   const bool v14 = h.versionMinor >= 4 && hdr.size() >= 375;
   const bool legacyFits = s.count <= std::numeric_limits<uint32_t>::max();
   if (!v14 && !legacyFits)
@@ -110,8 +112,9 @@ void patchHeader(std::vector<uint8_t>& hdr, const las::Header& h, int pf, const 
   put<uint32_t>(&hdr[107], legacy ? uint32_t(s.count) : 0);
   for (int r = 0; r < 5; ++r) put<uint32_t>(&hdr[111 + 4 * r], legacy ? uint32_t(s.byReturn[r]) : 0);
   for (int k = 0; k < 3; ++k) {
-    put<double>(&hdr[179 + 16 * k], s.count ? s.hi[k] * h.scale[k] + h.offset[k] : 0.0);
-    put<double>(&hdr[187 + 16 * k], s.count ? s.lo[k] * h.scale[k] + h.offset[k] : 0.0);
+    put<double>(&hdr[155 + 8 * k], offset[k]);
+    put<double>(&hdr[179 + 16 * k], s.count ? s.hi[k] * h.scale[k] + offset[k] : 0.0);
+    put<double>(&hdr[187 + 16 * k], s.count ? s.lo[k] * h.scale[k] + offset[k] : 0.0);
   }
   if (h.versionMinor >= 3 && hdr.size() >= 235) put<uint64_t>(&hdr[227], waveformStart);
   if (v14) {
@@ -122,9 +125,82 @@ void patchHeader(std::vector<uint8_t>& hdr, const las::Header& h, int pf, const 
   }
 }
 
+// Keeps the records of a block inside the crop box (original frame, the file's own scale and offset), packed to
+// the front of keep; returns how many.
+size_t cropRecords(const uint8_t* recs, size_t n, size_t rl, const las::Header& h, const LasCopyOptions& o,
+                   std::vector<uint8_t>& keep) {
+  keep.resize(n * rl);
+  size_t kept = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* r = recs + i * rl;
+    const double x = get<int32_t>(r) * h.scale[0] + h.offset[0], y = get<int32_t>(r + 4) * h.scale[1] + h.offset[1];
+    if (!(x >= o.cropMin.x() && x <= o.cropMax.x() && y >= o.cropMin.y() && y <= o.cropMax.y())) continue;
+    std::memcpy(&keep[kept * rl], r, rl);
+    ++kept;
+  }
+  return kept;
+}
+
+// Calls take(records, n) for every block of the file's point records, decoded from LAZ or read raw.
+template <class Take>
+void forEachRecordBlock(const LazFileSource& file, las::Source& src, const las::Header& h, Take take,
+                        Progress& progress) {
+  const size_t rl = h.recordLength;
+  if (h.compressed) {
+    const las::Vlr* v = nullptr;
+    for (const auto& x : h.vlrs)
+      if (!x.extended && isLaszip(x)) v = &x;
+    if (!v)
+      throwInput(file.name(), "the point format is marked compressed but there is no LASzip VLR (laszip encoded, 22204)",
+                 "the file is damaged or not LAZ");
+    const LazInfo info = parseLazVlr(v->data.data(), v->data.size(), file.name());
+    decodeLazPoints(file, info, {h.pointDataOffset, h.pointCount, h.recordLength}, take, progress);
+    return;
+  }
+  const size_t perBlock = std::max<size_t>(1, (size_t{1} << 20) / rl);
+  std::vector<uint8_t> block;
+  for (uint64_t done = 0; done < h.pointCount;) {
+    progress.check(double(done) / double(h.pointCount), "copying points");
+    const size_t n = size_t(std::min<uint64_t>(perBlock, h.pointCount - done));
+    block.resize(n * rl);
+    src.read(h.pointDataOffset + done * rl, block.size(), block.data());
+    take(block.data(), n);
+    done += n;
+  }
+}
+
 }  // namespace
 
+Bounds lasRecordBounds(const std::string& in, const LasCopyOptions& options, Progress& progress) {
+  const LazFileSource file(in);
+  FileBytes src(file);
+  const las::Header h = las::parseHeader(src, in);
+  const int pf = h.pointFormatByte & 0x3F;
+  RecordStats stats;
+  std::vector<uint8_t> keep;
+  forEachRecordBlock(file, src, h, [&](const uint8_t* recs, size_t n) {
+    if (options.crop) {
+      n = cropRecords(recs, n, h.recordLength, h, options, keep);
+      recs = keep.data();
+    }
+    stats.add(recs, n, h.recordLength, pf >= 6);
+  }, progress);
+  Bounds b;
+  if (!stats.count) return b;
+  b.valid = true;
+  for (int k = 0; k < 3; ++k) {
+    b.min[k] = stats.lo[k] * h.scale[k] + h.offset[k];
+    b.max[k] = stats.hi[k] * h.scale[k] + h.offset[k];
+  }
+  return b;
+}
+
 uint64_t copyLasRecords(const std::string& in, const std::string& out, Progress& progress) {
+  return copyLasRecords(in, out, LasCopyOptions{}, progress);
+}
+
+uint64_t copyLasRecords(const std::string& in, const std::string& out, const LasCopyOptions& options,
+                        Progress& progress) {
   const LazFileSource file(in);
   FileBytes src(file);
   progress.check(0.0, "reading LAS header");
@@ -133,16 +209,6 @@ uint64_t copyLasRecords(const std::string& in, const std::string& out, Progress&
   const size_t rl = h.recordLength;
   const bool toLaz = fileExtension(out) == "laz";
 
-  LazInfo srcInfo;
-  if (h.compressed) {
-    const las::Vlr* v = nullptr;
-    for (const auto& x : h.vlrs)
-      if (!x.extended && isLaszip(x)) v = &x;
-    if (!v)
-      throwInput(in, "the point format is marked compressed but there is no LASzip VLR (laszip encoded, 22204)",
-                 "the file is damaged or not LAZ");
-    srcInfo = parseLazVlr(v->data.data(), v->data.size(), in);
-  }
   LazInfo outInfo;
   if (toLaz) outInfo = lazInfoForPointFormat(uint8_t(pf), uint16_t(rl));
 
@@ -190,25 +256,18 @@ uint64_t copyLasRecords(const std::string& in, const std::string& out, Progress&
       o.put(vlrs.data(), vlrs.size());
       std::unique_ptr<LazStreamWriter> laz;
       if (toLaz) laz = std::make_unique<LazStreamWriter>(f, out, outInfo, pointDataOffset);
+      std::vector<uint8_t> keep;
       const auto take = [&](const uint8_t* recs, size_t n) {
+        if (options.crop) {
+          n = cropRecords(recs, n, rl, h, options, keep);
+          recs = keep.data();
+        }
+        if (!n) return;
         stats.add(recs, n, rl, pf >= 6);
         if (laz) laz->add(recs, n);
         else o.put(recs, n * rl);
       };
-      if (h.compressed) {
-        decodeLazPoints(file, srcInfo, {h.pointDataOffset, h.pointCount, h.recordLength}, take, progress);
-      } else {
-        const size_t perBlock = std::max<size_t>(1, (size_t{1} << 20) / rl);
-        std::vector<uint8_t> block;
-        for (uint64_t done = 0; done < h.pointCount;) {
-          progress.check(double(done) / double(h.pointCount), "copying points");
-          const size_t n = size_t(std::min<uint64_t>(perBlock, h.pointCount - done));
-          block.resize(n * rl);
-          src.read(h.pointDataOffset + done * rl, block.size(), block.data());
-          take(block.data(), n);
-          done += n;
-        }
-      }
+      forEachRecordBlock(file, src, h, take, progress);
       if (laz) o.seekEnd(laz->finish());
 
       // EVLRs follow the points; a LAS 1.4 waveform EVLR keeps its place relative to them.
@@ -230,7 +289,9 @@ uint64_t copyLasRecords(const std::string& in, const std::string& out, Progress&
         o.copy(src, h.waveformStart, h.fileSize - h.waveformStart, buf);
       }
       points = stats.count;
-      patchHeader(header, h, pf, stats, evlrStart, evlrCount, waveformStart, out);
+      const std::array<double, 3> offset = {h.offset[0] - options.shift.x(), h.offset[1] - options.shift.y(),
+                                            h.offset[2] - options.shift.z()};
+      patchHeader(header, h, offset, pf, stats, evlrStart, evlrCount, waveformStart, out);
       if (fseeko(f, 0, SEEK_SET) != 0) throwProcessing(out, "cannot seek in " + tmp);
       o.put(header.data(), header.size());
     } catch (...) {

@@ -11,6 +11,7 @@
 #include "cropcloud/growth.h"
 #include "cropcloud/io.h"
 #include "cropcloud/project.h"
+#include "cropcloud/units.h"
 
 namespace cc {
 namespace {
@@ -151,8 +152,10 @@ void readGrowth(const Reader& r, const json& j, Project& p) {
 
 std::string projectToJson(const Project& p) {
   json j;
-  j["schema_version"] = Project::kSchemaVersion;
+  const bool units = std::any_of(p.mapUnits.begin(), p.mapUnits.end(), [](const std::string& u) { return !u.empty(); });
+  j["schema_version"] = units ? 2 : 1;
   j["maps"] = p.mapPaths;
+  if (units) j["map_units"] = p.mapUnits;
   j["offset"] = vec3(p.offset);
   json z = {{"mode", modeName(p.zref.mode)}};
   if (p.zref.mode == ZRef::Mode::Level) z["level_z"] = p.zref.levelZ;
@@ -217,26 +220,40 @@ Project projectFromJson(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and out_of_range for a number too large for a double
     r.fail(std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) r.fail("not a cropcloud project (the top level is not an object)");
   const json& version = r.at(j, "schema_version");
   if (!version.is_number_integer()) r.fail("'schema_version' is not an integer");
-  if (version.get<int>() > Project::kSchemaVersion || version.get<int>() < 1)
-    throwInput(source, "schema_version " + std::to_string(version.get<int>()) + " is not supported",
+  if (!version.is_number_unsigned() || version.get<uint64_t>() > uint64_t(Project::kSchemaVersion) ||
+      version.get<uint64_t>() < 1)
+    throwInput(source, "schema_version " + version.dump() + " is not supported",
                "this cropcloud reads versions up to " + std::to_string(Project::kSchemaVersion));
   Project p;
   for (const auto& m : r.array(j, "maps")) {
     if (!m.is_string()) r.fail("'maps' holds something that is not a path");
     p.mapPaths.push_back(m.get<std::string>());
   }
+  for (const auto& u : r.array(j, "map_units")) {
+    if (!u.is_string()) r.fail("'map_units' holds something that is not text");
+    const std::string name = u.get<std::string>();
+    if (!name.empty() && std::find(declarableUnitNames().begin(), declarableUnitNames().end(), name) ==
+                             declarableUnitNames().end())
+      r.fail("'map_units' holds '" + name + "', not one of mm, cm, m, ft, us-ft");
+    p.mapUnits.push_back(name);
+  }
+  if (p.mapUnits.size() > p.mapPaths.size())
+    r.fail("'map_units' has " + std::to_string(p.mapUnits.size()) + " units for " + std::to_string(p.mapPaths.size()) +
+           " maps");
+  if (!p.mapUnits.empty()) p.mapUnits.resize(p.mapPaths.size());
   if (j.contains("offset")) p.offset = r.vec<3>(j["offset"], "offset");
   if (j.contains("zref")) p.zref = readZRef(r, j["zref"]);
   for (const auto& t : r.array(j, "trees")) {
     TreeMark m;
     const double furrow = r.num(r.at(t, "furrow"), "trees.furrow");
-    if (furrow < 1 || furrow != std::floor(furrow)) r.fail("a tree's furrow is not a positive whole number");
+    if (furrow < 1 || furrow != std::floor(furrow) || furrow > std::numeric_limits<int>::max())
+      r.fail("a tree's furrow is not a positive whole number");
     m.furrow = static_cast<int>(furrow);
     m.centre = r.vec<2>(r.at(t, "centre"), "trees.centre");
     m.radiusM = r.num(r.at(t, "radius_m"), "trees.radius_m");
@@ -245,8 +262,12 @@ Project projectFromJson(const std::string& text, const std::string& source) {
     m.flagged = r.flag(t, "flagged");
     p.trees.push_back(m);
   }
-  if (j.contains("active_furrow")) p.activeFurrow = static_cast<int>(r.num(j["active_furrow"], "active_furrow"));
-  if (p.activeFurrow < 1) r.fail("'active_furrow' is not positive");
+  if (j.contains("active_furrow")) {
+    const double f = r.num(j["active_furrow"], "active_furrow");
+    if (f < 1 || f != std::floor(f) || f > std::numeric_limits<int>::max())
+      r.fail("'active_furrow' is not a positive whole number");
+    p.activeFurrow = static_cast<int>(f);
+  }
   if (j.contains("plot_grid") && !j["plot_grid"].is_null()) p.plotGridJson = j["plot_grid"].dump();
   for (const auto& s : r.array(j, "selections")) {
     p.selections.push_back({r.str(s, "name"), r.vec2s(r.at(s, "polygon"), "selections.polygon"), {}});

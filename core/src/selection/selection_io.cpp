@@ -1,6 +1,7 @@
 // The selection routine's JSON form (inside the .cropcloud project) and the statistics / plants CSV tables.
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -49,7 +50,8 @@ struct Reader {
   }
   size_t count(const json& j, const char* key, size_t dflt) const {
     const double v = num(j, key, double(dflt));
-    if (v < 0 || v != std::floor(v)) fail(std::string("'") + key + "' is not a whole number >= 0");
+    if (v < 0 || v != std::floor(v) || v > double(std::numeric_limits<int>::max()))
+      fail(std::string("'") + key + "' is not a whole number from 0 to " + std::to_string(std::numeric_limits<int>::max()));
     return static_cast<size_t>(v);
   }
   bool flag(const json& j, const char* key, bool dflt) const {
@@ -89,7 +91,7 @@ SelectionRoutine selectionRoutineFromJson(const std::string& text, const std::st
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     rd.fail(std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) rd.fail("not an object");
@@ -131,7 +133,7 @@ std::vector<double> selectionStatsPercentiles(const std::vector<NamedSelectionRe
   return {ps.begin(), ps.end()};
 }
 
-std::string selectionStatsCsv(const std::vector<NamedSelectionResult>& results) {
+std::string selectionStatsCsv(const std::vector<NamedSelectionResult>& results, const TableDigits& d) {
   const std::vector<double> ps = selectionStatsPercentiles(results);
   std::ostringstream os;
   os << "selection,n_points,ground,h_max,h_mean";
@@ -140,29 +142,30 @@ std::string selectionStatsCsv(const std::vector<NamedSelectionResult>& results) 
   for (const auto& n : results) {
     if (!n.result || !n.result->hasStats) continue;
     const HeightStats& s = n.result->stats;
-    os << csvField(n.name) << ',' << s.count << ',' << csvField(n.result->groundName) << ',' << num(s.maxM) << ','
-       << num(s.meanM);
+    os << csvField(n.name) << ',' << s.count << ',' << csvField(n.result->groundName) << ',' << num(s.maxM, d.length)
+       << ',' << num(s.meanM, d.length);
     for (double p : ps) {
       double v = NAN;
       for (size_t i = 0; i < s.percentiles.size(); ++i)
         if (s.percentiles[i] == p) v = s.valuesM[i];
-      os << ',' << num(v);
+      os << ',' << num(v, d.length);
     }
     os << '\n';
   }
   return os.str();
 }
 
-std::string selectionPlantsCsv(const std::vector<NamedSelectionResult>& results) {
+std::string selectionPlantsCsv(const std::vector<NamedSelectionResult>& results, const TableDigits& d) {
   std::ostringstream os;
   os << "selection,plant_id,x,y,z,n_points,height,crown_width,crown_area,hull_volume\n";
   for (const auto& n : results) {
     if (!n.result) continue;
     for (size_t k = 0; k < n.result->traits.size(); ++k) {
       const PlantTraits& t = n.result->traits[k];
-      os << csvField(n.name) << ',' << k + 1 << ',' << num(t.position.x(), 3) << ',' << num(t.position.y(), 3) << ','
-         << num(t.position.z(), 3) << ',' << t.points << ',' << num(t.heightM) << ',' << num(t.crownWidthM) << ','
-         << num(t.crownAreaM2, 5) << ',' << num(t.hullVolumeM3, 6) << '\n';
+      os << csvField(n.name) << ',' << k + 1 << ',' << num(t.position.x(), d.coordinate) << ','
+         << num(t.position.y(), d.coordinate) << ',' << num(t.position.z(), d.coordinate) << ',' << t.points << ','
+         << num(t.heightM, d.length) << ',' << num(t.crownWidthM, d.length) << ',' << num(t.crownAreaM2, d.area)
+         << ',' << num(t.hullVolumeM3, d.volume) << '\n';
     }
   }
   return os.str();
