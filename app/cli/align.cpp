@@ -1,5 +1,6 @@
 // cropcloud-cli align REF MAP --out ALIGNED.las: ICP (point-to-plane) of MAP onto REF from a coarse start, prints
-// the original-frame transform and the residual (JSON with --json) and writes MAP moved by it (issue 6).
+// the original-frame transform and the residual (JSON with --json) and writes MAP moved by it (issue 6). An
+// alignment that did not converge exits 3 and writes nothing unless --keep-unconverged (issue 14).
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -42,9 +43,9 @@ void addAlign(CLI::App& app, Runner& run) {
       "Align MAP to REF with point-to-plane ICP on ground and stable structures, write the aligned map\n"
       "(original coordinates) and print the transform (original frame, x' = R x + t) and the residual");
   struct Opts {
-    std::string ref, map, out;
+    std::string ref, map, out, units;
     double maxDistance = IcpParams{}.maxCorrespondenceM;
-    bool json = false;
+    bool json = false, keepUnconverged = false;
     std::vector<double> shift;
     std::string coarse = "none";
     std::vector<int> classes;
@@ -60,6 +61,9 @@ void addAlign(CLI::App& app, Runner& run) {
   cmd->add_option("--max-distance", o->maxDistance,
                   "Largest distance (m) at which a point is paired with the reference (default 0.5)");
   cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->add_flag("--keep-unconverged", o->keepUnconverged,
+                "Write the map even when ICP did not converge within --iterations (exit 0); by default such an "
+                "alignment is printed, nothing is written and the exit code is 3");
   cmd->add_option("--initial-shift", o->shift, "Known shift DX DY DZ (m) applied before ICP")->expected(3);
   cmd->add_option("--coarse", o->coarse,
                   "Coarse start before ICP: none (maps already within --max-distance), centroid (move the map's "
@@ -82,13 +86,14 @@ void addAlign(CLI::App& app, Runner& run) {
                   "Skip reference points whose neighbourhood is rougher than this PCA surface variation "
                   "(0.33 keeps all; ~0.05 keeps ground and smooth structures, drops canopy)");
   cmd->add_option("--iterations", o->iterations, "Maximum ICP iterations (default 60)");
+  addUnitsOption(*cmd, o->units);
   cmd->add_option("--sample-spacing", o->sampleSpacing,
                   "Thin the map to one point per voxel of this size (m) for ICP; 0 = every point (default 0.05)");
   cmd->callback([&run, o] {
     run = [o] {
       StderrProgress progress;
-      const Map ref = readMap(o->ref, progress);
-      const Map mov = readMap(o->map, progress);
+      const Map ref = readMapIn(o->ref, o->units, progress);
+      const Map mov = readMapIn(o->map, o->units, progress);
       if (ref.empty()) throwInput(o->ref, "the reference map holds no points");
       if (mov.empty()) throwInput(o->map, "the map to align holds no points");
       IcpParams p;
@@ -109,19 +114,23 @@ void addAlign(CLI::App& app, Runner& run) {
       const IcpResult r = alignIcp(ref, refSel, mov, movSel, p, progress);
       const Bounds b = originalBounds(ref);
       const Eigen::Vector3d pivot = 0.5 * (b.min + b.max);
-      writeMap(transformMap(mov, r.transform), o->out, {}, progress);
+      const bool write = r.converged || o->keepUnconverged;
+      if (write) writeMapOut(transformMap(mov, r.transform), o->out, progress);
       const nlohmann::json j = resultJson(r, pivot);
       if (o->json) {
         std::cout << std::setprecision(12) << j.dump(2) << "\n";
       } else {
-        std::cout << std::fixed << std::setprecision(10) << "transform (original frame, x' = R x + t):\n";
+        // Every entry and shift in full: pasted back, they must move the map exactly as here.
+        std::cout << "transform (original frame, x' = R x + t):\n";
         for (int i = 0; i < 4; ++i)
-          std::cout << "  " << r.transform(i, 0) << " " << r.transform(i, 1) << " " << r.transform(i, 2) << " "
-                    << r.transform(i, 3) << "\n";
-        std::cout << std::setprecision(4) << "rotation: roll " << double(j["rotation_deg"]["roll"]) << " pitch "
-                  << double(j["rotation_deg"]["pitch"]) << " yaw " << double(j["rotation_deg"]["yaw"]) << " deg\n"
-                  << "shift at the reference's centre: " << double(j["shift_at_pivot_m"][0]) << " "
-                  << double(j["shift_at_pivot_m"][1]) << " " << double(j["shift_at_pivot_m"][2]) << " m\n"
+          std::cout << "  " << exact(r.transform(i, 0)) << " " << exact(r.transform(i, 1)) << " "
+                    << exact(r.transform(i, 2)) << " " << exact(r.transform(i, 3)) << "\n";
+        std::cout << std::fixed << std::setprecision(4) << "rotation: roll " << double(j["rotation_deg"]["roll"])
+                  << " pitch " << double(j["rotation_deg"]["pitch"]) << " yaw " << double(j["rotation_deg"]["yaw"])
+                  << " deg\n"
+                  << "shift at the reference's centre (" << exact(pivot.x()) << " " << exact(pivot.y()) << " "
+                  << exact(pivot.z()) << "): " << exact(j["shift_at_pivot_m"][0].get<double>()) << " "
+                  << exact(j["shift_at_pivot_m"][1].get<double>()) << " " << exact(j["shift_at_pivot_m"][2].get<double>()) << " m\n"
                   << "residual RMS " << r.rmsM << " m (before " << r.initialRmsM << " m), inliers "
                   << r.inlierFraction * 100 << " % of " << r.samples << " samples, " << r.iterations
                   << " iterations" << (r.converged ? "" : " (not converged)") << "\n";
@@ -129,7 +138,15 @@ void addAlign(CLI::App& app, Runner& run) {
       if (r.constraint < 1e-3)
         std::cerr << "warning: the data do not constrain every direction (constraint " << r.constraint
                   << "): a flat field cannot fix x, y or the heading, which were left as they started\n";
-      std::cerr << "wrote " << mov.size() << " points to " << o->out << "\n";
+      if (!write) {
+        std::cerr << "cropcloud-cli: the alignment did not converge in " << r.iterations
+                  << " iterations: nothing written to " << o->out
+                  << " (raise --iterations, give a closer --initial-shift or --coarse start, or --keep-unconverged "
+                     "to write it anyway)\n";
+        return kFailed;
+      }
+      std::cerr << "wrote " << mov.size() << " points to " << o->out << (r.converged ? "" : " (not converged)")
+                << "\n";
       return kOk;
     };
   });

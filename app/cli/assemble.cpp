@@ -94,6 +94,7 @@ struct Opts {
   double frameRate = 0, startTime = 0, speed = 0, voxel = 0;
   std::string axis = "x", origin = "0,0,0", heading = "0,0,0";
   bool ignorePointTimes = false, json = false;
+  std::string units;  // of the --blocks maps
   Scan2dParams scan;
   BlockStitchParams block;
   std::string blockAxis = "x";
@@ -107,7 +108,7 @@ int runAssemble(const Opts& o) {
   Map map;
   if (!o.blocks.empty()) {
     std::vector<Map> blocks;
-    for (const auto& b : o.blocks) blocks.push_back(readMap(b, progress));
+    for (const auto& b : o.blocks) blocks.push_back(readMapIn(b, o.units, progress));
     BlockStitchParams p = o.block;
     p.axis = parseAxis(o.blockAxis, "--block-axis");
     p.voxelM = o.voxel;
@@ -156,7 +157,7 @@ int runAssemble(const Opts& o) {
     summary["sensors"] = sensors.size();
     map = assembleFrames(sensors, motion, {o.voxel}, progress);
   }
-  writeMap(map, o.out, {}, progress);
+  writeMapOut(map, o.out, progress);
   const Bounds b = originalBounds(map);
   summary["points"] = map.size();
   summary["out"] = o.out;
@@ -209,6 +210,7 @@ void addAssemble(CLI::App& app, Runner& run) {
   bl->add_option("--max-distance", o->block.icp.maxCorrespondenceM, "ICP pairing distance after the coarse shift (m; default 0.10)");
   cmd->add_option("--voxel", o->voxel, "Voxel down-sampling of the result: one centroid per S x S x S voxel (m)");
   cmd->add_flag("--json", o->json, "Print a JSON summary (points, bounds, per-block ICP residuals)");
+  addUnitsOption(*bl, o->units);
   cmd->callback([&run, o] { run = [o] { return runAssemble(*o); }; });
 }
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -48,5 +49,34 @@ int guarded(const std::function<int()>& body) {
     return kFailed;
   }
 }
+
+void addUnitsOption(CLI::App& cmd, std::string& units) {
+  cmd.add_option("--units", units,
+                 "Unit of maps that cannot say theirs (PLY, PCD, ASCII, LAS without a CRS unit): mm, cm, m, ft, "
+                 "us-ft. The map is converted to metres on read; parameters, tables and written maps are then in "
+                 "metres. A file whose CRS names another unit is refused")
+      ->check(CLI::IsMember(declarableUnitNames()));
+}
+
+Map readMapIn(const std::string& path, const std::string& units, Progress& progress) {
+  ReadOptions o;
+  o.units = units;
+  return readMap(path, o, progress);
+}
+
+WriteReport writeMapOut(const Map& map, const std::string& path, Progress& progress) {
+  const WriteReport r = writeMap(map, path, {}, progress);
+  if (r.las && !r.quantization.note.empty()) std::cerr << "warning: " << path << ": " << r.quantization.note << "\n";
+  return r;
+}
+
+std::string exact(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// The spacing the desktop app measures on opening a map, so `run` and the GUI print the same digits.
+TableDigits tableDigitsOf(const Map& map) { return tableDigits(medianPointSpacing(map)); }
 
 }  // namespace cc::cli

@@ -4,7 +4,9 @@
 #include <functional>
 #include <string>
 
+#include "cropcloud/io.h"
 #include "cropcloud/progress.h"
+#include "cropcloud/units.h"
 
 namespace cc::cli {
 
@@ -25,6 +27,18 @@ class StderrProgress : public Progress {
 
 // Runs body, mapping cc::Error and other exceptions to one line on stderr and an exit code.
 int guarded(const std::function<int()>& body);
+
+// --units UNIT on a subcommand that reads maps: the unit of files that cannot say theirs (units.h); maps are then
+// converted to metres on read, and every parameter and table of the subcommand is in metres.
+void addUnitsOption(CLI::App& cmd, std::string& units);
+// readMap with the declared unit ("" = none): the one way subcommands read maps.
+Map readMapIn(const std::string& path, const std::string& units, Progress& progress);
+// writeMap, telling on stderr what a LAS output could not keep (LasQuantization::note).
+WriteReport writeMapOut(const Map& map, const std::string& path, Progress& progress);
+// A number as the shortest text that reads back to the same double (coordinates, shifts: they must round-trip).
+std::string exact(double v);
+// The decimals a table of this map prints (tableDigits of its point spacing).
+TableDigits tableDigitsOf(const Map& map);
 
 // Every subcommand registers itself here: add options to the subcommand and set `run`.
 using Runner = std::function<int()>;

@@ -54,7 +54,7 @@ std::vector<Eigen::Vector2d> readPolygon(const std::string& path) {
 void addGround(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("ground", "Fit a ground model; write the map with class 2 (ground) / 1 (other)");
   struct Opts {
-    std::string in, out, method = "auto", polygon;
+    std::string in, out, method = "auto", polygon, units;
     RansacPlaneParams ransac;
     LocalGroundParams local;
     WeightedSumParams ws;
@@ -78,10 +78,11 @@ void addGround(CLI::App& app, Runner& run) {
   cmd->add_option("--polygon", o->polygon, "perimeter: GeoJSON polygon of the sward (original coordinates)");
   cmd->add_option("--band", o->perimeter.bandM, "perimeter: band width outside the polygon (m)")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print method, points, ground_points, residual_rms and the plane as JSON");
+  addUnitsOption(*cmd, o->units);
   cmd->callback([&run, o] {
     run = [o] {
       StderrProgress progress;
-      Map m = readMap(o->in, progress);
+      Map m = readMapIn(o->in, o->units, progress);
       if (m.empty()) throwInput(o->in, "the map holds no points");
       const Indices all = allIndices(m);
       GroundModel g;
@@ -101,7 +102,7 @@ void addGround(CLI::App& app, Runner& run) {
       }
       m.classification.resize(m.size());
       for (size_t i = 0; i < m.size(); ++i) m.classification[i] = g.isGround[i] ? 2 : 1;
-      writeMap(m, o->out, {}, progress);
+      writeMapOut(m, o->out, progress);
       if (o->json) {
         nlohmann::json j;
         j["method"] = g.method;

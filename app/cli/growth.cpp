@@ -55,7 +55,7 @@ void addGrowth(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("growth", "Heights and growth of the same regions over several dated maps (seed 000)");
   struct Opts {
     std::vector<std::string> maps;
-    std::string region, grid, dates, table, hand, comparison, ground = "auto";
+    std::string region, grid, dates, table, hand, comparison, ground = "auto", units;
     std::string percentiles = "50,75,90,95,97.5,99,99.5";
     double perimeterWidth = PastureGrowthParams{}.perimeterWidthM;
   };
@@ -74,6 +74,7 @@ void addGrowth(CLI::App& app, Runner& run) {
   cmd->add_option("--hand", o->hand, "Hand-measured mean height per map, m (seed 000 table 4.3's first row)");
   cmd->add_option("--comparison", o->comparison, "With --hand: percent difference per statistic (seed 000 table 4.5)");
   cmd->add_option("--table", o->table, "Output CSV: region_id,map,date,statistic,height,growth")->required();
+  addUnitsOption(*cmd, o->units);
   cmd->callback([&run, cmd, o] {
     run = [cmd, o]() -> int {
       if (o->region.empty() && o->grid.empty())
@@ -84,6 +85,7 @@ void addGrowth(CLI::App& app, Runner& run) {
         throwUsage("--hand/--comparison", "give both --hand H1,H2,... and --comparison OUT.csv, or neither");
       GrowthRequest req;
       req.mapPaths = o->maps;
+      if (!o->units.empty()) req.mapUnits.assign(o->maps.size(), o->units);
       if (!o->dates.empty()) req.dates = splitList(o->dates);
       const std::vector<double> pct = parseNumberList(o->percentiles, "--percentiles");
       std::vector<double> hand;

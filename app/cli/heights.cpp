@@ -20,7 +20,7 @@ namespace cc::cli {
 void addHeights(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("heights", "Height statistics above ground per polygon of a GeoJSON file");
   struct Opts {
-    std::string map, regions, grid, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5";
+    std::string map, regions, grid, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5", units;
     double potHeight = 0;
     bool perRegion = false;
   };
@@ -36,6 +36,7 @@ void addHeights(CLI::App& app, Runner& run) {
   cmd->add_option("--percentiles", o->percentiles, "Comma-separated percentiles in [0, 100]")->capture_default_str();
   cmd->add_option("--pot-height", o->potHeight, "Subtract a known pot height from every height (seed 001), m");
   cmd->add_option("--table", o->table, "Output CSV")->required();
+  addUnitsOption(*cmd, o->units);
   cmd->callback([&run, o] {
     run = [o]() -> int {
       if (!o->grid.empty()) {
@@ -43,6 +44,7 @@ void addHeights(CLI::App& app, Runner& run) {
         t.ground = o->ground;
         t.percentiles = parseNumberList(o->percentiles, "--percentiles");
         t.table = o->table;
+        t.units = o->units;
         return runHeightsFromGrid(o->map, o->grid, t);
       }
       if (o->regions.empty()) throwUsage("--regions", "give --regions REGIONS.geojson or --grid GRID.json");
@@ -51,7 +53,7 @@ void addHeights(CLI::App& app, Runner& run) {
       hp.percentiles = parseNumberList(o->percentiles, "--percentiles");
       hp.potHeightM = o->potHeight;
       const std::vector<Region> regions = readGeoJsonRegions(o->regions);
-      const Map m = readMap(o->map, progress);
+      const Map m = readMapIn(o->map, o->units, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
       GroundModel whole;
       if (!o->perRegion) whole = fitGroundByName(m, allIndices(m), o->ground, progress);
@@ -59,18 +61,19 @@ void addHeights(CLI::App& app, Runner& run) {
       for (double p : hp.percentiles) header.push_back(percentileColumnName(p));
       std::vector<std::vector<std::string>> rows;
       size_t empty = 0;
+      const TableDigits d = tableDigitsOf(m);
       auto row = [&](const Region& region, const HeightStats& s, const GroundModel* g) {
         std::vector<std::string> out = {region.id, std::to_string(s.count)};
         const Eigen::Vector2d c = regionCentroid(region) - m.offset.head<2>();
-        out.push_back(g ? num(g->groundZAt(c.x(), c.y()) + m.offset.z(), 4) : "");
+        out.push_back(g ? num(g->groundZAt(c.x(), c.y()) + m.offset.z(), d.length) : "");
         if (s.count == 0) {
           ++empty;
           out.resize(header.size());
           return out;
         }
-        out.push_back(num(s.maxM));
-        out.push_back(num(s.meanM));
-        for (double v : s.valuesM) out.push_back(num(v));
+        out.push_back(num(s.maxM, d.length));
+        out.push_back(num(s.meanM, d.length));
+        for (double v : s.valuesM) out.push_back(num(v, d.length));
         return out;
       };
       if (!o->perRegion) {

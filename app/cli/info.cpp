@@ -11,19 +11,29 @@
 namespace cc::cli {
 namespace {
 
-// Local coordinates are floats, so bounds carry float noise below 0.1 mm at field extents; round it away so
-// the figures read like the file header's.
-double tidy(double v) { return std::round(v * 1e4) / 1e4; }
+// Local coordinates are floats: a bound is printed with the fewest decimals (3 to 9) that still read back to the
+// float the map holds, as the CSV writer does, so float noise goes and a plant scan's 0.01 mm stay.
+double tidy(float local, double offset) {
+  const double v = double(local) + offset;
+  for (int decimals = 3; decimals <= 9; ++decimals) {
+    const double p = std::pow(10.0, decimals);
+    const double r = std::round(v * p) / p;
+    if (static_cast<float>(r - offset) == local) return r;
+  }
+  return v;
+}
 
 nlohmann::json describe(const Map& m) {
   nlohmann::json j;
-  const Bounds b = originalBounds(m);
+  const Bounds b = localBounds(m);
   j["file"] = m.sourcePath;
   j["points"] = static_cast<uint64_t>(m.size());
   j["dropped_invalid"] = m.droppedInvalid;
   if (b.valid)
-    j["bounds"] = {{"min", {tidy(b.min.x()), tidy(b.min.y()), tidy(b.min.z())}},
-                   {"max", {tidy(b.max.x()), tidy(b.max.y()), tidy(b.max.z())}}};
+    j["bounds"] = {{"min", {tidy(float(b.min.x()), m.offset.x()), tidy(float(b.min.y()), m.offset.y()),
+                            tidy(float(b.min.z()), m.offset.z())}},
+                   {"max", {tidy(float(b.max.x()), m.offset.x()), tidy(float(b.max.y()), m.offset.y()),
+                            tidy(float(b.max.z()), m.offset.z())}}};
   else
     j["bounds"] = nullptr;
   j["offset"] = {m.offset.x(), m.offset.y(), m.offset.z()};
@@ -51,6 +61,11 @@ nlohmann::json describe(const Map& m) {
   }
   j["classification"] = cls;
   j["crs"] = m.crs.empty() ? nlohmann::json(nullptr) : nlohmann::json(m.crs);
+  // The file's unit, where it came from, and the unit bounds and offset are given in (metres once converted).
+  const MapUnitInfo u = mapUnitInfo(m);
+  j["unit"] = {{"file", u.fileUnit.symbol}, {"name", u.fileUnit.name}, {"metres", u.fileUnit.metres},
+               {"source", u.source}, {"coordinates", u.heldSymbol}};
+  if (m.lasScale.minCoeff() > 0) j["las_scale"] = {m.lasScale.x(), m.lasScale.y(), m.lasScale.z()};
   return j;
 }
 
@@ -66,13 +81,17 @@ void printText(const nlohmann::json& j) {
   if (!j["bounds"].is_null()) {
     const auto& mn = j["bounds"]["min"];
     const auto& mx = j["bounds"]["max"];
-    char line[256];
-    std::snprintf(line, sizeof line, "bounds min:      %.3f %.3f %.3f\nbounds max:      %.3f %.3f %.3f\n",
-                  mn[0].get<double>(), mn[1].get<double>(), mn[2].get<double>(), mx[0].get<double>(),
-                  mx[1].get<double>(), mx[2].get<double>());
-    std::cout << line;
+    std::cout << "bounds min:      " << exact(mn[0]) << " " << exact(mn[1]) << " " << exact(mn[2]) << "\n"
+              << "bounds max:      " << exact(mx[0]) << " " << exact(mx[1]) << " " << exact(mx[2]) << "\n";
   }
   std::cout << "offset:          " << j["offset"][0] << " " << j["offset"][1] << " " << j["offset"][2] << "\n";
+  const auto& u = j["unit"];
+  const std::string source = u["source"].get<std::string>();
+  std::cout << "unit:            " << u["name"].get<std::string>() << " ("
+            << (source == "crs" ? "from the CRS" : source == "declared" ? "declared with --units" : "assumed: nothing says")
+            << ")";
+  if (u["coordinates"] != u["file"]) std::cout << ", converted to " << u["coordinates"].get<std::string>();
+  std::cout << "\n";
   std::cout << "attributes:      ";
   for (const auto& a : j["attributes"]) std::cout << a.get<std::string>() << " ";
   std::cout << "\n";
@@ -91,12 +110,14 @@ void addInfo(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("info", "Describe a map: point count, bounds, offset, attributes, CRS");
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto units = std::make_shared<std::string>();
   cmd->add_option("MAP", *path, "Point-cloud file")->required();
   cmd->add_flag("--json", *json, "Print one JSON object");
-  cmd->callback([&run, path, json] {
-    run = [path, json] {
+  addUnitsOption(*cmd, *units);
+  cmd->callback([&run, path, json, units] {
+    run = [path, json, units] {
       StderrProgress progress;
-      const Map m = readMap(*path, progress);
+      const Map m = readMapIn(*path, *units, progress);
       const nlohmann::json j = describe(m);
       if (*json)
         std::cout << j.dump(2) << "\n";

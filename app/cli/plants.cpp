@@ -21,7 +21,7 @@ namespace cc::cli {
 void addPlants(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("plants", "Detect single plants and measure height, crown width, area, volume");
   struct Opts {
-    std::string map, table, ground = "auto";
+    std::string map, table, ground = "auto", units;
     double tolerance = 0.075, plantingDistance = 0, potHeight = 0, minHeight = -1;
     size_t minPoints = 5, maxPoints = 0;
     int kmeans = 0;
@@ -43,6 +43,7 @@ void addPlants(CLI::App& app, Runner& run) {
                   "Canopy = points higher than this above ground, m (default: pot height + 0.02, else 0.05)");
   cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
   cmd->add_option("--table", o->table, "Output CSV")->required();
+  addUnitsOption(*cmd, o->units);
   cmd->callback([&run, o] {
     run = [o] {
       StderrProgress progress;
@@ -55,7 +56,7 @@ void addPlants(CLI::App& app, Runner& run) {
       if (o->stemPeaks && o->plantingDistance <= 0)
         throwUsage("--stem-peaks", "needs --planting-distance (the nominal in-row distance, m)");
       if (o->stemPeaks && o->kmeans > 0) throwUsage("--stem-peaks", "cannot be combined with --kmeans");
-      const Map m = readMap(o->map, progress);
+      const Map m = readMapIn(o->map, o->units, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
       const GroundModel g = fitGroundByName(m, allIndices(m), o->ground, progress);
       const double minH = o->minHeight >= 0 ? o->minHeight : (o->potHeight > 0 ? o->potHeight + 0.02 : 0.05);
@@ -111,13 +112,14 @@ void addPlants(CLI::App& app, Runner& run) {
         positions.push_back((stemPositions.empty() ? traits[k].position : stemPositions[k]).head<2>());
       const PlantOrder order = plantsAlongRows(positions);
       std::vector<std::vector<std::string>> rows;
+      const TableDigits d = tableDigitsOf(m);
       for (size_t n = 0; n < order.order.size(); ++n) {
         const size_t k = order.order[n];
         const PlantTraits& t = traits[k];
         const Eigen::Vector3d& at = stemPositions.empty() ? t.position : stemPositions[k];
-        rows.push_back({std::to_string(n + 1), num(at.x(), 3), num(at.y(), 3), num(t.position.z(), 3),
-                        std::to_string(t.points), num(t.heightM), num(t.crownWidthM), num(t.crownAreaM2, 5),
-                        num(t.hullVolumeM3, 6)});
+        rows.push_back({std::to_string(n + 1), num(at.x(), d.coordinate), num(at.y(), d.coordinate),
+                        num(t.position.z(), d.coordinate), std::to_string(t.points), num(t.heightM, d.length),
+                        num(t.crownWidthM, d.length), num(t.crownAreaM2, d.area), num(t.hullVolumeM3, d.volume)});
       }
       writeCsvRows(o->table,
                    {"plant_id", "x", "y", "z", "n_points", "height", "crown_width", "crown_area", "hull_volume"}, rows);

@@ -14,6 +14,7 @@ struct PlotTableOptions {
   double groundRing = PlotMeasureParams{}.groundRingM;  // ground between plots the plot plane is fitted to, m
   std::vector<double> percentiles{50, 75, 90, 95, 97.5, 99, 99.5};
   std::string design, table, longTable, geojson;
+  std::string units;  // --units of the map (cli/common.h)
 };
 
 // Adds --ground, --plot-ground, --ground-ring, --percentiles, --design, --long, --geojson (not --table: the caller owns it).

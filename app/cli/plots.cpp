@@ -65,7 +65,7 @@ void writePlotTables(PlotTable& table, const PlotTableOptions& o) {
 int runHeightsFromGrid(const std::string& mapPath, const std::string& gridPath, const PlotTableOptions& o) {
   StderrProgress progress;
   const PlotGrid grid = readPlotGrid(gridPath);
-  const Map map = readMap(mapPath, progress);
+  const Map map = readMapIn(mapPath, o.units, progress);
   const GroundModel ground = fitGroundByName(map, allIndices(map), o.ground, progress);
   PlotTable table = measurePlots(map, grid, ground, measureParams(o), progress);
   writePlotTables(table, o);
@@ -105,6 +105,7 @@ void addPlots(CLI::App& app, Runner& run) {
   cmd->add_option("--table", o->table.table, "Per-plot CSV")->required();
   cmd->add_flag("--json", o->json, "Print the detection summary as JSON");
   addPlotTableOptions(*cmd, o->table);
+  addUnitsOption(*cmd, o->table.units);
   cmd->callback([&run, o] {
     run = [o] {
       if ((o->rows > 0) != (o->cols > 0)) throwUsage("--rows/--cols", "give both --rows and --cols, or neither");
@@ -116,7 +117,7 @@ void addPlots(CLI::App& app, Runner& run) {
       dp.startCorner = parseStartCorner(o->startCorner);
       dp.kmeansSeed = o->seed;
       StderrProgress progress;
-      const Map map = readMap(o->map, progress);
+      const Map map = readMapIn(o->map, o->table.units, progress);
       const GroundModel ground = fitGroundByName(map, allIndices(map), o->table.ground, progress);
       const PlotDetection det = detectPlots(map, ground, dp, progress);
       writePlotGrid(det.grid, o->gridOut);

@@ -80,7 +80,8 @@ void addRun(CLI::App& app, Runner& run) {
         throwInput(o->project, "the project holds no trees, no plot grid, no annotation, no analysed selection and no "
                                "dated maps with a growth region: there is nothing to compute");
       const std::string mapPath = resolveMapPath(p.mapPaths.front(), o->project);
-      const Map m = readMap(mapPath, progress);
+      const Map m = readMapIn(mapPath, p.mapUnits.empty() ? std::string() : p.mapUnits.front(), progress);
+      const TableDigits digits = tableDigitsOf(m);
       if (m.empty()) throwInput(mapPath, "the map holds no points");
       std::error_code ec;
       fs::create_directories(o->out, ec);
@@ -113,13 +114,16 @@ void addRun(CLI::App& app, Runner& run) {
         for (size_t k = 0; k < in.size(); ++k) notesOf[{in[k].furrow, in[k].tree}] = &byTree[k];
         for (const TreeResult& t : res.trees) {
           const AnnotationColumns& n = *notesOf.at({t.furrow, t.tree});
-          rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), 3),
-                          num(t.centre.y(), 3), num(t.radiusM), num(t.canopyHeightM), num(t.crownDiameterM),
-                          num(t.crownDiameterPointsM), num(t.treeToTreeM), n.labels, n.note, n.flag});
+          rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), digits.coordinate),
+                          num(t.centre.y(), digits.coordinate), num(t.radiusM, digits.length),
+                          num(t.canopyHeightM, digits.length), num(t.crownDiameterM, digits.length),
+                          num(t.crownDiameterPointsM, digits.length), num(t.treeToTreeM, digits.length), n.labels,
+                          n.note, n.flag});
         }
         for (const FurrowResult& f : res.furrows)
-          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM),
-                           num(f.meanCrownDiameterM), num(f.meanTreeToTreeM), num(f.furrowToNextM)});
+          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM, digits.length),
+                           num(f.meanCrownDiameterM, digits.length), num(f.meanTreeToTreeM, digits.length),
+                           num(f.furrowToNextM, digits.length)});
         const std::string treesPath = (fs::path(o->out) / "trees.csv").string();
         const std::string furrowsPath = (fs::path(o->out) / "furrows.csv").string();
         writeCsvRows(treesPath,
@@ -176,8 +180,8 @@ void addRun(CLI::App& app, Runner& run) {
         }
         const std::string statsPath = (fs::path(o->out) / "selection_stats.csv").string();
         const std::string plantsPath = (fs::path(o->out) / "selection_plants.csv").string();
-        writeTextFile(statsPath, selectionStatsCsv(named));
-        writeTextFile(plantsPath, selectionPlantsCsv(named));
+        writeTextFile(statsPath, selectionStatsCsv(named, digits));
+        writeTextFile(plantsPath, selectionPlantsCsv(named, digits));
         size_t statsRows = 0, plantRows = 0;
         for (const SelectionResult& r : results) statsRows += r.hasStats, plantRows += r.traits.size();
         report("selection statistics", statsPath, statsRows);

@@ -50,7 +50,7 @@ GroundModel zrefFromPoints(const Map& m, const CsvTable& t) {
 void addTrees(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("trees", "Orchard canopy height, crown diameter, tree and furrow spacing (seed 002)");
   struct Opts {
-    std::string map, centres, zrefPoints, ground, table, furrows;
+    std::string map, centres, zrefPoints, ground, table, furrows, units;
     double zref = 0;
     double canopyMin = 0.3;
   };
@@ -67,12 +67,13 @@ void addTrees(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--table", o->table, "Output CSV, one row per tree")->required();
   cmd->add_option("--furrows", o->furrows, "Output CSV, one row per furrow");
+  addUnitsOption(*cmd, o->units);
   cmd->callback([&run, o, zr, zp] {
     const bool level = zr->count() > 0, picks = zp->count() > 0;
     run = [o, level, picks] {
       StderrProgress progress;
       const CsvTable centres = readCsvTable(o->centres);
-      const Map m = readMap(o->map, progress);
+      const Map m = readMapIn(o->map, o->units, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
       std::vector<TreeInput> in;
       for (size_t r = 0; r < centres.rows.size(); ++r) {
@@ -94,14 +95,16 @@ void addTrees(CLI::App& app, Runner& run) {
       else
         zref = fitGroundByName(m, allIndices(m), o->ground.empty() ? "auto" : o->ground, progress);
       const XYGridIndex index(m);
+      const TableDigits d = tableDigitsOf(m);
       TreeParams tp;
       tp.canopyMinHeightM = o->canopyMin;
       const OrchardResult res = measureOrchard(m, index, in, zref, tp, progress);
       std::vector<std::vector<std::string>> rows;
       for (const TreeResult& t : res.trees)
-        rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), 3), num(t.centre.y(), 3),
-                        num(t.radiusM), num(t.canopyHeightM), num(t.crownDiameterM), num(t.crownDiameterPointsM),
-                        num(t.treeToTreeM)});
+        rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), d.coordinate),
+                        num(t.centre.y(), d.coordinate), num(t.radiusM, d.length), num(t.canopyHeightM, d.length),
+                        num(t.crownDiameterM, d.length), num(t.crownDiameterPointsM, d.length),
+                        num(t.treeToTreeM, d.length)});
       writeCsvRows(o->table,
                    {"furrow", "tree", "x", "y", "radius", "canopy_height", "crown_diameter", "crown_diameter_points",
                     "tree_to_tree"},
@@ -109,8 +112,9 @@ void addTrees(CLI::App& app, Runner& run) {
       if (!o->furrows.empty()) {
         std::vector<std::vector<std::string>> frows;
         for (const FurrowResult& f : res.furrows)
-          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM),
-                           num(f.meanCrownDiameterM), num(f.meanTreeToTreeM), num(f.furrowToNextM)});
+          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM, d.length),
+                           num(f.meanCrownDiameterM, d.length), num(f.meanTreeToTreeM, d.length),
+                           num(f.furrowToNextM, d.length)});
         writeCsvRows(o->furrows,
                      {"furrow", "n_trees", "mean_canopy_height", "mean_crown_diameter", "mean_tree_to_tree",
                       "furrow_to_next"},

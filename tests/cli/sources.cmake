@@ -23,4 +23,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_trees_real.cpp
   cli/test_cli_plants.cpp
   cli/test_cli_trees.cpp
+  cli/test_cli_units.cpp
 )

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/register_util.h"
@@ -84,7 +85,10 @@ TEST(CliAlign, GroundOfAGrowingCropAlignsWhereEveryPointIsBiased) {
   cc::writeMap(cc::test::movedMap(cc::test::originalPoints(week6), motion), dir + "/week6.las");
   auto residualOf = [&](const std::string& extra, double& dz, double& tiltDeg) {
     std::string out;
-    ASSERT_EQ(runCli(dir, "align " + dir + "/week1.las " + dir + "/week6.las --out " + dir + "/a.las --json " + extra,
+    // On flat ground x, y and the heading are unconstrained and ICP keeps sliding along them past 60 iterations:
+    // it does not converge (exit 3 without --keep-unconverged); only z, roll and pitch are checked here.
+    ASSERT_EQ(runCli(dir, "align " + dir + "/week1.las " + dir + "/week6.las --out " + dir + "/a.las --json "
+                              "--keep-unconverged " + extra,
                      out), 0)
         << slurpFile(dir + "/err.txt");
     const auto j = nlohmann::json::parse(out);
@@ -121,6 +125,37 @@ TEST(CliAlign, ExitCodes) {
   EXPECT_FALSE(std::ifstream(dir + "/a.las").good());
   // --classes on maps without classification is bad input.
   EXPECT_EQ(runCli(dir, "align " + s.ref + " " + s.moving + " --out " + dir + "/a.las --classes 2", out), 2);
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 14: "(not converged)" used to exit 0 with the unconverged map written. One iteration cannot undo the
+// scene's 1.5 degrees and 0.3 m: exit 3, nothing written; --keep-unconverged writes it and exits 0. The text output
+// prints every transform entry in full (it round-trips).
+TEST(CliAlign, AnAlignmentThatDidNotConvergeWritesNothingUnlessAsked) {
+  const std::string dir = cc::test::scratchDir("cli_align_unconverged");
+  const Scene s = writeScene(dir);
+  std::string out;
+  const std::string base = "align " + s.ref + " " + s.moving + " --out " + dir + "/a.las --max-distance 1 --iterations 1";
+  EXPECT_EQ(runCli(dir, base, out), 3) << slurpFile(dir + "/err.txt");
+  EXPECT_FALSE(std::ifstream(dir + "/a.las").good()) << "nothing written";
+  EXPECT_NE(slurpFile(dir + "/err.txt").find("did not converge"), std::string::npos);
+  ASSERT_EQ(runCli(dir, base + " --keep-unconverged --json", out), 0) << slurpFile(dir + "/err.txt");
+  EXPECT_FALSE(nlohmann::json::parse(out)["converged"].get<bool>());
+  EXPECT_TRUE(std::ifstream(dir + "/a.las").good());
+  // Converged, the text transform reads back to the JSON's doubles exactly.
+  ASSERT_EQ(runCli(dir, "align " + s.ref + " " + s.moving + " --out " + dir + "/b.las --max-distance 1 --json", out), 0);
+  const auto j = nlohmann::json::parse(out);
+  ASSERT_EQ(runCli(dir, "align " + s.ref + " " + s.moving + " --out " + dir + "/b.las --max-distance 1", out), 0);
+  std::istringstream text(out.substr(out.find(":\n") + 2));
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      double v = 0;
+      text >> v;
+      EXPECT_EQ(v, j["transform"][r][c].get<double>()) << r << "," << c;
+    }
 }
 
 }  // namespace

@@ -89,12 +89,19 @@ TEST(CliLaz, ConvertLazToLasToLazKeepsEveryPoint) {
   EXPECT_EQ(ja["classification"], jb["classification"]);
   EXPECT_TRUE(ja["laz"].is_null());
   EXPECT_EQ(jb["laz"]["compressor"], 3);  // a plain convert keeps point format 7: point14 codecs
-  // With a processing option the map is written anew: LAS 1.2 unless 1.4 is needed, so point10 codecs.
+  // --crop keeps whole records too (issue 14): point format 7 and its point14 codecs stay.
   const std::string cropped = (dir / "c.laz").string();
   ASSERT_EQ(cli("convert '" + las + "' '" + cropped + "' --crop -1e9 -1e9 1e9 1e9", dir).code, 0);
   const auto jc = nlohmann::json::parse(cli("info --json '" + cropped + "'", dir).out);
   EXPECT_EQ(jc["points"], 110000);
-  EXPECT_EQ(jc["laz"]["compressor"], 2);
+  EXPECT_EQ(jc["point_format"], 7);
+  EXPECT_EQ(jc["laz"]["compressor"], 3);
+  // A voxel grid writes the map anew: LAS 1.2 unless 1.4 is needed, so point10 codecs; on the source's LAS scale.
+  const std::string voxel = (dir / "v.laz").string();
+  ASSERT_EQ(cli("convert '" + las + "' '" + voxel + "' --voxel 1", dir).code, 0);
+  const auto jv = nlohmann::json::parse(cli("info --json '" + voxel + "'", dir).out);
+  EXPECT_EQ(jv["laz"]["compressor"], 2);
+  EXPECT_EQ(jv["las_scale"], ja["las_scale"]);
 }
 
 TEST(CliLaz, DamagedLazExitsTwoWithOneLine) {
