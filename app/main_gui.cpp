@@ -4,11 +4,13 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 #include "DocumentController.h"
@@ -29,6 +31,8 @@ int screenshot(cc::ui::MainWindow& w, const QString& out, const QStringList& arg
     failed = true;
   };
   d.ask = [](const QString&, const QString&, bool) { return cc::ui::Dialogs::Answer::No; };
+  // A map's unit cannot be asked: it is read as the project (or nothing) declares.
+  d.choose = [](const QString&, const QString&, const QStringList&, int) { return QString(); };
   w.setDialogs(d);
   auto grab = [&w, out] {
     w.scene()->flush();
@@ -71,26 +75,51 @@ int colourIndex(const cc::ui::ViewActions& v, const QString& name) {
   return mode < 0 ? -1 : v.colourBy()->findData(mode);
 }
 
+// The command line, described once for the GUI application and for --help without a display.
+struct CommandLine {
+  QCommandLineOption shot{"screenshot", "Render MAP [PROJECT] to PATH (PNG) and exit", "PATH"};
+  QCommandLineOption top{"top", "With --screenshot: the top (plan) view instead of the 3D view"};
+  QCommandLineOption colour{"colour", "With --screenshot: colour by elevation, height, intensity, classification, "
+                                      "rgb or plot", "MODE"};
+  void describe(QCommandLineParser& parser) const {
+    parser.setApplicationDescription("cropcloud: LiDAR maps of fields for agronomists");
+    parser.addHelpOption();
+    parser.addPositionalArgument("file", "Map (.las .pcd .ply .xyz ...) or project (.cropcloud) to open");
+    parser.addOption(shot);
+    parser.addOption(top);
+    parser.addOption(colour);
+  }
+};
+
+bool asksForHelp(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    for (const char* h : {"-h", "--help", "-?", "--help-all"})
+      if (!std::strcmp(argv[i], h)) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const CommandLine cl;
+  // A QApplication needs a display and aborts without one (exit 134): help is printed from a core application.
+  if (asksForHelp(argc, argv)) {
+    QCoreApplication core(argc, argv);
+    QCoreApplication::setApplicationName("cropcloud");
+    QCommandLineParser parser;
+    cl.describe(parser);
+    parser.process(core);  // prints the help and exits 0
+    return 0;
+  }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setApplicationName("cropcloud");
   QApplication::setOrganizationName("cropcloud");
   QCommandLineParser parser;
-  parser.setApplicationDescription("cropcloud: LiDAR maps of fields for agronomists");
-  parser.addHelpOption();
-  parser.addPositionalArgument("file", "Map (.las .pcd .ply .xyz ...) or project (.cropcloud) to open");
-  QCommandLineOption shot("screenshot", "Render MAP [PROJECT] to PATH (PNG) and exit", "PATH");
-  parser.addOption(shot);
-  QCommandLineOption top("top", "With --screenshot: the top (plan) view instead of the 3D view");
-  parser.addOption(top);
-  QCommandLineOption colour("colour", "With --screenshot: colour by elevation, height, intensity, classification, "
-                                      "rgb or plot", "MODE");
-  parser.addOption(colour);
+  cl.describe(parser);
   parser.process(app);
   const QStringList args = parser.positionalArguments();
+  const QCommandLineOption &shot = cl.shot, &top = cl.top, &colour = cl.colour;
 
   cc::ui::MainWindow window;
   window.show();
@@ -108,6 +137,7 @@ int main(int argc, char** argv) {
         return 1;
       }
       window.viewActions()->colourBy()->setCurrentIndex(index);
+      window.viewActions()->fixColour();  // asked for: an RGB map does not switch it
     }
     return screenshot(window, parser.value(shot), args);
   }

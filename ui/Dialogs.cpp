@@ -1,5 +1,6 @@
 #include "Dialogs.h"
 
+#include <QInputDialog>
 #include <QMessageBox>
 
 namespace cc::ui {
@@ -14,6 +15,11 @@ Dialogs Dialogs::interactive(QWidget* w) {
     return r == QMessageBox::Yes ? Answer::Yes : r == QMessageBox::No ? Answer::No : Answer::Cancel;
   };
   d.status = [](const QString&) {};
+  d.choose = [w](const QString& title, const QString& text, const QStringList& choices, int current) {
+    bool ok = false;
+    const QString item = QInputDialog::getItem(w, title, text, choices, current, false, &ok);
+    return ok ? item : QString();
+  };
   return d;
 }
 

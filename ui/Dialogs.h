@@ -2,6 +2,7 @@
 // headless --screenshot mode can answer them without a modal dialog blocking the event loop.
 #pragma once
 #include <QString>
+#include <QStringList>
 #include <functional>
 
 class QWidget;
@@ -13,6 +14,8 @@ struct Dialogs {
   std::function<void(const QString& title, const QString& text)> error;
   std::function<Answer(const QString& title, const QString& text, bool withCancel)> ask;
   std::function<void(const QString& text)> status;  // transient status bar messages
+  // One of choices (current preselected); "" when the user cancels. The map unit question (issue 14).
+  std::function<QString(const QString& title, const QString& text, const QStringList& choices, int current)> choose;
   // Message boxes parented to window.
   static Dialogs interactive(QWidget* window);
 };

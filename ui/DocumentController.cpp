@@ -9,6 +9,7 @@
 #include "ProjectModel.h"
 #include "cropcloud/error.h"
 #include "cropcloud/project.h"
+#include "cropcloud/units.h"
 #include "jobs/JobRunner.h"
 
 namespace cc::ui {
@@ -22,11 +23,48 @@ DocumentController::DocumentController(ProjectModel* model, JobRunner* jobs, Dia
   autosave_.start();
 }
 
+namespace {
+
+QStringList unitChoices() {
+  QStringList c;
+  for (const std::string& u : declarableUnitNames()) c << QString::fromStdString(u);
+  return c;
+}
+
+// Whether the project holds work placed on the map (cleared when the map is reopened in another unit).
+bool hasEdits(const Project& p) {
+  return !p.trees.empty() || !p.plotGridJson.empty() || !p.selections.empty() || !p.annotations.empty() ||
+         p.zref.mode != ZRef::Mode::None || !p.growthRegion.empty() || p.mapPaths.size() > 1;
+}
+
+}  // namespace
+
 void DocumentController::openMap(const QString& path, std::function<void(bool)> done) {
-  const std::string p = path.toStdString();
+  openMap(path, QString(), std::move(done));
+}
+
+void DocumentController::openMap(const QString& path, const QString& unit, std::function<void(bool)> done) {
+  const std::string p = path.toStdString(), u = unit.toStdString();
   jobs_->run<LoadedMap>(
-      tr("Opening %1").arg(QFileInfo(path).fileName()), [p](Progress& pr) { return loadMapForView(p, pr); },
-      [this, path, done](LoadedMap& m) {
+      tr("Opening %1").arg(QFileInfo(path).fileName()), [p, u](Progress& pr) { return loadMapForView(p, u, pr); },
+      [this, path, unit, done](LoadedMap& m) {
+        if (unit.isEmpty() && m.looksLikeMillimetres) {
+          const Bounds b = localBounds(*m.map);
+          const Eigen::Vector3d e = b.max - b.min;
+          const QString answer = dialogs_->choose(
+              tr("Which unit is this map in?"),
+              tr("%1 does not say its unit. Read in metres it is %2 x %3 x %4 m with points %5 m apart, which looks "
+                 "like a scan in millimetres. Unit of its coordinates:")
+                  .arg(QFileInfo(path).fileName())
+                  .arg(e.x(), 0, 'g', 3)
+                  .arg(e.y(), 0, 'g', 3)
+                  .arg(e.z(), 0, 'g', 3)
+                  .arg(m.spacing, 0, 'g', 2),
+              unitChoices(), 0);
+          // Another unit: read again, converted to metres on read. Metres: kept, and not asked again.
+          if (!answer.isEmpty() && answer != "m") return openMap(path, answer, done);
+          if (answer == "m") applyDeclaredUnit(*m.map, "m");
+        }
         model_->setMap(std::move(m));
         addRecent(QFileInfo(path).absoluteFilePath());
         if (done) done(true);
@@ -50,6 +88,7 @@ void DocumentController::openProject(const QString& path, bool keepCurrentMap, s
   const bool sameMap = model_->hasMap() && !p.mapPaths.empty() &&
                        QFileInfo(QString::fromStdString(p.mapPaths.front())).absoluteFilePath() ==
                            QString::fromStdString(model_->project().mapPaths.empty() ? "" : model_->project().mapPaths.front());
+  const QString unit = p.mapUnits.empty() ? QString() : QString::fromStdString(p.mapUnits.front());
   auto apply = [this, p, abs, done](bool ok) {
     if (ok) {
       model_->resetProject(p, abs);
@@ -58,10 +97,43 @@ void DocumentController::openProject(const QString& path, bool keepCurrentMap, s
     if (done) done(ok);
   };
   if (keepCurrentMap || sameMap || p.mapPaths.empty()) {
-    if (!model_->hasMap() && !p.mapPaths.empty()) return openMap(QString::fromStdString(p.mapPaths.front()), apply);
+    if (!model_->hasMap() && !p.mapPaths.empty())
+      return openMap(QString::fromStdString(p.mapPaths.front()), unit, apply);
+    // The project declares another unit than the map on show was read in: read it again as the project says.
+    if (model_->hasMap() && !unit.isEmpty() && model_->map()->declaredUnit != unit.toStdString())
+      return openMap(QString::fromStdString(model_->map()->sourcePath), unit, apply);
     return apply(true);
   }
-  openMap(QString::fromStdString(p.mapPaths.front()), apply);
+  openMap(QString::fromStdString(p.mapPaths.front()), unit, apply);
+}
+
+void DocumentController::chooseMapUnit() {
+  if (!model_->hasMap()) return;
+  const Map& m = *model_->map();
+  const MapUnitInfo info = mapUnitInfo(m);
+  if (info.source == "crs") {
+    dialogs_->error(tr("Map unit"), tr("The file's CRS says its coordinates are in %1; that is the unit it is read "
+                                       "in.").arg(QString::fromStdString(info.fileUnit.name)));
+    return;
+  }
+  const QStringList choices = unitChoices();
+  const QString current = m.declaredUnit.empty() ? QString("m") : QString::fromStdString(m.declaredUnit);
+  const QString answer = dialogs_->choose(
+      tr("Map unit"),
+      tr("Unit of the coordinates in %1 (now %2%3):")
+          .arg(QFileInfo(QString::fromStdString(m.sourcePath)).fileName(), current,
+               m.declaredUnit.empty() ? tr(", assumed") : QString()),
+      choices, std::max(0, int(choices.indexOf(current))));
+  if (answer.isEmpty() || answer == current) return;
+  if (hasEdits(model_->project()) &&
+      dialogs_->ask(tr("Map unit"),
+                    tr("Reopen the map in %1? The trees, plots, selections, annotations and z-ref placed on it are "
+                       "in its present unit and will be cleared.").arg(answer),
+                    false) != Dialogs::Answer::Yes)
+    return;
+  const QString path = QString::fromStdString(m.sourcePath);
+  model_->resetProject(Project{}, QString());
+  openMap(path, answer, {});
 }
 
 bool DocumentController::save() {

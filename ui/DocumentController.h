@@ -17,10 +17,17 @@ class DocumentController : public QObject {
  public:
   DocumentController(ProjectModel* model, JobRunner* jobs, Dialogs* dialogs, QObject* parent = nullptr);
 
-  // done(ok) runs on the UI thread when the load finished or failed.
+  // done(ok) runs on the UI thread when the load finished or failed. A file that cannot say its unit and looks
+  // like millimetres (looksLikeMillimetres, units.h) makes Dialogs::choose ask which unit it is in; the answer is
+  // read into the map and kept in the project.
   void openMap(const QString& path, std::function<void(bool)> done = {});
+  // unit: the declared unit of a file that cannot say its own ("" = none: ask if it looks like millimetres).
+  void openMap(const QString& path, const QString& unit, std::function<void(bool)> done);
   // Loads a .cropcloud file and its map. keepCurrentMap: apply the project to the map already open instead.
   void openProject(const QString& path, bool keepCurrentMap = false, std::function<void(bool)> done = {});
+  // File > Map unit...: asks the unit of the map on show and reopens it in that unit (after asking, since the
+  // project's edits are in the old unit and are cleared). A map whose CRS names its unit cannot be changed.
+  void chooseMapUnit();
   bool save();                          // Save As when the project has no path yet
   bool saveAs(const QString& path);
   // Asks about unsaved changes; false = the user cancelled (keep the window open).

@@ -42,15 +42,17 @@ namespace cc::ui {
 namespace {
 // Every length spin box of the window (those built with a " m" suffix) and table header says the map's unit: a tolerance or a pot
 // height typed on a map in feet is in feet, since the core works in the map's coordinates.
-void showLengthUnit(QWidget* root, const QString& unit) {
+// extraDecimals: decades by which the map's scale is finer than a field map's (tableDigits, units.h): the tables'
+// lengths get that many more decimals, so a seedling's 0.1 mm do not show as whole millimetres.
+void showLengthUnit(QWidget* root, const QString& unit, int extraDecimals) {
   for (QDoubleSpinBox* box : root->findChildren<QDoubleSpinBox*>()) {
     if (!box->property("ccLength").toBool() && box->suffix() != " m") continue;
     box->setProperty("ccLength", true);
     box->setSuffix(" " + unit);
   }
   // The tables' headers too ("Canopy height (ft)").
-  for (ResultTableModel* t : root->findChildren<ResultTableModel*>()) t->setLengthUnit(unit);
-  for (LabelledTableModel* t : root->findChildren<LabelledTableModel*>()) t->setLengthUnit(unit);
+  for (ResultTableModel* t : root->findChildren<ResultTableModel*>()) t->setLengthUnit(unit, extraDecimals);
+  for (LabelledTableModel* t : root->findChildren<LabelledTableModel*>()) t->setLengthUnit(unit, extraDecimals);
 }
 }  // namespace
 
@@ -76,8 +78,11 @@ MainWindow::MainWindow(QWidget* parent)
   connect(model_, &ProjectModel::modifiedChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::pathChanged, this, &MainWindow::updateTitle);
   connect(model_, &ProjectModel::mapChanged, this, &MainWindow::updateTitle);
-  connect(model_, &ProjectModel::mapChanged, this,
-          [this] { showLengthUnit(this, QString::fromStdString(crsLengthUnit(model_->map()->crs).symbol)); });
+  connect(model_, &ProjectModel::mapChanged, this, [this] {
+    showLengthUnit(this, QString::fromStdString(crsLengthUnit(model_->map()->crs).symbol),
+                   tableDigits(model_->loaded().spacing).coordinate - TableDigits{}.coordinate);
+    viewActions_->chooseColourFor(*model_->map());
+  });
   // A project saved with a fitted ground stores the method, not the model: refit it when the project opens.
   connect(model_, &ProjectModel::projectReset, this, [this] {
     const ZRef z = model_->project().zref;
@@ -102,6 +107,8 @@ MainWindow::~MainWindow() {
 void MainWindow::setDialogs(const Dialogs& d) {
   dialogs_ = d;
   if (!dialogs_.status) dialogs_.status = [this](const QString& t) { statusBar()->showMessage(t, 8000); };
+  // Without a way to ask, a map keeps the unit it was read in (the GUI tests and --screenshot answer themselves).
+  if (!dialogs_.choose) dialogs_.choose = [](const QString&, const QString&, const QStringList&, int) { return QString(); };
 }
 
 void MainWindow::buildEditMenu() {
@@ -232,8 +239,9 @@ void MainWindow::wireStatusBar() {
   connect(view_, &CloudView::cursorMoved, this, [this](const ViewEvent& ev) {
     if (!model_->hasMap() || !ev.valid) return coords_->clear();
     const Eigen::Vector3d o = ev.world + model_->map()->offset;
-    coords_->setText(ev.onPoint ? QString("X %1  Y %2  Z %3").arg(o.x(), 0, 'f', 3).arg(o.y(), 0, 'f', 3).arg(o.z(), 0, 'f', 3)
-                                : QString("X %1  Y %2").arg(o.x(), 0, 'f', 3).arg(o.y(), 0, 'f', 3));
+    const int d = tableDigits(model_->loaded().spacing).coordinate;  // 1 mm on fields, finer on plant scans
+    coords_->setText(ev.onPoint ? QString("X %1  Y %2  Z %3").arg(o.x(), 0, 'f', d).arg(o.y(), 0, 'f', d).arg(o.z(), 0, 'f', d)
+                                : QString("X %1  Y %2").arg(o.x(), 0, 'f', d).arg(o.y(), 0, 'f', d));
   });
   connect(scene_, &ScenePresenter::pointCountChanged, this, [this](size_t drawn, size_t total) {
     count_->setText(drawn == total ? tr("%L1 points").arg(total) : tr("%L1 of %L2 points shown").arg(drawn).arg(total));

@@ -8,6 +8,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
+#include "cropcloud/units.h"
 
 namespace cc::ui {
 namespace {
@@ -16,10 +17,15 @@ namespace {
 constexpr size_t kLodPoints = 400000;
 }  // namespace
 
-LoadedMap loadMapForView(const std::string& path, Progress& progress) {
+LoadedMap loadMapForView(const std::string& path, const std::string& units, Progress& progress) {
   LoadedMap m;
-  m.map = std::make_shared<Map>(readMap(path, progress));
+  ReadOptions read;
+  read.units = units;
+  m.map = std::make_shared<Map>(readMap(path, read, progress));
   if (m.map->empty()) throwInput(path, "the map holds no points");
+  progress.check(0.85, "measuring the point spacing");
+  m.spacing = medianPointSpacing(*m.map);
+  m.looksLikeMillimetres = looksLikeMillimetres(*m.map, m.spacing);
   progress.check(0.9, "indexing points");
   m.index = std::make_shared<PickIndex>(*m.map);
   progress.check(0.95, "preparing the view");
@@ -53,6 +59,7 @@ void ProjectModel::setMap(LoadedMap m) {
   project_.mapDates = date.empty() ? std::vector<std::string>{} : std::vector<std::string>{date};
   project_.mapHandHeightsM = std::isfinite(hand) ? std::vector<double>{hand} : std::vector<double>{};
   project_.mapTransforms.clear();
+  syncShownMapUnit();
   emit handHeightsChanged();
   emit mapsChanged();
   project_.offset = loaded_.map->offset;
@@ -62,8 +69,20 @@ void ProjectModel::setMap(LoadedMap m) {
   recomputePlotLabels();
 }
 
+void ProjectModel::syncShownMapUnit() {
+  // The project says how its first map is read: as the map on show was (its unit may have been asked on opening).
+  if (!loaded_.map || project_.mapPaths.empty()) return;
+  const std::string& unit = loaded_.map->declaredUnit;
+  if (unit.empty() && project_.mapUnits.empty()) return;
+  project_.mapUnits.resize(project_.mapPaths.size());
+  project_.mapUnits.front() = unit;
+  if (std::all_of(project_.mapUnits.begin(), project_.mapUnits.end(), [](const std::string& u) { return u.empty(); }))
+    project_.mapUnits.clear();
+}
+
 void ProjectModel::resetProject(const Project& p, const QString& path) {
   project_ = p;
+  syncShownMapUnit();
   if (loaded_.map) project_.offset = loaded_.map->offset;
   fitted_.reset();
   selectedTree_ = -1;
@@ -95,6 +114,11 @@ void ProjectModel::insertMap(int index, const std::string& path, const std::stri
   index = std::clamp(index, 1, int(project_.mapPaths.size()));
   project_.mapPaths.insert(project_.mapPaths.begin() + index, path);
   project_.mapDates.insert(project_.mapDates.begin() + index, date);
+  // A dated map of the same field is read in the shown map's unit.
+  if (!project_.mapUnits.empty()) {
+    project_.mapUnits.resize(project_.mapPaths.size() - 1);
+    project_.mapUnits.insert(project_.mapUnits.begin() + index, project_.mapUnits.front());
+  }
   // The hand heights stay empty until one is entered, so projects without them save as before.
   if (!project_.mapHandHeightsM.empty() || std::isfinite(handHeightM)) {
     project_.mapHandHeightsM.resize(project_.mapPaths.size() - 1, std::numeric_limits<double>::quiet_NaN());
@@ -112,6 +136,7 @@ void ProjectModel::removeMap(int index) {
   if (index < 1 || index >= int(project_.mapPaths.size())) return;
   project_.mapPaths.erase(project_.mapPaths.begin() + index);
   if (index < int(project_.mapDates.size())) project_.mapDates.erase(project_.mapDates.begin() + index);
+  if (index < int(project_.mapUnits.size())) project_.mapUnits.erase(project_.mapUnits.begin() + index);
   if (index < int(project_.mapHandHeightsM.size()))
     project_.mapHandHeightsM.erase(project_.mapHandHeightsM.begin() + index);
   if (index < int(project_.mapTransforms.size())) project_.mapTransforms.erase(project_.mapTransforms.begin() + index);

@@ -23,8 +23,11 @@ struct LoadedMap {
   std::shared_ptr<Map> map;
   std::shared_ptr<PickIndex> index;
   PointGeometry geometry;
+  double spacing = 0;                 // median point spacing (units.h): the tables' digits
+  bool looksLikeMillimetres = false;  // nobody stated the unit and it does not look like metres (units.h)
 };
-LoadedMap loadMapForView(const std::string& path, Progress& progress);
+// units: the declared unit of a file that cannot say its own ("" = none; units.h).
+LoadedMap loadMapForView(const std::string& path, const std::string& units, Progress& progress);
 
 class ProjectModel : public QObject {
   Q_OBJECT
@@ -124,6 +127,7 @@ class ProjectModel : public QObject {
   void handHeightsChanged();
 
  private:
+  void syncShownMapUnit();
   void recomputeGround();
   void recomputeTrees();
   void recomputePlotLabels();

@@ -12,6 +12,7 @@ add_executable(ui_tests ui/ui_main.cpp ui/ui_fixture.cpp ui/ui_fixture.h ui/test
                         ui/test_viewer_detail.cpp ui/test_viewer_detail.h)
 target_sources(ui_tests PRIVATE ui/test_help.cpp ui/test_help.h)
 target_sources(ui_tests PRIVATE ui/test_real_data.cpp ui/test_real_data.h)
+target_sources(ui_tests PRIVATE ui/test_units.cpp ui/test_units.h)
 set_source_files_properties(ui/test_help.cpp PROPERTIES COMPILE_DEFINITIONS
     "CROPCLOUD_TEST_PROJECT_VERSION=\"${PROJECT_VERSION}\";CROPCLOUD_TEST_PCL_VERSION=\"${PCL_VERSION}\"")
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
@@ -23,6 +24,10 @@ add_dependencies(ui_tests cropcloud-cli)
 vtk_module_autoinit(TARGETS ui_tests MODULES ${CROPCLOUD_VTK_MODULES})
 add_test(NAME ui_tests COMMAND ui_tests)
 set_tests_properties(ui_tests PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+# `cropcloud --help` needs no display (it aborted with 134 without one, issue 14).
+add_test(NAME gui_help_without_display
+         COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:cropcloud> --help)
+set_tests_properties(gui_help_without_display PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "--screenshot <PATH>")
 
 # The user guide's screenshots: scripts/make_screenshots.sh writes every one into a scratch folder and png_check
 # rejects blank renders; the same script regenerates docs/screenshots.

@@ -46,6 +46,10 @@ std::unique_ptr<Window> makeWindow() {
     ++raw->questions;
     return raw->answer;
   };
+  d.choose = [raw](const QString&, const QString&, const QStringList&, int) {
+    ++raw->unitQuestions;
+    return raw->unitAnswer;
+  };
   w->window->setDialogs(d);
   w->window->resize(1400, 900);
   w->window->show();

@@ -24,6 +24,8 @@ struct Window {
   QStringList errors;           // titles + texts the app tried to show as error dialogs
   ui::Dialogs::Answer answer = ui::Dialogs::Answer::No;  // reply to every question
   int questions = 0;
+  QString unitAnswer;  // reply to the map unit question ("" = cancel, the map stays as read)
+  int unitQuestions = 0;
 };
 // A shown, exposed MainWindow with recording dialogs.
 std::unique_ptr<Window> makeWindow();

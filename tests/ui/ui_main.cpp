@@ -24,6 +24,7 @@
 #include "test_plots.h"
 #include "test_real_data.h"
 #include "test_selection.h"
+#include "test_units.h"
 #include "test_viewer_detail.h"
 
 int main(int argc, char** argv) {
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
   run(cc::test::GrowthAlignTest());
   run(cc::test::ViewerDetailTest());
   run(cc::test::RealDataTest());
+  run(cc::test::UnitsTest());
   if (ran == 0) {
     std::fprintf(stderr, "ui_tests: no test class of that name\n");
     return 1;

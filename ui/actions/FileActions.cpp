@@ -27,6 +27,8 @@ FileActions::FileActions(QMainWindow* w, DocumentController* docs, CloudView* vi
   });
   recent_ = file->addMenu(tr("Open &recent"));
   file->addAction(tr("Add &dated map..."), this, &FileActions::addDatedMapRequested);
+  file->addAction(tr("Map &unit..."), docs_, &DocumentController::chooseMapUnit)
+      ->setToolTip(tr("The unit of a map file that cannot say its own (PLY, PCD, ASCII, LAS without a CRS)"));
   file->addSeparator();
   file->addAction(tr("&Save project"), docs_, &DocumentController::save, QKeySequence::Save);
   file->addAction(tr("Save project &as..."), this, [this] {

@@ -9,6 +9,7 @@
 #include <QToolBar>
 
 #include "view/CloudView.h"
+#include "view/Colouring.h"
 #include "view/ScenePresenter.h"
 
 namespace cc::ui {
@@ -33,6 +34,7 @@ ViewActions::ViewActions(QMainWindow* w, CloudView* view, ScenePresenter* scene)
                      ColourBy::Rgb, ColourBy::Plot})
     colour_->addItem(colourByName(c), static_cast<int>(c));
   bar->addWidget(colour_);
+  connect(colour_, qOverload<int>(&QComboBox::activated), this, [this](int) { fixed_ = true; });
   connect(colour_, qOverload<int>(&QComboBox::currentIndexChanged), scene,
           [this, scene](int) { scene->setColourBy(static_cast<ColourBy>(colour_->currentData().toInt())); });
   bar->addWidget(new QLabel(tr("  Point size "), bar));
@@ -41,6 +43,12 @@ ViewActions::ViewActions(QMainWindow* w, CloudView* view, ScenePresenter* scene)
   size->setValue(2);
   bar->addWidget(size);
   connect(size, qOverload<int>(&QSpinBox::valueChanged), view, [view](int px) { view->setPointSize(px); });
+}
+
+void ViewActions::chooseColourFor(const Map& map) {
+  if (fixed_ || !hasRealRgb(map)) return;
+  const int rgb = colour_->findData(static_cast<int>(ColourBy::Rgb));
+  if (rgb >= 0) colour_->setCurrentIndex(rgb);
 }
 
 }  // namespace cc::ui

@@ -6,6 +6,10 @@ class QMainWindow;
 class QAction;
 class QComboBox;
 
+namespace cc {
+struct Map;
+}
+
 namespace cc::ui {
 class CloudView;
 class ScenePresenter;
@@ -16,10 +20,15 @@ class ViewActions : public QObject {
   ViewActions(QMainWindow* window, CloudView* view, ScenePresenter* scene);
   QAction* topView() const { return top_; }
   QComboBox* colourBy() const { return colour_; }
+  // A map just opened: coloured by RGB when it has real colours, unless the colour mode was chosen (by the user
+  // in the combo box, or fixColour()) - then it stays.
+  void chooseColourFor(const Map& map);
+  void fixColour() { fixed_ = true; }
 
  private:
   QAction* top_;
   QComboBox* colour_;
+  bool fixed_ = false;
 };
 
 }  // namespace cc::ui

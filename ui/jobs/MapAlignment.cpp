@@ -139,11 +139,14 @@ void MapAligner::align(int index, const AlignOptions& options) {
   params.coarse = options.coarse;
   const std::vector<int> classes = options.classes;
   const std::string ground = options.groundMethod;
+  ReadOptions refRead, movRead;  // each map in the unit the project declares for it
+  if (p.mapUnits.size() == p.mapPaths.size()) refRead.units = p.mapUnits[0], movRead.units = p.mapUnits[size_t(index)];
   jobs_->run<IcpResult>(
       tr("Aligning %1 to %2").arg(fileName(movPath), fileName(refPath)),
       [=](Progress& progress) {
-        const std::shared_ptr<const Map> ref = shown ? shown : std::make_shared<const Map>(readMap(refPath, progress));
-        const Map mov = readMap(movPath, progress);
+        const std::shared_ptr<const Map> ref =
+            shown ? shown : std::make_shared<const Map>(readMap(refPath, refRead, progress));
+        const Map mov = readMap(movPath, movRead, progress);
         if (mov.empty()) throwInput(movPath, "the map holds no points");
         auto pointsOf = [&](const Map& m, const std::string& path) {
           return ground.empty() ? pointsOfClasses(m, classes, path) : groundPointsOf(m, ground, path, progress);

@@ -64,7 +64,7 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
   const double v = rows_[index.row()][index.column()];
   if (role == Qt::EditRole) return std::isfinite(v) ? QVariant(v) : QVariant(QString());
   if (role == Qt::DisplayRole)
-    return std::isfinite(v) ? QString::number(v, 'f', columns_[index.column()].decimals) : QString();
+    return std::isfinite(v) ? QString::number(v, 'f', decimalsOf(index.column())) : QString();
   if (role == Qt::TextAlignmentRole) return int(Qt::AlignRight | Qt::AlignVCenter);
   return {};
 }
@@ -76,10 +76,22 @@ QVariant ResultTableModel::headerData(int section, Qt::Orientation o, int role) 
   return {};
 }
 
-void ResultTableModel::setLengthUnit(const QString& unit) {
-  if (unit == unit_) return;
+void ResultTableModel::setLengthUnit(const QString& unit, int extraDecimals) {
+  if (unit == unit_ && extraDecimals == extraDecimals_) return;
   unit_ = unit;
-  if (!columns_.empty()) emit headerDataChanged(Qt::Horizontal, 0, static_cast<int>(columns_.size()) - 1);
+  extraDecimals_ = extraDecimals;
+  if (columns_.empty()) return;
+  emit headerDataChanged(Qt::Horizontal, 0, static_cast<int>(columns_.size()) - 1);
+  if (!rows_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1), {Qt::DisplayRole});
+}
+
+int ResultTableModel::decimalsOf(int column) const {
+  const ResultColumn& c = columns_[size_t(column)];
+  return c.decimals + (isLengthTitle(c.title) ? extraDecimals_ : 0);
+}
+
+bool isLengthTitle(const QString& title) {
+  return title.contains("(m)") || title.contains(QString::fromUtf8("(m²)")) || title.contains(QString::fromUtf8("(m³)"));
 }
 
 QString titleInUnit(const QString& title, const QString& unit) {

@@ -10,6 +10,8 @@ namespace cc::ui {
 
 // A column title in the map's length unit: "(m)", "(m²)" and "(m³)" become "(ft)", "(ft²)", "(ft³)" on a map in feet.
 QString titleInUnit(const QString& title, const QString& unit);
+// Whether a column title is in the map's length unit ("(m)", "(m²)", "(m³)"): those get the map's extra decimals.
+bool isLengthTitle(const QString& title);
 
 struct ResultColumn {
   QString title;    // shown in the header ("Canopy height (m)")
@@ -35,8 +37,10 @@ class ResultTableModel : public QAbstractTableModel {
   QVariant headerData(int section, Qt::Orientation o, int role) const override;
   Qt::ItemFlags flags(const QModelIndex& index) const override;
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
-  // The map's length unit symbol for the headers ("m" by default).
-  void setLengthUnit(const QString& unit);
+  // The map's length unit symbol for the headers ("m" by default), and the decimals its scale adds to the length
+  // columns (tableDigits, units.h: 0 on field maps).
+  void setLengthUnit(const QString& unit, int extraDecimals = 0);
+  int decimalsOf(int column) const;
 
  signals:
   // The user edited a cell of an editable column (a Check column gives "1" or "0").
@@ -47,6 +51,7 @@ class ResultTableModel : public QAbstractTableModel {
   std::vector<std::vector<double>> rows_;
   std::vector<std::vector<QString>> text_;
   QString unit_ = "m";
+  int extraDecimals_ = 0;
 };
 
 }  // namespace cc::ui

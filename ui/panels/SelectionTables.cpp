@@ -74,7 +74,9 @@ QVariant LabelledTableModel::data(const QModelIndex& index, int role) const {
   }
   const double v = row.values[static_cast<size_t>(index.column() - t)];
   if (role == Qt::EditRole) return std::isfinite(v) ? QVariant(v) : QVariant(QString());
-  if (role == Qt::DisplayRole) return std::isfinite(v) ? QString::number(v, 'f', columns_[index.column()].decimals) : QString();
+  const Column& c = columns_[size_t(index.column())];
+  const int decimals = c.decimals + (isLengthTitle(c.title) ? extraDecimals_ : 0);
+  if (role == Qt::DisplayRole) return std::isfinite(v) ? QString::number(v, 'f', decimals) : QString();
   if (role == Qt::TextAlignmentRole) return int(Qt::AlignRight | Qt::AlignVCenter);
   return {};
 }
@@ -85,10 +87,13 @@ QVariant LabelledTableModel::headerData(int section, Qt::Orientation o, int role
   return {};
 }
 
-void LabelledTableModel::setLengthUnit(const QString& unit) {
-  if (unit == unit_) return;
+void LabelledTableModel::setLengthUnit(const QString& unit, int extraDecimals) {
+  if (unit == unit_ && extraDecimals == extraDecimals_) return;
   unit_ = unit;
-  if (!columns_.empty()) emit headerDataChanged(Qt::Horizontal, 0, static_cast<int>(columns_.size()) - 1);
+  extraDecimals_ = extraDecimals;
+  if (columns_.empty()) return;
+  emit headerDataChanged(Qt::Horizontal, 0, static_cast<int>(columns_.size()) - 1);
+  if (!rows_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1), {Qt::DisplayRole});
 }
 
 SelectionTablePanel::SelectionTablePanel(Kind kind, ProjectModel* model, SelectionResults* results, QWidget* parent)
@@ -174,7 +179,9 @@ void SelectionTablePanel::refresh() {
 
 std::string SelectionTablePanel::csvText() const {
   const auto named = results_->named();
-  return kind_ == Kind::Statistics ? selectionStatsCsv(named) : selectionPlantsCsv(named);
+  // The digits `cropcloud-cli run` writes for this map (units.h).
+  const TableDigits digits = tableDigits(model_->loaded().spacing);
+  return kind_ == Kind::Statistics ? selectionStatsCsv(named, digits) : selectionPlantsCsv(named, digits);
 }
 
 bool SelectionTablePanel::exportCsv(const QString& path) {

@@ -41,14 +41,16 @@ class LabelledTableModel : public QAbstractTableModel {
   int columnCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
   QVariant headerData(int section, Qt::Orientation o, int role) const override;
-  // The map's length unit symbol for the headers ("m" by default); column() still takes the metre titles.
-  void setLengthUnit(const QString& unit);
+  // The map's length unit symbol for the headers ("m" by default) and the decimals its scale adds to the length
+  // columns (ResultTableModel::setLengthUnit); column() still takes the metre titles.
+  void setLengthUnit(const QString& unit, int extraDecimals = 0);
 
  private:
   int textColumns() const;
   std::vector<Column> columns_;
   std::vector<Row> rows_;
   QString unit_ = "m";
+  int extraDecimals_ = 0;
 };
 
 class SelectionTablePanel : public QWidget {

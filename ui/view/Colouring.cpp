@@ -194,6 +194,12 @@ QString className(int c) {
   return QString("%1 %2").arg(c).arg(it == names.end() ? "other" : it->second);
 }
 
+bool hasRealRgb(const Map& map) {
+  for (const auto& c : map.rgb)
+    if (c[0] || c[1] || c[2]) return true;
+  return false;
+}
+
 Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* heights,
                     const std::vector<int>* labels) {
   const QString unit = QString::fromStdString(crsLengthUnit(map.crs).symbol);

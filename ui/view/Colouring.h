@@ -27,6 +27,8 @@ struct Colouring {
 
 // heights: per point height above ground (Height mode); labels: per point category, -1 = none (Cluster/Plot).
 // Falls back to Elevation when the mode's data is missing (or RGB is all zero), and says why in the note.
+// Whether the map carries colours worth showing: RGB fields that are not all zero (some writers fill them with zeros).
+bool hasRealRgb(const Map& map);
 Colouring colourMap(const Map& map, ColourBy mode, const std::vector<float>* heights,
                     const std::vector<int>* labels);
 
