@@ -31,7 +31,7 @@ double cell(const CsvTable& t, size_t row, const std::string& col) {
 void addTrees(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("trees", "Orchard canopy height, crown diameter, tree and furrow spacing (seed 002)");
   struct Opts {
-    std::string map, centres, table, furrows;
+    std::string map, centres, table, furrows, units;
     GroundArgs ground{"auto"};
     double canopyMin = 0.3;
   };
@@ -44,11 +44,12 @@ void addTrees(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--table", o->table, "Output CSV, one row per tree")->required();
   cmd->add_option("--furrows", o->furrows, "Output CSV, one row per furrow");
+  addUnitsOption(*cmd, o->units);
   cmd->callback([&run, o] {
     run = [o] {
       StderrProgress progress;
       const CsvTable centres = readCsvTable(o->centres);
-      const Map m = readMap(o->map, progress);
+      const Map m = readMapIn(o->map, o->units, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
       std::vector<TreeInput> in;
       for (size_t r = 0; r < centres.rows.size(); ++r) {
@@ -64,14 +65,16 @@ void addTrees(CLI::App& app, Runner& run) {
       }
       const GroundModel zref = groundForHeights(m, o->ground, "tree canopy heights", progress);
       const XYGridIndex index(m);
+      const TableDigits d = tableDigitsOf(m);
       TreeParams tp;
       tp.canopyMinHeightM = o->canopyMin;
       const OrchardResult res = measureOrchard(m, index, in, zref, tp, progress);
       std::vector<std::vector<std::string>> rows;
       for (const TreeResult& t : res.trees)
-        rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), 3), num(t.centre.y(), 3),
-                        num(t.radiusM), num(t.canopyHeightM), num(t.crownDiameterM), num(t.crownDiameterPointsM),
-                        num(t.treeToTreeM)});
+        rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), d.coordinate),
+                        num(t.centre.y(), d.coordinate), num(t.radiusM, d.length), num(t.canopyHeightM, d.length),
+                        num(t.crownDiameterM, d.length), num(t.crownDiameterPointsM, d.length),
+                        num(t.treeToTreeM, d.length)});
       writeCsvRows(o->table,
                    {"furrow", "tree", "x", "y", "radius", "canopy_height", "crown_diameter", "crown_diameter_points",
                     "tree_to_tree"},
@@ -79,8 +82,9 @@ void addTrees(CLI::App& app, Runner& run) {
       if (!o->furrows.empty()) {
         std::vector<std::vector<std::string>> frows;
         for (const FurrowResult& f : res.furrows)
-          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM),
-                           num(f.meanCrownDiameterM), num(f.meanTreeToTreeM), num(f.furrowToNextM)});
+          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM, d.length),
+                           num(f.meanCrownDiameterM, d.length), num(f.meanTreeToTreeM, d.length),
+                           num(f.furrowToNextM, d.length)});
         writeCsvRows(o->furrows,
                      {"furrow", "n_trees", "mean_canopy_height", "mean_crown_diameter", "mean_tree_to_tree",
                       "furrow_to_next"},

@@ -24,4 +24,5 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_plants.cpp
   cli/test_cli_trees.cpp
   cli/test_cli_soil_free.cpp
+  cli/test_cli_units.cpp
 )

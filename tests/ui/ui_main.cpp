@@ -25,6 +25,7 @@
 #include "test_real_data.h"
 #include "test_selection.h"
 #include "test_soil_free.h"
+#include "test_units.h"
 #include "test_viewer_detail.h"
 
 int main(int argc, char** argv) {
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
   run(cc::test::ViewerDetailTest());
   run(cc::test::RealDataTest());
   run(cc::test::SoilFreeTest());
+  run(cc::test::UnitsTest());
   if (ran == 0) {
     std::fprintf(stderr, "ui_tests: no test class of that name\n");
     return 1;
