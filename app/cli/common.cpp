@@ -61,7 +61,19 @@ void addUnitsOption(CLI::App& cmd, std::string& units) {
 Map readMapIn(const std::string& path, const std::string& units, Progress& progress) {
   ReadOptions o;
   o.units = units;
-  return readMap(path, o, progress);
+  Map map = readMap(path, o, progress);
+  // The GUI asks; the CLI cannot, so it says so before measuring (a millimetre plant read as metres is a metre-tall
+  // object sampled every few "centimetres": thousands of "plants", a 20 m scale bar). The shape is checked first:
+  // the spacing costs a neighbour search.
+  if (units.empty() && map.unitSource == "assumed" && map.crs.empty()) {
+    const Bounds b = localBounds(map);
+    const Eigen::Vector3d e = b.valid ? Eigen::Vector3d(b.max - b.min) : Eigen::Vector3d::Zero();
+    if (b.valid && e.minCoeff() >= 0.2 * e.maxCoeff() && looksLikeMillimetres(map, medianPointSpacing(map)))
+      std::cerr << "warning: " << path << " does not say its unit and looks like millimetres read as metres ("
+                << e.x() << " x " << e.y() << " x " << e.z()
+                << " m): give --units mm if it is in millimetres, or --units m to read it as metres\n";
+  }
+  return map;
 }
 
 WriteReport writeMapOut(const Map& map, const std::string& path, Progress& progress) {

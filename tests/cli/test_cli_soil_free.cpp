@@ -204,4 +204,27 @@ TEST(CliSoilFree, GroundJsonReportsTheQualityOfTheFit) {
   EXPECT_NE(nlohmann::json::parse(out)["problem"].get<std::string>(), "");
 }
 
+TEST(CliSoilFree, AMillimetreScanWithoutSoilIsMeasuredWithUnitsAndAZRef) {
+  // Issue 14's two traps at once: a segmented plant (no soil) written in millimetres to a PLY, which cannot say its
+  // unit. Read as metres it is a metre-tall object sampled every few "cm": the CLI warns that it looks like
+  // millimetres; declared with --units mm and given the soil level (0, in metres after the conversion) it measures
+  // as the plant the generator made.
+  const std::string d = cc::test::scratchDir("cli_soilfree_mm") + "/";
+  const cc::test::SegmentedPlant plant = cc::test::segmentedMaizePlant(11, 1000);
+  cc::writeMap(plant.map, d + "plant_mm.ply");
+  std::string out;
+  ASSERT_EQ(runCli(d, "plants " + d + "plant_mm.ply --units mm --zref 0 --table " + d + "p.csv", out), 0)
+      << slurpFile(d + "err.txt");
+  const cc::CsvTable t = cc::readCsvTable(d + "p.csv");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_NEAR(column(t, 0, "height"), plant.heightM, 0.03 * plant.heightM);
+  // The same without the soil level: refused, as the scan in metres is.
+  expectRefused(d, "plants " + d + "plant_mm.ply --units mm --table " + d + "p.csv", "plant heights");
+  // Without --units: a warning that names the file and the option.
+  runCli(d, "plants " + d + "plant_mm.ply --zref 0 --table " + d + "raw.csv", out);
+  const std::string err = slurpFile(d + "err.txt");
+  EXPECT_NE(err.find("plant_mm.ply"), std::string::npos) << err;
+  EXPECT_NE(err.find("--units mm"), std::string::npos) << err;
+}
+
 }  // namespace
