@@ -17,13 +17,46 @@
 
 namespace cc {
 
+// ---- the soil/canopy split -------------------------------------------------------------------------------------
+// Read locally, because plots of one trial differ in height (dwarf and tall lines, early and late sowings): the map
+// is cut into cells, each cell's top is a high percentile of its heights above ground, and a point is canopy when
+// it stands above fraction x the lowest top among its cell and the 8 around it, and above floorM. Seed 000 took one
+// share of the whole map's "high percentile", which lost every plot shorter than 40 % of the tallest.
+struct CanopyThresholdParams {
+  double fraction = 0.4;        // share of the local top: well above ground noise, below the ear layer of a plot
+  double topPercentile = 95;    // a cell's top: this percentile of its heights (a stray return is not a top)
+  double floorM = 0.15;         // never lower: soil, ground-model noise and stubble; a map whose 99th-percentile
+                                // height is below it has no canopy
+  double cellM = 0.5;           // cell of the local tops, below an alley plus a plot edge; grown on sparse maps
+};
+
+// The threshold in effect: a field of local thresholds (localCanopyThreshold) or one height (fixed, given by the
+// user). at() takes local-frame x, y; outside the map, and in cells with no canopy around, it is floorM.
+class CanopyThreshold {
+ public:
+  static CanopyThreshold fixed(double heightM);
+  double at(double x, double y) const;
+  bool isFixed() const { return fixed_ > 0; }
+  double lowestM() const { return lowest_; }   // range of the thresholds of the cells holding canopy
+  double highestM() const { return highest_; }
+  double mapP99M() const { return mapP99_; }   // 99th percentile of the sampled heights (0 when fixed)
+
+ private:
+  friend CanopyThreshold localCanopyThreshold(const Map&, const GroundModel&, const CanopyThresholdParams&, Progress&);
+  double fixed_ = 0, floor_ = 0, lowest_ = 0, highest_ = 0, mapP99_ = 0;
+  double x0_ = 0, y0_ = 0, cell_ = 1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<float> thr_;  // per cell, row-major
+};
+// One pass over the map (at most 2 M points sampled). Throws Usage for bad parameters, Processing for an empty map.
+CanopyThreshold localCanopyThreshold(const Map& map, const GroundModel& ground, const CanopyThresholdParams& params = {},
+                                     Progress& progress = noProgress());
+
 // ---- detection ------------------------------------------------------------------------------------------------
 struct PlotDetectParams {
   int expectedCount = 0;       // k of the k-means = number of plots (seed 000: 112); 0 = estimate from the grid fit
-  double minHeightM = 0;       // canopy threshold above ground; <= 0 = canopyFraction * the map's percentile height
-  double canopyPercentile = 99;     // the "high percentile" of all heights the default threshold derives from
-  double canopyFraction = 0.4;      // share of that height: well above ground noise, below the lowest plots' tops
-  double minCanopyHeightM = 0.15;   // a map whose percentile height is below this has no canopy to detect
+  double minHeightM = 0;       // canopy threshold above ground; <= 0 = the local rule of `canopy`
+  CanopyThresholdParams canopy;
   int rows = 0, cols = 0;      // fix the grid's size (both or neither); 0 = from the occupied cells
   double orientationBinRad = 0.3;   // seed 000: orientations voted in 0.3 rad ranges
   double sizeBinM = 0.25;           // bin of the length and width votes (seed 000 binned them "likewise")
@@ -46,8 +79,9 @@ struct OrientedBox {
 
 struct PlotDetection {
   PlotGrid grid;                 // the result: what measurePlots, the GUI and GRID.json use
-  double canopyThresholdM = 0;   // height above ground used for canopy points
+  double canopyThresholdM = 0;   // the fixed threshold the caller gave (minHeightM); 0 = the local rule decided
   bool thresholdDerived = true;  // false when the caller gave minHeightM
+  double canopyThresholdLowM = 0, canopyThresholdHighM = 0;  // range of the thresholds over the canopy's cells
   size_t canopyPoints = 0, sampledPoints = 0;
   int k = 0;                     // k-means k actually used
   bool countEstimated = false;   // true when k came from the periodicity (no expectedCount given)
@@ -85,8 +119,8 @@ struct PlotMeasureParams {
   // 0 = the box's own band points only.
   double groundRingM = 0.5;
   size_t minRingGroundPoints = 30;  // fewer there (touching plots): the box's own band points, as seed 000 did
-  double canopyThresholdM = 0;      // n_canopy_points and cover use it; <= 0 = derived as in PlotDetectParams
-  double canopyPercentile = 99, canopyFraction = 0.4;
+  double canopyThresholdM = 0;      // n_canopy_points and cover use it; <= 0 = the local rule of `canopy`
+  CanopyThresholdParams canopy;     // as detectPlots reads it, so a plot's canopy is the canopy it was found by
   double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's
   double touchToleranceM = 0.02;    // neighbours closer than this touch
   unsigned threads = 0;             // 0 = every core; the table never depends on it
@@ -109,7 +143,7 @@ struct PlotMeasurement {
 struct PlotTable {
   std::vector<double> percentiles;
   std::string groundMethod;  // the field model's method, plus "+plot-plane" in PlotPlane mode
-  double canopyThresholdM = 0;
+  double canopyThresholdM = 0;  // the fixed threshold in effect; 0 = the local rule (CanopyThresholdParams)
   std::vector<PlotMeasurement> plots;  // enabled plots in plot-number order
   std::vector<std::string> designColumns;
   std::string crs;
@@ -120,8 +154,6 @@ struct PlotTable {
 PlotTable measurePlots(const Map& map, const PlotGrid& grid, const GroundModel& field,
                        const PlotMeasureParams& params = {}, Progress& progress = noProgress(),
                        const std::vector<double>& confidence = {});
-// Canopy threshold derived as detectPlots does: fraction * the percentile of the heights of all points.
-double deriveCanopyThreshold(const Map& map, const GroundModel& ground, double percentile, double fraction);
 
 // ---- trial design ---------------------------------------------------------------------------------------------
 // A CSV with a header holding plot_id, or row and col (1-based), and any other columns (rep, block, entry,

@@ -45,8 +45,6 @@ void validate(const Map& map, const PlotDetectParams& p) {
                "check --count, --rows and --cols");
   if (!(p.orientationBinRad > 0) || !(p.sizeBinM > 0) || !(p.profileBinM > 0))
     throwUsage("plot detection", "bin sizes must be positive");
-  if (!(p.canopyFraction > 0 && p.canopyFraction < 1) || !(p.canopyPercentile > 0 && p.canopyPercentile <= 100))
-    throwUsage("plot detection", "canopy fraction must be in (0, 1) and the percentile in (0, 100]");
   if (!(p.occupancyFraction > 0 && p.occupancyFraction < 1))
     throwUsage("plot detection", "occupancy fraction must be in (0, 1)");
 }
@@ -139,41 +137,34 @@ void layoutNotes(GridFit& f, const std::vector<Eigen::Vector2d>& pts, double ang
 
 }  // namespace
 
-double deriveCanopyThreshold(const Map& map, const GroundModel& ground, double percentile, double fraction) {
-  if (map.empty()) throwProcessing("canopy threshold", "the map has no points");
-  const size_t stride = std::max<size_t>(1, map.size() / 200000);
-  std::vector<double> h;
-  h.reserve(map.size() / stride + 1);
-  for (size_t i = 0; i < map.size(); i += stride) h.push_back(ground.heightOf(map.points[i]));
-  const size_t k = std::min(h.size() - 1, size_t(std::floor(percentile / 100.0 * double(h.size() - 1))));
-  std::nth_element(h.begin(), h.begin() + long(k), h.end());
-  return fraction * h[k];
-}
-
 PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotDetectParams& p, Progress& progress) {
   validate(map, p);
   PlotDetection d;
   progress.check(0.0, "canopy points");
+  CanopyThreshold threshold;
   if (p.minHeightM > 0) {
+    threshold = CanopyThreshold::fixed(p.minHeightM);
     d.canopyThresholdM = p.minHeightM;
     d.thresholdDerived = false;
   } else {
-    const double high = deriveCanopyThreshold(map, ground, p.canopyPercentile, 1.0);
-    if (!(high >= p.minCanopyHeightM))
-      throwProcessing("plot detection", "no canopy: the " + std::to_string(p.canopyPercentile) +
-                                            "th percentile height above ground is " + std::to_string(high) + " m",
+    threshold = localCanopyThreshold(map, ground, p.canopy, progress);
+    if (!(threshold.mapP99M() >= p.canopy.floorM))
+      throwProcessing("plot detection", "no canopy: the 99th percentile height above ground is " +
+                                            std::to_string(threshold.mapP99M()) + " m, below the canopy floor of " +
+                                            std::to_string(p.canopy.floorM) + " m",
                       "is the ground model right? give --min-height to force a threshold");
-    d.canopyThresholdM = p.canopyFraction * high;
   }
+  d.canopyThresholdLowM = threshold.lowestM(), d.canopyThresholdHighM = threshold.highestM();
   Indices canopy;
   for (size_t i = 0; i < map.size(); ++i) {
     if ((i & 0xFFFFF) == 0) progress.check(0.2 * double(i) / double(map.size()), "canopy points");
-    if (ground.heightOf(map.points[i]) > d.canopyThresholdM) canopy.push_back(uint32_t(i));
+    const Eigen::Vector3f& q = map.points[i];
+    if (ground.heightOf(q) > threshold.at(q.x(), q.y())) canopy.push_back(uint32_t(i));
   }
   d.canopyPoints = canopy.size();
   if (canopy.size() < 16)
     throwProcessing("plot detection", "no canopy: " + std::to_string(canopy.size()) + " points above " +
-                                          std::to_string(d.canopyThresholdM) + " m",
+                                          std::to_string(threshold.lowestM()) + " m",
                     "lower --min-height or check the ground model");
   if (p.expectedCount > 0 && size_t(p.expectedCount) > canopy.size())
     throwUsage("--count", "k = " + std::to_string(p.expectedCount) + " is larger than the " +

@@ -86,7 +86,7 @@ bool bandPlane(const Map& map, const uint32_t* idx, size_t count, const GroundMo
 }
 
 void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_t* ringIdx, size_t ringCount,
-                const GroundModel& field, const PlotMeasureParams& p, double canopyM, Scratch& scratch,
+                const GroundModel& field, const PlotMeasureParams& p, const CanopyThreshold& canopy, Scratch& scratch,
                 PlotMeasurement& m) {
   m.nPoints = count;
   const Eigen::Vector2d centreLocal = m.cell.centre - map.offset.head<2>();
@@ -128,9 +128,11 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_
   // Seed 000 3.4.3: the heights are those of the points off the ground plane.
   std::vector<float>& above = scratch.above;
   above.clear();
-  for (double v : h) {
+  for (size_t k = 0; k < count; ++k) {
+    const double v = h[k];
     if (v > p.groundBandM) above.push_back(float(v));
-    if (v > canopyM) ++m.nCanopyPoints;
+    const Eigen::Vector3f& q = map.points[idx[k]];
+    if (v > canopy.at(q.x(), q.y())) ++m.nCanopyPoints;
   }
   m.nHeightPoints = above.size();
   m.canopyCover = m.nPoints ? double(m.nCanopyPoints) / double(m.nPoints) : 0.0;
@@ -182,9 +184,10 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
   t.percentiles = p.percentiles;
   t.groundMethod = field.method + (p.groundMode == PlotGroundMode::PlotPlane ? "+plot-plane" : "");
   t.crs = grid.crs.empty() ? map.crs : grid.crs;
-  t.canopyThresholdM = p.canopyThresholdM > 0
-                           ? p.canopyThresholdM
-                           : (map.empty() ? 0.0 : deriveCanopyThreshold(map, field, p.canopyPercentile, p.canopyFraction));
+  t.canopyThresholdM = p.canopyThresholdM > 0 ? p.canopyThresholdM : 0.0;
+  const CanopyThreshold threshold = p.canopyThresholdM > 0 || map.empty()
+                                        ? CanopyThreshold::fixed(p.canopyThresholdM > 0 ? p.canopyThresholdM : 1e300)
+                                        : localCanopyThreshold(map, field, p.canopy, progress);
   const double ringM = p.groundMode == PlotGroundMode::PlotPlane ? p.groundRingM : 0.0;
   const plots_detail::PlotMembers members = plots_detail::assignPlotMembers(map, grid, ringM, p.threads, progress);
   const std::vector<PlotCell> cells = enabledPlots(grid);
@@ -199,7 +202,7 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
       m.cell = cells[i];
       const size_t k = size_t(m.cell.row - 1) * grid.cols + size_t(m.cell.col - 1);
       measureOne(map, members.box.of(k), members.box.size(k), members.ring.of(k), members.ring.size(k), field, p,
-                 t.canopyThresholdM, scratch, m);
+                 threshold, scratch, m);
       m.densityPerM2 = double(m.nPoints) / (grid.plotLengthM * grid.plotWidthM);
       m.empty = m.nCanopyPoints == 0;
       if (!confidence.empty()) m.confidence = confidence[k];
