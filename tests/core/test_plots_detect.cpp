@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
@@ -141,16 +142,27 @@ TEST(PlotsDetect, NegativeAngleAndCountEstimated) {
   ASSERT_FALSE(o.det.notes.empty());
 }
 
-// k below the plot count forces k-means to merge plots (pigeonhole: at least 8 clusters hold two plots), k above it
-// to split them; the grid must still find every plot.
+// A count below the plot count forces k-means to merge plots (pigeonhole: at least 8 clusters hold two plots), one
+// above it to split them; the grid's boxes must still be the true plots. The table then holds exactly the count:
+// the plots with the most canopy (the others named in a note), or every plot and cells with no canopy (named).
+bool hasNote(const PlotDetection& d, const std::string& part) {
+  for (const std::string& n : d.notes)
+    if (n.find(part) != std::string::npos) return true;
+  return false;
+}
+
 TEST(PlotsDetect, KMeansForcedToMergePlots) {
   const WheatPlotsParams wp = test::wheatLayout(7, 10, 8, 8.0, 90000);
   PlotDetectParams dp = withCount(72);
   dp.kmeansSeed = 99;
   const Outcome o = runScene(wp, dp);
-  expectGood(o, wp);
+  SCOPED_TRACE(detectionSummaryJson(o.det));
   EXPECT_EQ(o.det.k, 72);
-  EXPECT_FALSE(o.det.notes.empty()) << "the count mismatch must be reported";
+  EXPECT_EQ(o.det.occupiedCells, 72);
+  EXPECT_EQ(o.table.plots.size(), 72u);
+  EXPECT_GE(o.worstBoxIoU, 0.8) << "every kept box is a true plot";
+  EXPECT_LE(angleErrorDeg(o.det.grid.angleRad, wp.angleDeg), 1.0);
+  EXPECT_TRUE(hasNote(o.det, "8 cell(s) holding canopy are beyond the 72 plots")) << "the left-out plots are named";
 }
 
 TEST(PlotsDetect, KMeansForcedToSplitPlots) {
@@ -158,9 +170,17 @@ TEST(PlotsDetect, KMeansForcedToSplitPlots) {
   PlotDetectParams dp = withCount(95);
   dp.kmeansSeed = 12345;
   const Outcome o = runScene(wp, dp);
-  expectGood(o, wp);
+  SCOPED_TRACE(detectionSummaryJson(o.det));
   EXPECT_EQ(o.det.k, 95);
+  EXPECT_EQ(o.det.occupiedCells, 95);
+  EXPECT_EQ(o.table.plots.size(), 95u);
+  EXPECT_GE(o.worstTruthIoU, 0.8) << "every true plot has its box";
+  EXPECT_LE(angleErrorDeg(o.det.grid.angleRad, wp.angleDeg), 1.0);
   EXPECT_LT(o.det.lengthVotes, 95) << "split clusters must not all vote for the plot length";
+  EXPECT_TRUE(hasNote(o.det, "15 plot(s) with little canopy kept")) << "the cells without canopy are named";
+  size_t empty = 0;
+  for (const PlotMeasurement& m : o.table.plots) empty += m.empty;
+  EXPECT_GE(empty, 13u) << "the added cells lie on the bare margin: the table flags them empty";
 }
 
 TEST(PlotsDetect, LowNoiseP99MatchesNoiselessTruth) {
@@ -240,7 +260,7 @@ TEST(PlotsDetectNote, BoxesMissingTheCanopyAreDoubtful) {
   for (int r = 0; r < 8; ++r)
     for (int c = 0; c < 6; ++c)
       for (int i = 0; i < 300; ++i) pts.push_back({c * 4.8 + 4 * U(rng), r * 1.9 + 1.5 * U(rng)});
-  plots_detail::GridFit f = plots_detail::fitGrid(pts, 0.0, 0.05, 0.3, 0, 0);
+  plots_detail::GridFit f = plots_detail::fitGrid(pts, 0.0, {});
   EXPECT_NEAR(f.u.extentM, 4.0, 0.3);
   EXPECT_FALSE(plots_detail::boxSizeDoubtful(f, pts));
   f.u.extentM *= 0.5;

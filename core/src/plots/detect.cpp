@@ -103,36 +103,82 @@ std::string metres(double v) {
 
 // An axis without a repeating gap holds one plot, or plots that touch: the canopy alone cannot tell. Given rows and
 // cols, or a count that is a multiple of the plots along the other axis, the canopy there is divided evenly into
-// touching plots; either way the user is told what was assumed.
-void layoutNotes(GridFit& f, const std::vector<Eigen::Vector2d>& pts, double angle, const PlotDetectParams& p,
-                 std::vector<std::string>& notes) {
+// touching plots; either way the user is told what was assumed (not where the user said there is one plot).
+void layoutNotes(GridFit& f, const std::vector<Eigen::Vector2d>& pts, double angle, plots_detail::GridFitOptions o,
+                 const PlotDetectParams& p, std::vector<std::string>& notes) {
   const bool oneU = !f.u.periodic, oneV = !f.v.periodic;
-  if (oneU && oneV) {
-    notes.push_back("no gap repeats along or across the rows: the canopy is read as a single plot (" +
-                    metres(f.u.extentM) + " x " + metres(f.v.extentM) +
-                    "); if plots touch, the grid cannot be read from the canopy: give --rows and --cols");
-    return;
-  }
   if (!oneU && !oneV) return;
-  const char* axis = oneU ? "along the rows" : "across the rows";
-  const double extent = oneU ? f.u.extentM : f.v.extentM;
-  const int other = int(std::count(f.occupied.begin(), f.occupied.end(), 1));
-  int n = 1;
-  if (p.rows > 0) {
-    if ((oneU ? p.rows : p.cols) == other) n = oneU ? p.cols : p.rows;  // the other axis agrees with the user's
-  } else if (p.expectedCount > other && other > 0 && p.expectedCount % other == 0) n = p.expectedCount / other;
-  if (n > 1) {
-    f = plots_detail::fitGrid(pts, angle, p.profileBinM, p.occupancyFraction, p.rows, p.cols, n);
-    notes.push_back(std::string("no gap repeats ") + axis + ": the plots there seem to touch; the canopy's " +
-                    metres(extent) + " was divided evenly into " + std::to_string(n) + " plots of " +
-                    metres(extent / n) + (p.rows > 0 ? " as --rows/--cols say" : " to match --count") +
-                    ": check the boxes");
+  const bool saidOne = (p.rows == 1 && p.cols == 1) || (p.rows <= 0 && p.expectedCount == 1);
+  if (oneU && oneV && (p.rows <= 0 || saidOne)) {
+    if (!saidOne)
+      notes.push_back("no gap repeats along or across the rows: the canopy is read as a single plot (" +
+                      metres(f.u.extentM) + " x " + metres(f.v.extentM) +
+                      "); if plots touch, the grid cannot be read from the canopy: give --rows and --cols");
     return;
   }
-  notes.push_back(std::string("no gap repeats ") + axis + ": read as " +
-                  (oneU ? "one plot per row, " : "a single row of plots, ") + metres(extent) +
-                  (oneU ? " long" : " wide") + " (no pitch to read there); if plots touch " + axis +
-                  ", give --count or --rows/--cols");
+  if (p.rows > 0) {
+    o.splitU = oneU ? p.cols : 1, o.splitV = oneV ? p.rows : 1;
+  } else if (oneU != oneV) {
+    const int other = int(std::count(f.hasCanopy.begin(), f.hasCanopy.end(), 1));
+    if (p.expectedCount > other && other > 0 && p.expectedCount % other == 0)
+      (oneU ? o.splitU : o.splitV) = p.expectedCount / other;
+  }
+  const plots_detail::AxisFit before[2] = {f.u, f.v};
+  if (o.splitU > 1 || o.splitV > 1) f = plots_detail::fitGrid(pts, angle, o);
+  for (int a = 0; a < 2; ++a) {
+    const bool one = a == 0 ? oneU : oneV;
+    const int n = a == 0 ? o.splitU : o.splitV;
+    if (!one || (a == 0 ? p.cols : p.rows) == 1) continue;  // a pitch there, or the user said one plot
+    const char* axis = a == 0 ? "along the rows" : "across the rows";
+    const double extent = before[a].extentM;
+    if (n > 1) {
+      notes.push_back(std::string("no gap repeats ") + axis + ": the plots there seem to touch; the canopy's " +
+                      metres(extent) + " was divided evenly into " + std::to_string(n) + " plots of " +
+                      metres(extent / n) + (p.rows > 0 ? " as --rows/--cols say" : " to match --count") +
+                      ": check the boxes");
+    } else {
+      notes.push_back(std::string("no gap repeats ") + axis + ": read as " +
+                      (a == 0 ? "one plot per row, " : "a single row of plots, ") + metres(extent) +
+                      (a == 0 ? " long" : " wide") + " (no pitch to read there); if plots touch " + axis +
+                      ", give --count or --rows/--cols");
+    }
+  }
+}
+
+// What the kept cells say: a count the canopy cannot hold is refused; plots kept with little canopy, and canopy
+// left out by the count, are named.
+void keptCellNotes(const GridFit& f, const PlotGrid& g, const PlotDetectParams& p, std::vector<std::string>& notes) {
+  const int kept = int(std::count(f.occupied.begin(), f.occupied.end(), 1));
+  if (p.expectedCount > 0 && kept < p.expectedCount)
+    throwProcessing("--count", "the canopy shows no layout for " + std::to_string(p.expectedCount) +
+                                   " plots (it holds " + std::to_string(kept) + " cells of a grid)",
+                    "give --rows and --cols");
+  int bare = 0;
+  std::string little, left;
+  int nLittle = 0, nLeft = 0;
+  auto add = [&](std::string& list, int& n, int r, int c) {
+    if (++n <= 8) list += (list.empty() ? "" : " ") + plotId(r + 1, c + 1, g.rows, g.cols);
+  };
+  for (int r = 0; r < f.rows; ++r)
+    for (int c = 0; c < f.cols; ++c) {
+      const size_t k = size_t(r) * f.cols + c;
+      if (f.occupied[k] && f.counts[k] == 0) ++bare;
+      if (f.occupied[k] && !f.hasCanopy[k]) add(little, nLittle, r, c);
+      if (!f.occupied[k] && f.hasCanopy[k]) add(left, nLeft, r, c);
+    }
+  // More plots on bare ground than on canopy cannot be what the user meant (a count or a grid for another map).
+  if (bare > kept - bare)
+    throwUsage(p.rows > 0 ? "--rows/--cols" : "--count",
+               std::to_string(bare) + " of the " + std::to_string(kept) + " plots asked for would hold no canopy",
+               "check the count, the rows and columns, and that the map is the trial's");
+  if (nLittle > 0)
+    notes.push_back(std::to_string(nLittle) + " plot(s) with little canopy kept, as " +
+                    (p.expectedCount > 0 ? std::string("--count") : std::string("--rows/--cols")) + " says (" +
+                    little + (nLittle > 8 ? " ..." : "") + "); the table flags them (empty, low_density)");
+  if (nLeft > 0)
+    notes.push_back(std::to_string(nLeft) + " cell(s) holding canopy are beyond the " +
+                    std::to_string(p.expectedCount) + " plots of --count and were left out (" + left +
+                    (nLeft > 8 ? " ..." : "") + "): check --count");
 }
 
 }  // namespace
@@ -185,7 +231,9 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
     // No count: the grid's periodicity at the sharpest orientation gives it (the profile criterion repeats every 90°).
     progress.check(0.25, "estimating the plot count");
     const double a0 = plots_detail::refineAngle(pts, M_PI / 4, M_PI / 4, 0.5 * degree, p.profileBinM);
-    const GridFit f0 = plots_detail::fitGrid(pts, a0, p.profileBinM, p.occupancyFraction, p.rows, p.cols);
+    plots_detail::GridFitOptions o0;
+    o0.binM = p.profileBinM, o0.occupancyFraction = p.occupancyFraction, o0.rows = p.rows, o0.cols = p.cols;
+    const GridFit f0 = plots_detail::fitGrid(pts, a0, o0);
     d.k = int(std::count(f0.occupied.begin(), f0.occupied.end(), 1));
     d.countEstimated = true;
     d.notes.push_back("plot count not given: estimated " + std::to_string(d.k) + " from the grid periodicity");
@@ -227,14 +275,15 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
   // The grid decides the boxes: the voted angle refined on the canopy profile, pitches and sizes from the profiles.
   progress.check(0.8, "grid fit");
   const double angle = plots_detail::refineAngle(pts, d.votedAngleRad, 2 * degree, 0.25 * degree, p.profileBinM);
-  GridFit f = plots_detail::fitGrid(pts, angle, p.profileBinM, p.occupancyFraction, p.rows, p.cols);
-  layoutNotes(f, pts, angle, p, d.notes);
+  plots_detail::GridFitOptions o;
+  o.binM = p.profileBinM, o.occupancyFraction = p.occupancyFraction, o.rows = p.rows, o.cols = p.cols;
+  o.expectedCount = p.expectedCount;
+  GridFit f = plots_detail::fitGrid(pts, angle, o);
+  layoutNotes(f, pts, angle, o, p, d.notes);
   d.grid = toPlotGrid(f, map, p);
   d.occupiedCells = int(std::count(f.occupied.begin(), f.occupied.end(), 1));
   d.cellConfidence = cellConfidence(f, pts, label, d.k);
-  if (p.expectedCount > 0 && d.occupiedCells != p.expectedCount)
-    d.notes.push_back("expected " + std::to_string(p.expectedCount) + " plots, the grid holds " +
-                      std::to_string(d.occupiedCells));
+  keptCellNotes(f, d.grid, p, d.notes);
   // The voted size alone disagrees on most correct fits of long plots (k-means blobs span rows); the note also
   // needs the boxes to miss a good share of the canopy.
   const bool votedOff = std::abs(d.grid.plotLengthM - d.votedLengthM) > 0.25 * d.grid.plotLengthM ||

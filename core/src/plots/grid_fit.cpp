@@ -9,8 +9,15 @@
 namespace cc::plots_detail {
 namespace {
 
-// A folded profile whose emptiest part holds more than this share of its plateau has no gap between plots.
-constexpr double kGapShare = 0.35;
+// What a gap between plots is (the rule that tells plots from plants repeating inside one canopy): plots are
+// separated by alleys where the canopy breaks, plants of a hedge or a drill row by a thinning of one canopy. A
+// folded profile whose emptiest part keeps more than kGapShare of its plateau has no gap. Below kBreakShare the
+// canopy breaks: a gap, whatever its shape. In between (a narrow alley, blurred by the bins and the residual
+// angle, reached 0.06-0.2 on 4.5 m plots with 0.2 m alleys) the pulse must be a plateau with steep sides, at
+// least kPlateauShare of the pitch wide at half height: a canopy thinning smoothly between plants is about half
+// (a hedge whose density between plants fell to 20-30 % of its peak: 0.5-0.6 of the pitch), and was read as one
+// plot per plant.
+constexpr double kGapShare = 0.35, kBreakShare = 0.1, kPlateauShare = 0.75;
 
 // Pulse width at half its plateau around the centre bin of a folded profile, with linear interpolation at the edges.
 double halfMaxWidth(const std::vector<double>& prof, size_t centre, double binM) {
@@ -37,7 +44,7 @@ double halfMaxWidth(const std::vector<double>& prof, size_t centre, double binM)
 
 }  // namespace
 
-AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName) {
+AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName, bool mayRepeat) {
   if (x.size() < 8) throwProcessing("plot grid", std::string("too few canopy points along ") + axisName);
   AxisFit f;
   const auto [mn, mx] = std::minmax_element(x.begin(), x.end());
@@ -123,6 +130,13 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
     // No plateau at the phase: not a plot pitch (plants or drill rows repeating inside one plot).
     const double extent = std::min(halfMaxWidth(fsum, 0, fb), bestP);
     if (!(extent > binM)) return false;
+    if (lowest > kBreakShare * plateau && extent < kPlateauShare * bestP) return false;
+    // One pulse per pitch: a multiple of a plant spacing folds several plants into one period.
+    for (size_t k = 0; k < nf; ++k) {
+      const double d = std::min(double(k), double(nf - k)) * fb;
+      const double sm = (fsum[(k + nf - 1) % nf] + fsum[k] + fsum[(k + 1) % nf]) / 3;
+      if (d > 0.5 * extent + 2 * fb && sm >= 0.5 * plateau) return false;
+    }
     out.pitchM = bestP;
     out.extentM = extent;
     out.centre0 = f.lo + c;
@@ -140,7 +154,7 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
       peaks.push_back(L);
       if (best == 0 || r[L] > r[best]) best = L;
     }
-  if (best > 0) {
+  if (best > 0 && mayRepeat) {
     for (size_t L : peaks)
       if (r[L] >= 0.6 * r[best]) {
         best = L;
@@ -152,14 +166,20 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
     for (size_t L : order)
       if (tryPitch(L, f)) return f;
   }
-  // One plot along this axis: its extent is the half-maximum width of the whole profile.
-  size_t peak = size_t(std::max_element(h.begin(), h.end()) - h.begin());
-  std::vector<double> padded(h);
-  padded.resize(nb * 2, 0.0);  // zero padding so the walk does not wrap into the other side
-  f.extentM = halfMaxWidth(padded, peak, binM);
-  double sw = 0, sx = 0;
-  for (size_t i = 0; i < nb; ++i) sw += h[i], sx += h[i] * pos[i];
-  f.centre0 = f.lo + sx / sw;
+  // One plot along this axis (or plots touching along it): the canopy's own extent, from its 0.5 % and 99.5 %
+  // quantiles (a stray return does not stretch it) scaled to the whole of an even canopy. The half-maximum width
+  // around the profile's highest bin read one plant of a vine row whose canopy thins between plants (1.0 of 12 m).
+  {
+    std::vector<double> q(x);
+    const size_t n = q.size(), ia = size_t(0.005 * double(n - 1)), ib = size_t(std::ceil(0.995 * double(n - 1)));
+    std::nth_element(q.begin(), q.begin() + long(ia), q.end());
+    const double a = q[ia];
+    std::nth_element(q.begin(), q.begin() + long(ib), q.end());
+    const double b = q[ib];
+    const double span = (b - a) / (double(ib - ia) / double(n - 1));
+    f.extentM = std::max(span, binM);
+    f.centre0 = 0.5 * (a + b);
+  }
   f.pitchM = std::max(f.extentM, binM) * 1.5;
   f.periodic = false;
   return f;
@@ -186,7 +206,23 @@ double gridSharpness(const std::vector<Eigen::Vector2d>& pts, double a, double b
 double refineAngle(const std::vector<Eigen::Vector2d>& pts, double a0, double halfRange, double step, double binM) {
   double best = a0, bestS = gridSharpness(pts, a0, binM);
   double lo = a0 - halfRange, hi = a0 + halfRange;
-  for (int pass = 0; pass < 3; ++pass) {
+  // The coarse scan follows a best found on its border (up to 4 more ranges each way): the voted angle of 12
+  // large plots with narrow alleys was 3 degrees off, and the angle stuck 0.76 degrees from the truth filled the
+  // 0.2 m alleys of the profile with the canopy of the next row.
+  auto scan = [&](double from, double to) {
+    for (double a = from; a <= to + 1e-12; a += step) {
+      const double s = gridSharpness(pts, a, binM);
+      if (s > bestS) bestS = s, best = a;
+    }
+  };
+  scan(lo, hi);
+  // The whole quarter-turn scanned already: the criterion repeats every 90 degrees.
+  const bool whole = halfRange >= M_PI / 4 - 1e-9;
+  for (int more = 0; !whole && more < 4 && best <= lo + step; ++more) scan(lo - halfRange, lo - step), lo -= halfRange;
+  for (int more = 0; !whole && more < 4 && best >= hi - step; ++more) scan(hi + step, hi + halfRange), hi += halfRange;
+  lo = best - step, hi = best + step;
+  step /= 8;
+  for (int pass = 1; pass < 3; ++pass) {
     for (double a = lo; a <= hi + 1e-12; a += step) {
       const double s = gridSharpness(pts, a, binM);
       if (s > bestS) bestS = s, best = a;
@@ -196,24 +232,6 @@ double refineAngle(const std::vector<Eigen::Vector2d>& pts, double a0, double ha
   }
   return best;
 }
-
-namespace {
-
-void fitAxes(const std::vector<Eigen::Vector2d>& pts, double a, double binM, AxisFit& fu, AxisFit& fv) {
-  const Eigen::Vector2d u(std::cos(a), std::sin(a)), v(-u.y(), u.x());
-  std::vector<double> pu(pts.size()), pv(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i) pu[i] = pts[i].dot(u), pv[i] = pts[i].dot(v);
-  fu = fitAxis(pu, binM, "the rows");
-  fv = fitAxis(pv, binM, "the columns");
-}
-
-double canonicalAngle(double a) {
-  while (a > M_PI / 2) a -= M_PI;
-  while (a <= -M_PI / 2) a += M_PI;
-  return a;
-}
-
-}  // namespace
 
 int cellOfPoint(const GridFit& g, const Eigen::Vector2d& p) {
   const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
@@ -232,73 +250,6 @@ void splitAxis(AxisFit& a, int n) {
   a.pitchM = a.extentM / n;
   a.extentM = a.pitchM;
   a.centre0 = lo + 0.5 * a.pitchM;
-}
-
-GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double binM, double occupancyFraction,
-                int rowsFixed, int colsFixed, int plotsPerUnsplitAxis) {
-  GridFit g;
-  g.angleRad = canonicalAngle(angleRad);
-  fitAxes(pts, g.angleRad, binM, g.u, g.v);
-  if (g.u.extentM < g.v.extentM) {  // the plots' long side is across: turn the frame so u is the length
-    g.angleRad = canonicalAngle(g.angleRad + M_PI / 2);
-    fitAxes(pts, g.angleRad, binM, g.u, g.v);
-  }
-  if (g.u.periodic != g.v.periodic) splitAxis(g.u.periodic ? g.v : g.u, plotsPerUnsplitAxis);
-  // Lattice indices covering every point.
-  const long c0 = long(std::floor((g.u.lo - g.u.centre0) / g.u.pitchM)) - 1;
-  const long c1 = long(std::ceil((g.u.hi - g.u.centre0) / g.u.pitchM)) + 1;
-  const long r0 = long(std::floor((g.v.lo - g.v.centre0) / g.v.pitchM)) - 1;
-  const long r1 = long(std::ceil((g.v.hi - g.v.centre0) / g.v.pitchM)) + 1;
-  const int nc = int(c1 - c0 + 1), nr = int(r1 - r0 + 1);
-  GridFit all = g;
-  all.firstCol = int(c0), all.firstRow = int(r0), all.cols = nc, all.rows = nr;
-  std::vector<size_t> cnt(size_t(nc) * nr, 0);
-  for (const auto& p : pts) {
-    const int k = cellOfPoint(all, p);
-    if (k >= 0) ++cnt[k];
-  }
-  std::vector<size_t> nz;
-  for (size_t c : cnt)
-    if (c > 0) nz.push_back(c);
-  if (nz.empty()) throwProcessing("plot grid", "no canopy point falls in a grid cell");
-  std::nth_element(nz.begin(), nz.begin() + long(0.9 * double(nz.size() - 1)), nz.end());
-  const double full = double(nz[size_t(0.9 * double(nz.size() - 1))]);
-  auto occ = [&](int r, int c) { return double(cnt[size_t(r) * nc + c]) >= occupancyFraction * full; };
-
-  int rb = 0, re = nr - 1, cb = 0, ce = nc - 1;
-  if (rowsFixed > 0 && colsFixed > 0) {
-    if (rowsFixed > nr || colsFixed > nc) {
-      // The requested grid is larger than the canopy: centre the occupied lattice in it.
-      rb = -(rowsFixed - nr) / 2, cb = -(colsFixed - nc) / 2;
-    } else {
-      size_t bestSum = 0;
-      for (int r = 0; r + rowsFixed <= nr; ++r)
-        for (int c = 0; c + colsFixed <= nc; ++c) {
-          size_t s = 0;
-          for (int i = 0; i < rowsFixed; ++i)
-            for (int j = 0; j < colsFixed; ++j) s += cnt[size_t(r + i) * nc + c + j];
-          if (s > bestSum) bestSum = s, rb = r, cb = c;
-        }
-    }
-    re = rb + rowsFixed - 1, ce = cb + colsFixed - 1;
-  } else {
-    rb = nr, re = -1, cb = nc, ce = -1;
-    for (int r = 0; r < nr; ++r)
-      for (int c = 0; c < nc; ++c)
-        if (occ(r, c)) rb = std::min(rb, r), re = std::max(re, r), cb = std::min(cb, c), ce = std::max(ce, c);
-  }
-  g.firstRow = int(r0) + rb, g.firstCol = int(c0) + cb;
-  g.rows = re - rb + 1, g.cols = ce - cb + 1;
-  g.occupied.assign(size_t(g.rows) * g.cols, 0);
-  g.counts.assign(size_t(g.rows) * g.cols, 0);
-  for (int r = 0; r < g.rows; ++r)
-    for (int c = 0; c < g.cols; ++c) {
-      const int ar = rb + r, ac = cb + c;
-      if (ar < 0 || ac < 0 || ar >= nr || ac >= nc) continue;
-      g.counts[size_t(r) * g.cols + c] = cnt[size_t(ar) * nc + ac];
-      g.occupied[size_t(r) * g.cols + c] = occ(ar, ac) ? 1 : 0;
-    }
-  return g;
 }
 
 bool boxSizeDoubtful(const GridFit& fit, const std::vector<Eigen::Vector2d>& canopy) {
