@@ -1,10 +1,10 @@
 // cropcloud-cli heights MAP --regions REGIONS.geojson [--ground METHOD] [--per-region] [--percentiles ...]
 //   [--pot-height H] --table OUT.csv
 // One row per polygon: id, point count, ground elevation at the polygon's centroid (original frame) and the height
-// statistics of seed 000. The ground is fitted once on the whole map by default (METHOD "auto": the ground helper
-// picks a plane or the local grid model), because a plot polygon often holds too little bare soil for a plane of
-// its own; --per-region fits METHOD inside each polygon instead (seed 000's per-box plane, for boxes that include
-// the ground between plots).
+// statistics of seed 000. Polygons are measured as the plots of a grid are (measureRegions): a plane per polygon
+// through the field ground's level on the ground between the polygons (--ground-ring, --plot-ground), heights of
+// the points above the ground band, so a grid's boxes give the same heights as polygons or as `heights --grid`.
+// --per-region fits METHOD inside each polygon instead and takes every point's height above it.
 #include <iostream>
 
 #include "cli/common.h"
@@ -23,6 +23,7 @@ void addHeights(CLI::App& app, Runner& run) {
     std::string map, regions, grid, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5";
     double potHeight = 0;
     bool perRegion = false;
+    PlotTableOptions plot;  // --plot-ground, --ground-ring: the polygons' own ground, as the grid's plots have
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("MAP", o->map, "Point-cloud file")->required();
@@ -33,13 +34,14 @@ void addHeights(CLI::App& app, Runner& run) {
   regionsOpt->excludes(gridOpt);
   cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
   cmd->add_flag("--per-region", o->perRegion, "Fit the ground inside each polygon instead of once on the map");
+  addPlotGroundOptions(*cmd, o->plot);
   cmd->add_option("--percentiles", o->percentiles, "Comma-separated percentiles in [0, 100]")->capture_default_str();
   cmd->add_option("--pot-height", o->potHeight, "Subtract a known pot height from every height (seed 001), m");
   cmd->add_option("--table", o->table, "Output CSV")->required();
   cmd->callback([&run, o] {
     run = [o]() -> int {
       if (!o->grid.empty()) {
-        PlotTableOptions t;
+        PlotTableOptions t = o->plot;
         t.ground = o->ground;
         t.percentiles = parseNumberList(o->percentiles, "--percentiles");
         t.table = o->table;
@@ -74,9 +76,19 @@ void addHeights(CLI::App& app, Runner& run) {
         return out;
       };
       if (!o->perRegion) {
-        // One ground for all: every region's heights in one pass over the map.
-        const std::vector<HeightStats> stats = regionsHeights(m, regions, whole, hp, progress);
-        for (size_t r = 0; r < regions.size(); ++r) rows.push_back(row(regions[r], stats[r], &whole));
+        // Every polygon over its own ground, as the plots of a grid (the same function measures both).
+        PlotMeasureParams mp = measureParams(o->plot);
+        mp.percentiles = hp.percentiles, mp.potHeightM = hp.potHeightM;
+        const RegionHeights heights = measureRegions(m, regions, whole, mp, progress);
+        for (const std::string& n : heights.notes) std::cerr << "note: " << n << "\n";
+        for (size_t r = 0; r < regions.size(); ++r) {
+          const RegionMeasurement& h = heights.regions[r];
+          std::vector<std::string> out = {regions[r].id, std::to_string(h.nPoints), num(h.groundZ, 4), num(h.hMax),
+                                          num(h.hMean)};
+          for (double v : h.hPercentiles) out.push_back(num(v));
+          empty += h.nHeightPoints == 0;
+          rows.push_back(std::move(out));
+        }
       } else {
         const XYGridIndex index(m);
         for (size_t r = 0; r < regions.size(); ++r) {
@@ -98,7 +110,7 @@ void addHeights(CLI::App& app, Runner& run) {
       }
       writeCsvRows(o->table, header, rows);
       std::cerr << "wrote " << rows.size() << " regions to " << o->table;
-      if (empty) std::cerr << " (" << empty << " hold no points: their heights are empty)";
+      if (empty) std::cerr << " (" << empty << " hold no points above their ground: their heights are empty)";
       std::cerr << "\n";
       return kOk;
     };

@@ -18,6 +18,8 @@ struct PlotTableOptions {
 
 // Adds --ground, --plot-ground, --ground-ring, --percentiles, --design, --long, --geojson (not --table: the caller owns it).
 void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o);
+// Adds only --plot-ground and --ground-ring (heights --regions: polygons get the plots' own ground).
+void addPlotGroundOptions(CLI::App& cmd, PlotTableOptions& o);
 PlotMeasureParams measureParams(const PlotTableOptions& o);
 // Joins the design (if any; unmatched keys to stderr) and writes the table, long table and GeoJSON requested.
 void writePlotTables(PlotTable& table, const PlotTableOptions& o);

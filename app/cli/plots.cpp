@@ -12,12 +12,7 @@
 
 namespace cc::cli {
 
-void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
-  cmd.add_option("--ground", o.ground, "Field ground model: " + [] {
-    std::string s;
-    for (const auto& n : groundMethodNames()) s += (s.empty() ? "" : ", ") + n;
-    return s;
-  }())->capture_default_str();
+void addPlotGroundOptions(CLI::App& cmd, PlotTableOptions& o) {
   cmd.add_option("--plot-ground", o.plotGround,
                  "plot-plane: a plane per plot through the ground between the plots within 0.5 m of it (its own "
                  "points at ground level where plots touch; seed 000); "
@@ -29,6 +24,15 @@ void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
                  "box's own points at ground level (plots on raised beds, whose alleys lie lower)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+}
+
+void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
+  cmd.add_option("--ground", o.ground, "Field ground model: " + [] {
+    std::string s;
+    for (const auto& n : groundMethodNames()) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  }())->capture_default_str();
+  addPlotGroundOptions(cmd, o);
   cmd.add_option("--percentiles", o.percentiles, "Height percentiles, comma separated")->delimiter(',');
   cmd.add_option("--design", o.design, "Trial design CSV (plot_id, or row and col, then any columns)");
   cmd.add_option("--long", o.longTable, "Long CSV: plot_id,trait,value,unit,method");
@@ -44,6 +48,7 @@ PlotMeasureParams measureParams(const PlotTableOptions& o) {
 }
 
 void writePlotTables(PlotTable& table, const PlotTableOptions& o) {
+  for (const std::string& n : table.notes) std::cerr << "note: " << n << "\n";
   if (!o.design.empty()) {
     const DesignJoinReport rep = joinDesign(table, readTrialDesign(o.design));
     std::cerr << "design: " << rep.matched << " plots matched";

@@ -45,7 +45,8 @@ int runSynth(CLI::App* cmd, SynthOpts o) {
   if (o.out.empty() && o.truth.empty())
     throwUsage("synth", "nothing to write", "give --out MAP and/or --truth TRUTH.csv");
   refuseForeign(cmd, o.scene, "wheat-plots",
-                {"--rows", "--cols", "--angle", "--plot-length", "--plot-width", "--alley", "--row-gap"});
+                {"--rows", "--cols", "--angle", "--plot-length", "--plot-width", "--alley", "--row-gap", "--min-height",
+                 "--max-height"});
   refuseForeign(cmd, o.scene, "orchard", {"--furrows", "--trees"});
   refuseForeign(cmd, o.scene, "pasture", {"--week"});
   auto common = [&](SynthCommon c) {
@@ -109,6 +110,10 @@ void addSynth(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--row-gap", o->wheat.gapWidthM, "wheat-plots: gap between rows of plots, m")
       ->capture_default_str();
+  cmd->add_option("--min-height", o->wheat.minHeightM,
+                  "wheat-plots: each plot's canopy top is drawn uniformly between this and --max-height, m")
+      ->capture_default_str();
+  cmd->add_option("--max-height", o->wheat.maxHeightM, "wheat-plots: see --min-height, m")->capture_default_str();
   cmd->add_option("--furrows", o->orchard.furrows, "orchard: number of furrows")->capture_default_str();
   cmd->add_option("--trees", o->orchard.treesPerFurrow, "orchard: trees per furrow")->capture_default_str();
   cmd->add_option("--week", o->pasture.week, "pasture: week of growth (1 = first flight)")->capture_default_str();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cropcloud/geo.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/map.h"
 #include "cropcloud/plot_grid.h"
@@ -123,19 +124,25 @@ struct PlotMeasureParams {
   CanopyThresholdParams canopy;     // as detectPlots reads it, so a plot's canopy is the canopy it was found by
   double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's
   double touchToleranceM = 0.02;    // neighbours closer than this touch
+  double potHeightM = 0;             // subtracted from every height (seed 001: a known pot height); 0 = none
   unsigned threads = 0;             // 0 = every core; the table never depends on it
 };
 
-struct PlotMeasurement {
-  PlotCell cell;
+// One region (a plot box or a polygon) measured over its own ground.
+struct RegionMeasurement {
   size_t nPoints = 0, nCanopyPoints = 0, nHeightPoints = 0;  // box (all z); above canopy threshold; above ground band
-  double groundZ = std::numeric_limits<double>::quiet_NaN();  // original-frame ground elevation at the centre
+  double groundZ = std::numeric_limits<double>::quiet_NaN();  // original-frame ground elevation at the centroid
   double hMax = std::numeric_limits<double>::quiet_NaN(), hMean = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> hPercentiles;  // as PlotTable::percentiles; NaN when the plot has no point above ground
+  std::vector<double> hPercentiles;  // as the params' percentiles; NaN when the region has no point above ground
+  double canopyCover = 0;            // share of the region's points above the canopy threshold
+  double groundResidualM = std::numeric_limits<double>::quiet_NaN();  // RMS of the plot plane's ground points
+};
+
+struct PlotMeasurement : RegionMeasurement {
+  PlotCell cell;
   // QA
   bool empty = false, lowDensity = false, touching = false, overlapping = false;
-  double densityPerM2 = 0, canopyCover = 0;  // cover: share of the box's points above the canopy threshold
-  double groundResidualM = std::numeric_limits<double>::quiet_NaN();  // RMS of the plot plane's ground points
+  double densityPerM2 = 0;
   double confidence = std::numeric_limits<double>::quiet_NaN();       // from the detection, NaN when unknown
   std::vector<std::string> design;   // values of PlotTable::designColumns after joinDesign
 };
@@ -147,10 +154,25 @@ struct PlotTable {
   std::vector<PlotMeasurement> plots;  // enabled plots in plot-number order
   std::vector<std::string> designColumns;
   std::string crs;
+  std::vector<std::string> notes;  // what the user should know: plots off the map, larger than the map
 };
 
-// Points of every enabled box (extended vertically: all z, seed 000 3.3.3), per-plot ground, heights. confidence
-// (optional, rows*cols) comes from PlotDetection::cellConfidence.
+// Regions (plot boxes or any polygons, original frame) measured as seed 000 measures its plot boxes: the points
+// inside (all z, 3.3.3; edges included), a plane per region through the points at the field ground's level
+// (within groundBandM) on the ground between the regions within groundRingM of its edges (inside no region), or
+// its own such points where regions touch (PlotPlane), and the statistics of the heights above groundBandM
+// (3.4.3). ground_z is the plane's elevation at the region's centroid. Refuses (Processing) regions none of which
+// lies on the map; notes regions off the map or larger than it. Results in the order of regions; they never
+// depend on params.threads.
+struct RegionHeights {
+  std::vector<RegionMeasurement> regions;
+  std::vector<std::string> notes;
+};
+RegionHeights measureRegions(const Map& map, const std::vector<Region>& regions, const GroundModel& field,
+                             const PlotMeasureParams& params = {}, Progress& progress = noProgress());
+
+// Every enabled box of the grid measured by measureRegions, then the grid's QA. confidence (optional, rows*cols)
+// comes from PlotDetection::cellConfidence.
 PlotTable measurePlots(const Map& map, const PlotGrid& grid, const GroundModel& field,
                        const PlotMeasureParams& params = {}, Progress& progress = noProgress(),
                        const std::vector<double>& confidence = {});

@@ -1,0 +1,181 @@
+// Region interiors and ground rings: one pass over the map with the regions binned on a coarse grid.
+#include "plots/region_members.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "common/parallel.h"
+#include "cropcloud/error.h"
+
+namespace cc::plots_detail {
+namespace {
+
+// A point this close to an edge is inside: boxes are closed (a point on a shared edge belongs to both boxes).
+constexpr double kEdgeM = 1e-6;
+
+// One part's hits, tagged region << 32 | point, in point order.
+struct Hits {
+  detail::ScratchArray<uint64_t> tagged;
+  size_t used = 0;
+  std::vector<size_t> count;
+  void push(size_t region, size_t point) {
+    if (used == tagged.size()) tagged.grow(used + 1, used);
+    tagged[used++] = uint64_t(region) << 32 | uint64_t(point);
+    ++count[region];
+  }
+};
+
+// Concatenates the parts' hits per region in part order: ascending point order within each region.
+Members merge(const std::vector<Hits>& parts, size_t regions) {
+  Members m;
+  m.start.assign(regions + 1, 0);
+  for (size_t k = 0; k < regions; ++k) {
+    size_t total = 0;
+    for (const Hits& h : parts) total += h.count[k];
+    m.start[k + 1] = m.start[k] + total;
+  }
+  m.values = detail::ScratchArray<uint32_t>(m.start[regions]);
+  detail::runParts(unsigned(parts.size()), [&](unsigned part, const std::atomic<bool>&) {
+    std::vector<size_t> at(m.start.begin(), m.start.end() - 1);
+    for (unsigned q = 0; q < part; ++q)
+      for (size_t k = 0; k < regions; ++k) at[k] += parts[q].count[k];
+    const Hits& h = parts[part];
+    for (size_t e = 0; e < h.used; ++e) m.values[at[h.tagged[e] >> 32]++] = uint32_t(h.tagged[e]);
+  });
+  return m;
+}
+
+// A region in the map's local frame: its rings (outer and holes, each polygon's) and bounding box.
+struct LocalRegion {
+  std::vector<std::vector<Eigen::Vector2d>> rings;
+  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+};
+
+// Even-odd crossing test over all rings (holes and several polygons alike) and the distance to the nearest edge.
+void locate(const LocalRegion& r, double x, double y, bool& inside, double& edgeDistance) {
+  inside = false;
+  double d2 = HUGE_VAL;
+  for (const auto& ring : r.rings)
+    for (size_t i = 0, n = ring.size(), j = n - 1; i < n; j = i++) {
+      const Eigen::Vector2d& a = ring[j];
+      const Eigen::Vector2d& b = ring[i];
+      if ((b.y() > y) != (a.y() > y) && x < (a.x() - b.x()) * (y - b.y()) / (a.y() - b.y()) + b.x()) inside = !inside;
+      const double ex = b.x() - a.x(), ey = b.y() - a.y(), len2 = ex * ex + ey * ey;
+      const double t = len2 > 0 ? std::clamp(((x - a.x()) * ex + (y - a.y()) * ey) / len2, 0.0, 1.0) : 0.0;
+      const double dx = a.x() + t * ex - x, dy = a.y() + t * ey - y;
+      d2 = std::min(d2, dx * dx + dy * dy);
+    }
+  edgeDistance = std::sqrt(d2);
+}
+
+}  // namespace
+
+RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& regions, double ringM, unsigned threads,
+                                  Progress& progress) {
+  const double ring = std::max(0.0, ringM);
+  const size_t nr = regions.size();
+  if (nr >= (size_t(1) << 31)) throwUsage("regions", "too many regions");
+  std::vector<LocalRegion> local(nr);
+  double gx0 = HUGE_VAL, gy0 = HUGE_VAL, gx1 = -HUGE_VAL, gy1 = -HUGE_VAL;
+  std::vector<double> sizes;
+  for (size_t k = 0; k < nr; ++k) {
+    LocalRegion& L = local[k];
+    for (const Polygon& poly : regions[k].polygons) {
+      auto add = [&](const Ring& in) {
+        std::vector<Eigen::Vector2d> out;
+        for (const auto& p : in) {
+          out.push_back(p - map.offset.head<2>());
+          L.x0 = std::min(L.x0, out.back().x()), L.x1 = std::max(L.x1, out.back().x());
+          L.y0 = std::min(L.y0, out.back().y()), L.y1 = std::max(L.y1, out.back().y());
+        }
+        if (out.size() >= 3) L.rings.push_back(std::move(out));
+      };
+      add(poly.outer);
+      for (const Ring& h : poly.holes) add(h);
+    }
+    if (L.rings.empty()) continue;
+    L.x0 -= ring + kEdgeM, L.y0 -= ring + kEdgeM, L.x1 += ring + kEdgeM, L.y1 += ring + kEdgeM;
+    gx0 = std::min(gx0, L.x0), gy0 = std::min(gy0, L.y0), gx1 = std::max(gx1, L.x1), gy1 = std::max(gy1, L.y1);
+    sizes.push_back(std::max(L.x1 - L.x0, L.y1 - L.y0));
+  }
+  RegionMembers m;
+  const size_t n = map.size();
+  if (sizes.empty()) {
+    m.inside.start.assign(nr + 1, 0), m.ring.start.assign(nr + 1, 0);
+    return m;
+  }
+  // Bins about half a typical grown region wide, so a point meets a handful of regions; at most ~4 M bins.
+  std::nth_element(sizes.begin(), sizes.begin() + long(sizes.size() / 2), sizes.end());
+  double bin = std::max(0.5 * sizes[sizes.size() / 2], 1e-3);
+  bin = std::max(bin, std::sqrt((gx1 - gx0) * (gy1 - gy0) / 4e6));
+  const int bx = int(std::floor((gx1 - gx0) / bin)) + 1, by = int(std::floor((gy1 - gy0) / bin)) + 1;
+  std::vector<uint32_t> binStart(size_t(bx) * by + 1, 0), binRegions;
+  {
+    std::vector<uint32_t> cnt(size_t(bx) * by, 0);
+    auto span = [&](const LocalRegion& L, int& i0, int& i1, int& j0, int& j1) {
+      i0 = std::clamp(int(std::floor((L.x0 - gx0) / bin)), 0, bx - 1), i1 = std::clamp(int(std::floor((L.x1 - gx0) / bin)), 0, bx - 1);
+      j0 = std::clamp(int(std::floor((L.y0 - gy0) / bin)), 0, by - 1), j1 = std::clamp(int(std::floor((L.y1 - gy0) / bin)), 0, by - 1);
+    };
+    for (int pass = 0; pass < 2; ++pass) {
+      for (size_t k = 0; k < nr; ++k) {
+        if (local[k].rings.empty()) continue;
+        int i0, i1, j0, j1;
+        span(local[k], i0, i1, j0, j1);
+        for (int j = j0; j <= j1; ++j)
+          for (int i = i0; i <= i1; ++i) {
+            const size_t b = size_t(j) * bx + i;
+            if (pass == 0) ++binStart[b + 1];
+            else binRegions[cnt[b]++] = uint32_t(k);
+          }
+      }
+      if (pass == 0) {
+        for (size_t b = 1; b < binStart.size(); ++b) binStart[b] += binStart[b - 1];
+        binRegions.resize(binStart.back());
+        std::copy(binStart.begin(), binStart.end() - 1, cnt.begin());
+      }
+    }
+  }
+  constexpr size_t kBlock = size_t(1) << 18;
+  const unsigned parts = detail::partCount(threads, n, kBlock);
+  std::vector<Hits> inHits(parts), ringHits(parts);
+  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
+    const size_t a = n * part / parts, b = n * (part + 1) / parts;
+    Hits &I = inHits[part], &R = ringHits[part];
+    I.count.assign(nr, 0);
+    R.count.assign(nr, 0);
+    I.tagged = detail::ScratchArray<uint64_t>(b - a + 1024);
+    if (ring > 0) R.tagged = detail::ScratchArray<uint64_t>((b - a) / 8 + 1024);
+    std::vector<uint32_t> near;
+    for (size_t i = a; i < b && !stop; ++i) {
+      if (part == 0 && ((i - a) & 0xFFFFF) == 0) progress.check(0.5 * double(i - a) / double(b - a), "points in plots");
+      const double x = map.points[i].x(), y = map.points[i].y();
+      const double fx = (x - gx0) / bin, fy = (y - gy0) / bin;
+      if (!(fx >= 0 && fy >= 0 && fx < bx && fy < by)) continue;
+      const size_t bi = size_t(fy) * bx + size_t(fx);
+      bool inAny = false;
+      near.clear();
+      for (uint32_t e = binStart[bi]; e < binStart[bi + 1]; ++e) {
+        const uint32_t k = binRegions[e];
+        const LocalRegion& L = local[k];
+        if (x < L.x0 || x > L.x1 || y < L.y0 || y > L.y1) continue;
+        bool inside;
+        double d;
+        locate(L, x, y, inside, d);
+        if (inside || d <= kEdgeM) {
+          I.push(k, i);
+          inAny = true;
+        } else if (ring > 0 && d <= ring) {
+          near.push_back(k);
+        }
+      }
+      if (!inAny)
+        for (uint32_t k : near) R.push(k, i);
+    }
+  });
+  m.inside = merge(inHits, nr);
+  m.ring = merge(ringHits, nr);
+  return m;
+}
+
+}  // namespace cc::plots_detail
