@@ -119,7 +119,9 @@ struct PlotMeasureParams {
   // this of the box but in no plot (under the canopy low leaves and stems share the band and lift the plane);
   // 0 = the box's own band points only.
   double groundRingM = 0.5;
-  size_t minRingGroundPoints = 30;  // fewer there (touching plots): the box's own band points, as seed 000 did
+  size_t minRingGroundPoints = 30;  // a plane through the ring needs this many of its band points
+  size_t minRingOffsetPoints = 8;   // fewer: the field's slope through their mean; fewer still (touching plots):
+                                    // the box's own band points, as seed 000 did
   double canopyThresholdM = 0;      // n_canopy_points and cover use it; <= 0 = the local rule of `canopy`
   CanopyThresholdParams canopy;     // as detectPlots reads it, so a plot's canopy is the canopy it was found by
   double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's

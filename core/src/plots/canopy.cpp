@@ -103,11 +103,13 @@ CanopyThreshold localCanopyThreshold(const Map& map, const GroundModel& ground, 
     for (size_t i = 0; i < s.h.size(); ++i) byCell[at[cellOf[i]]++] = s.h[i];
   }
   progress.check(0.15, "canopy tops");
-  // A cell's top: its topPercentile height; a cell whose share of that top would fall below the floor holds no
-  // canopy of its own (alleys, bare margins) and takes no part in its neighbours' thresholds.
+  // A cell's top: its topPercentile height; a cell whose top is below the floor holds no canopy of its own
+  // (alleys, bare margins) and takes no part in its neighbours' thresholds. (A short plot's cells do, with the
+  // floor as their threshold: leaving out tops below floor / fraction handed a 0.32 m plot the threshold of its
+  // tall neighbours, and 80 % of its canopy.)
   const size_t cells = size_t(t.nx_) * t.ny_;
   std::vector<float> top(cells, 0.0f);
-  const double minTop = p.floorM / p.fraction;
+  const double minTop = p.floorM;
   for (size_t c = 0; c < cells; ++c) {
     const size_t n = start[c + 1] - start[c];
     if (n < 3) continue;  // too few points to tell a top from a stray return

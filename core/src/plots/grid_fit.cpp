@@ -110,6 +110,31 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName,
     }
     double c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
     if (c < 0) c += bestP;
+    // The plots' own centres settle it: each period's centroid of canopy, fitted by a line over the periods. On ten
+    // rows of plots of uneven heights the harmonics peaked 9 cm off the 3.1 m pitch (the drill rows inside the plots
+    // add power of their own), which put the outer rows' boxes half off their plots.
+    for (int pass = 0; pass < 2; ++pass) {
+      const long k0 = long(std::floor((pos.front() - c) / bestP + 0.5)), k1 = long(std::ceil((pos.back() - c) / bestP - 0.5));
+      double sw = 0, sk = 0, sx = 0, skk = 0, skx = 0;
+      size_t windows = 0;
+      for (long k = k0; k <= k1; ++k) {
+        const double a = c + (double(k) - 0.5) * bestP, b = a + bestP;
+        double m = 0, mx = 0;
+        for (size_t i = size_t(std::max(0.0, std::floor(a / binM))); i < nb && pos[i] < b; ++i)
+          if (pos[i] >= a) m += h[i], mx += h[i] * pos[i];
+        if (!(m > 0)) continue;
+        const double x = mx / m;
+        sw += m, sk += m * double(k), sx += m * x, skk += m * double(k) * double(k), skx += m * double(k) * x;
+        ++windows;
+      }
+      const double det = sw * skk - sk * sk;
+      if (windows < 3 || !(det > 0)) break;
+      const double P = (sw * skx - sk * sx) / det;
+      if (!(std::abs(P - bestP) < 0.1 * bestP)) break;
+      bestP = P;
+      c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
+      if (c < 0) c += bestP;
+    }
     const size_t nf = std::max<size_t>(4, size_t(std::round(bestP / binM)));
     const double fb = bestP / double(nf);
     std::vector<double> fsum(nf, 0.0), fcnt(nf, 0.0);

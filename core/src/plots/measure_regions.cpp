@@ -68,12 +68,11 @@ struct Scratch {
   std::vector<float> above;
 };
 
-// Least-squares plane through the points of idx whose field height lies within the ground band, centred on
-// centre; false when fewer than minPoints or degenerate. zLow/zHigh bound the field ground under idx (see
-// groundBounds): points beyond the band around every bound are not ground without their costly bilinear height.
-bool bandPlane(const Map& map, const uint32_t* idx, size_t count, const GroundModel& field, double bandM,
-               const Eigen::Vector2d& centre, size_t minPoints, std::vector<Eigen::Vector3d>& gp,
-               Eigen::Vector3d& abc) {
+// The points of idx whose field height lies within the ground band, centred on centre. zLow/zHigh bound the
+// field ground under idx (see groundBounds): points beyond the band around every bound are not ground without their
+// costly bilinear height.
+void bandPoints(const Map& map, const uint32_t* idx, size_t count, const GroundModel& field, double bandM,
+                const Eigen::Vector2d& centre, std::vector<Eigen::Vector3d>& gp) {
   double zLow, zHigh;
   groundBounds(map, idx, count, field, zLow, zHigh);
   const double farBelow = zLow - bandM - 1e-3, farAbove = zHigh + bandM + 1e-3;
@@ -83,7 +82,28 @@ bool bandPlane(const Map& map, const uint32_t* idx, size_t count, const GroundMo
     if (q.z() < farBelow || q.z() > farAbove || !(std::abs(field.heightOf(q)) < bandM)) continue;
     gp.emplace_back(q.x() - centre.x(), q.y() - centre.y(), q.z());
   }
-  return gp.size() >= std::max<size_t>(minPoints, 3) && fitPlane(gp, abc);
+}
+
+// The plane z = a x + b y + c (centred on centre) of a plot: through the ground between the plots when the ring
+// holds enough of it; through its mean level at the field model's slope when it holds a few (the alleys of a sparse
+// map: 8-29 ground points around a plot of a 330-point-per-plot trial left it to the box's own low points, which
+// stood 6-9 cm above the soil of a short plot); else through the box's own points at ground level (seed 000).
+bool plotPlane(const Map& map, const uint32_t* idx, size_t count, const uint32_t* ringIdx, size_t ringCount,
+               const Eigen::Vector2d& centre, const GroundModel& field, const PlotMeasureParams& p,
+               std::vector<Eigen::Vector3d>& gp, Eigen::Vector3d& abc) {
+  bandPoints(map, ringIdx, ringCount, field, p.groundBandM, centre, gp);
+  if (gp.size() >= std::max<size_t>(p.minRingGroundPoints, 3) && fitPlane(gp, abc)) return true;
+  if (gp.size() >= std::max<size_t>(p.minRingOffsetPoints, 1)) {
+    constexpr double d = 1.0;  // the field's slope over a plot's size
+    const double a = (field.groundZAt(centre.x() + d, centre.y()) - field.groundZAt(centre.x() - d, centre.y())) / (2 * d);
+    const double b = (field.groundZAt(centre.x(), centre.y() + d) - field.groundZAt(centre.x(), centre.y() - d)) / (2 * d);
+    double c = 0;
+    for (const auto& q : gp) c += q.z() - a * q.x() - b * q.y();
+    abc = {a, b, c / double(gp.size())};
+    if (abc.allFinite()) return true;
+  }
+  bandPoints(map, idx, count, field, p.groundBandM, centre, gp);
+  return gp.size() >= 3 && fitPlane(gp, abc);
 }
 
 void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_t* ringIdx, size_t ringCount,
@@ -100,9 +120,7 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_
     // plots leave no ring: then the box's own points, as seed 000 fitted them.
     std::vector<Eigen::Vector3d>& gp = scratch.gp;
     Eigen::Vector3d abc;
-    planeFitted = bandPlane(map, ringIdx, ringCount, field, p.groundBandM, centreLocal, p.minRingGroundPoints, gp,
-                            abc) ||
-                  bandPlane(map, idx, count, field, p.groundBandM, centreLocal, 3, gp, abc);
+    planeFitted = plotPlane(map, idx, count, ringIdx, ringCount, centreLocal, field, p, gp, abc);
     if (planeFitted) {
       const double norm = std::sqrt(1 + abc.x() * abc.x() + abc.y() * abc.y());
       double ss = 0;
