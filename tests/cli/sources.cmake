@@ -9,6 +9,7 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_laz_copy.cpp
   core/laz_twin_util.cpp
   cli/test_cli_plots.cpp
+  cli/test_cli_plots_hetero.cpp
   cli/test_cli_run.cpp
   cli/test_cli_align.cpp
   cli/test_cli_assemble.cpp

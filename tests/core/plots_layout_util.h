@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "cropcloud/ground.h"
 #include "cropcloud/plots.h"
 #include "cropcloud/synth.h"
+#include "plots_test_util.h"
 
 namespace cc::test {
 
@@ -48,6 +50,47 @@ inline LayoutScore scoreLayout(const WheatPlotsParams& wp, const PlotDetectParam
     s.meanRelP99Error += std::isfinite(est) ? std::abs(est - t.p99PointsHeightM) / t.p99PointsHeightM : 1.0;
   }
   s.meanRelP99Error /= double(scene.plots.size());
+  return s;
+}
+
+// Detection and table on a scene scored against its truth by box overlap (plots_test_util.h's IoU, written apart
+// from core): every true plot's best box, every box's best true plot, and the p99 of each true plot's best box
+// against PlotTruth::p99PointsHeightM (a plot without a box counts 100 %). The path `cropcloud-cli plots` takes:
+// detectPlots, then measurePlots with the detection's threshold and confidence.
+struct TrialScore {
+  PlotDetection det;
+  PlotTable table;
+  double worstTruthIoU = 1, worstBoxIoU = 1;
+  double mapdPercent = 0, worstPercent = 0;  // p99: mean and worst absolute percent difference over true plots
+  std::string worstPlot;                     // the true plot of worstPercent
+};
+
+inline TrialScore scoreTrial(const WheatPlotsScene& scene, const GroundModel& ground, const PlotDetectParams& dp) {
+  TrialScore s;
+  s.det = detectPlots(scene.map, ground, dp);
+  PlotMeasureParams mp;
+  mp.canopyThresholdM = s.det.canopyThresholdM;
+  s.table = measurePlots(scene.map, s.det.grid, ground, mp, noProgress(), s.det.cellConfidence);
+  const size_t p99 = size_t(std::find(s.table.percentiles.begin(), s.table.percentiles.end(), 99.0) -
+                            s.table.percentiles.begin());
+  for (const PlotTruth& t : scene.plots) {
+    double best = 0;
+    const PlotMeasurement* at = nullptr;
+    for (const PlotMeasurement& m : s.table.plots) {
+      const double iou = quadIoU(t.corners, m.cell.corners);
+      if (iou > best) best = iou, at = &m;
+    }
+    s.worstTruthIoU = std::min(s.worstTruthIoU, best);
+    const double est = at && p99 < at->hPercentiles.size() ? at->hPercentiles[p99] : NAN;
+    const double e = std::isfinite(est) ? 100 * std::abs(est - t.p99PointsHeightM) / t.p99PointsHeightM : 100.0;
+    s.mapdPercent += e / double(scene.plots.size());
+    if (e >= s.worstPercent) s.worstPercent = e, s.worstPlot = t.id;
+  }
+  for (const PlotMeasurement& m : s.table.plots) {
+    double best = 0;
+    for (const PlotTruth& t : scene.plots) best = std::max(best, quadIoU(t.corners, m.cell.corners));
+    s.worstBoxIoU = std::min(s.worstBoxIoU, best);
+  }
   return s;
 }
 

@@ -1,0 +1,249 @@
+// Plots of heterogeneous trials (issue 14): every plot's canopy top drawn at random from 0.3-1.3 m (dwarf and tall
+// lines side by side), on layouts, angles and densities (300-2000 points a plot) drawn from a seed the code was not
+// tuned on, and on 1 plot, 1 row and 1 column; scored against the generator's plots through the path the CLI takes
+// (the field's local ground): every true plot has a box with IoU >= 0.8, every box lies on a true plot, the table
+// holds exactly the count when one is given (and every plot without one), and the p99 bar of the sweep holds (mean
+// absolute percent difference under 3 % against PlotTruth::p99PointsHeightM). Plots with no canopy stay in the
+// table with their flags; a hedge whose canopy thins between its plants is one plot; a count the canopy cannot hold
+// is refused.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <string>
+
+#include "cropcloud/error.h"
+#include "cropcloud/ground.h"
+#include "cropcloud/plots.h"
+#include "cropcloud/synth.h"
+#include "plots_layout_util.h"
+#include "plots_test_util.h"
+#include "test_util.h"
+
+namespace cc {
+namespace {
+
+constexpr double kMinIoU = 0.8, kBarPercent = 3.0;
+// A plot's own p99 rests on its top ~1 % of points: at 300 points a plot, the 3rd and 4th highest, 1-2 cm apart
+// on a short plot. The worst single plot is held to this, the mean to the bar.
+constexpr double kWorstPlotPercent = 6.0;
+
+std::string describe(const WheatPlotsParams& wp, int count) {
+  char s[200];
+  std::snprintf(s, sizeof s, "%dx%d plots %.1fx%.1f m, alleys %.1f/%.1f m, %.0f deg, %zu points, seed %llu, count %d",
+                wp.rows, wp.cols, wp.plotLengthM, wp.plotWidthM, wp.gapLengthM, wp.gapWidthM, wp.angleDeg,
+                wp.common.points, static_cast<unsigned long long>(wp.common.seed), count);
+  return s;
+}
+
+void expectEveryPlot(const WheatPlotsScene& scene, const WheatPlotsParams& wp, const PlotDetectParams& dp) {
+  SCOPED_TRACE(describe(wp, dp.expectedCount));
+  const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
+  const test::TrialScore s = test::scoreTrial(scene, ground, dp);
+  SCOPED_TRACE(detectionSummaryJson(s.det));
+  std::cout << "[ info ] " << describe(wp, dp.expectedCount) << ": " << s.table.plots.size() << " plots, IoU >= "
+            << s.worstTruthIoU << ", p99 MAPD " << s.mapdPercent << " % (worst plot " << s.worstPlot << " "
+            << s.worstPercent << " %)\n";
+  EXPECT_EQ(s.table.plots.size(), size_t(wp.rows * wp.cols));
+  EXPECT_GE(s.worstTruthIoU, kMinIoU) << "a true plot has no box";
+  EXPECT_GE(s.worstBoxIoU, kMinIoU) << "a box lies off the plots";
+  EXPECT_LT(s.mapdPercent, kBarPercent);
+  EXPECT_LT(s.worstPercent, kWorstPlotPercent) << s.worstPlot;
+}
+
+WheatPlotsParams heterogeneous(uint64_t seed, int rows, int cols, double angleDeg, double pointsPerPlot) {
+  WheatPlotsParams wp;
+  wp.common.seed = seed;
+  wp.rows = rows, wp.cols = cols, wp.angleDeg = angleDeg;
+  wp.minHeightM = 0.3, wp.maxHeightM = 1.3;
+  // The generator puts 85 % of the points on the plots, 15 % on the ground.
+  wp.common.points = std::max<size_t>(4000, size_t(pointsPerPlot * rows * cols / 0.85));
+  return wp;
+}
+
+// Within margin of a counter-clockwise quadrilateral (the sensor's horizontal noise puts points just outside).
+bool insideQuad(const std::array<Eigen::Vector2d, 4>& q, const Eigen::Vector2d& p, double margin) {
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d e = (q[(k + 1) % 4] - q[k]).normalized();
+    if (e.x() * (p.y() - q[k].y()) - e.y() * (p.x() - q[k].x()) < -margin) return false;
+  }
+  return true;
+}
+
+PlotDetectParams count(int n) {
+  PlotDetectParams dp;
+  dp.expectedCount = n;
+  return dp;
+}
+
+// The local split by hand: a 0.3 m plot 0.5 m from a 1.2 m plot on level soil (points every 5 cm). A point is
+// canopy above 0.4 x the lowest cell top around it, never below the 0.15 m floor: 0.15 m over the short plot (the
+// whole map's rule, 0.4 x its 99th percentile, put it at 0.48 m, above the short plot's top), 0.48 m over the tall
+// one, the floor over bare soil.
+TEST(PlotsCanopy, EachPlotIsSplitByItsOwnTop) {
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i <= 80; ++i)
+    for (int j = 0; j <= 90; ++j) {
+      const double x = -1 + 0.05 * i, y = -1 + 0.05 * j;
+      const bool inX = x >= 0 && x <= 2;
+      const double h = inX && y >= 0 && y <= 0.95 ? 0.3 : inX && y >= 1.45 && y <= 2.45 ? 1.2 : 0.0;
+      pts.push_back({700000 + x, 300000 + y, 20 + h});
+    }
+  const Map m = mapFromOriginal(pts);
+  const GroundModel g = planeModel({0, 0, 1}, -(20 - m.offset.z()), "level");
+  const CanopyThreshold t = localCanopyThreshold(m, g);
+  auto at = [&](double x, double y) { return t.at(700000 + x - m.offset.x(), 300000 + y - m.offset.y()); };
+  EXPECT_NEAR(at(1, 0.5), 0.15, 1e-6);
+  EXPECT_NEAR(at(1, 0.9), 0.15, 1e-6) << "the short plot's edge facing the tall one";
+  EXPECT_NEAR(at(1, 2.0), 0.48, 1e-6);
+  EXPECT_NEAR(at(1, 1.6), 0.48, 1e-6) << "the tall plot's edge facing the alley";
+  EXPECT_NEAR(at(-0.8, -0.8), 0.15, 1e-6);
+  EXPECT_NEAR(t.lowestM(), 0.15, 1e-6);
+  EXPECT_NEAR(t.highestM(), 0.48, 1e-6);
+  EXPECT_NEAR(t.mapP99M(), 1.2, 1e-6);
+  EXPECT_EQ(CanopyThreshold::fixed(0.5).at(1e9, -1e9), 0.5);
+  CanopyThresholdParams bad;
+  bad.fraction = 1.5;
+  EXPECT_EQ(test::errorKindOf([&] { localCanopyThreshold(m, g, bad); }), ErrorKind::Usage);
+}
+
+TEST(PlotsHetero, RandomTrialsKeepEveryPlot) {
+  // A fixed engine (its stream is fixed by the standard) and a seed no test used before.
+  std::mt19937_64 e(9001);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * double(e() >> 11) * 0x1.0p-53; };
+  for (int i = 0; i < 8; ++i) {
+    const int rows = 1 + int(e() % 10), cols = 1 + int(e() % 12);
+    WheatPlotsParams wp = heterogeneous(900 + uint64_t(i), rows, cols, std::round(uniform(-90, 90)), uniform(300, 2000));
+    wp.plotWidthM = std::round(uniform(0.8, 2.0) * 10) / 10;
+    wp.plotLengthM = std::round(uniform(wp.plotWidthM + 0.5, 5.0) * 10) / 10;
+    wp.gapLengthM = std::round(uniform(0.2, 1.5) * 10) / 10;
+    wp.gapWidthM = std::round(uniform(0.2, 1.5) * 10) / 10;
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(rows * cols));
+    expectEveryPlot(scene, wp, count(0));
+  }
+}
+
+// The issue's trial: 10 x 12 plots of 0.40-1.20 m, where 20 of the 120 (always the shortest) were missing and
+// `--count 120` wrote 100.
+TEST(PlotsHetero, TheShortestPlotsOfA120PlotTrialArePresent) {
+  WheatPlotsParams wp = heterogeneous(14, 10, 12, 8.0, 700);
+  wp.minHeightM = 0.4, wp.maxHeightM = 1.2;
+  const WheatPlotsScene scene = makeWheatPlots(wp);
+  expectEveryPlot(scene, wp, count(120));
+}
+
+TEST(PlotsHetero, OnePlotOneRowOneColumn) {
+  struct Case {
+    int rows, cols;
+    double angle;
+  };
+  uint64_t seed = 950;
+  for (const Case& c : {Case{1, 1, 37.0}, Case{1, 1, -71.0}, Case{1, 8, -24.0}, Case{9, 1, 63.0}}) {
+    const WheatPlotsParams wp = heterogeneous(seed++, c.rows, c.cols, c.angle, 900);
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(c.rows * c.cols));
+    expectEveryPlot(scene, wp, count(0));
+    PlotDetectParams fixed;
+    fixed.rows = c.rows, fixed.cols = c.cols;
+    expectEveryPlot(scene, wp, fixed);
+  }
+}
+
+// Three plots lose their canopy (a failed line: only their soil is left). Given the count, or rows and cols, they
+// stay in the grid and in the table, flagged empty and named in a note.
+TEST(PlotsHetero, PlotsWithoutCanopyStayInTheTableFlagged) {
+  const WheatPlotsParams wp = heterogeneous(31, 5, 6, -12.0, 900);
+  WheatPlotsScene scene = makeWheatPlots(wp);
+  const std::vector<std::string> failed{"R01C01", "R03C04", "R05C02"};  // a corner, the inside, an edge
+  std::vector<Eigen::Vector3d> kept;
+  for (size_t i = 0; i < scene.map.size(); ++i) {
+    const Eigen::Vector3d p = scene.map.points[i].cast<double>() + scene.map.offset;
+    bool drop = false;
+    for (const PlotTruth& t : scene.plots)
+      if (!scene.isGround[i] && std::find(failed.begin(), failed.end(), t.id) != failed.end())
+        drop = drop || insideQuad(t.corners, p.head<2>(), 0.05);
+    if (!drop) kept.push_back(p);
+  }
+  scene.map = mapFromOriginal(kept);
+  const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
+  PlotDetectParams byRowsCols;
+  byRowsCols.rows = 5, byRowsCols.cols = 6;
+  for (const PlotDetectParams& dp : {count(30), byRowsCols}) {
+    const test::TrialScore s = test::scoreTrial(scene, ground, dp);
+    SCOPED_TRACE(detectionSummaryJson(s.det));
+    ASSERT_EQ(s.table.plots.size(), 30u);
+    EXPECT_GE(s.worstTruthIoU, kMinIoU);
+    for (const PlotMeasurement& m : s.table.plots) {
+      const bool isFailed = std::find(failed.begin(), failed.end(), m.cell.id) != failed.end();
+      EXPECT_EQ(m.empty, isFailed) << m.cell.id;
+    }
+    bool named = false;
+    for (const std::string& n : s.det.notes)
+      named = named || (n.find("3 plot(s) with little canopy kept") != std::string::npos &&
+                        n.find("R01C01") != std::string::npos && n.find("R03C04") != std::string::npos);
+    EXPECT_TRUE(named) << "the kept plots without canopy are named";
+  }
+}
+
+// A vine row: one hedge of 10 plants 1.2 m apart, its foliage (0.6 m wide, 0.7-1.8 m high) thinning between the
+// plants to `dip` of its density at them; trunks below, soil around. One canopy: one plot, never one per plant.
+Map vineRow(double dip, double angleDeg, uint64_t seed) {
+  std::mt19937_64 e(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::normal_distribution<double> N(0, 1);
+  const double a = angleDeg * M_PI / 180, c = std::cos(a), s = std::sin(a), pitch = 1.2, length = 12;
+  std::vector<Eigen::Vector3d> pts;
+  auto put = [&](double u, double v, double z) {
+    pts.push_back({500000 + u * c - v * s, 5000000 + u * s + v * c, 100 + z + 0.02 * N(e)});
+  };
+  for (int i = 0; i < 30000;) {
+    const double u = U(e) * length, v = (U(e) - 0.5) * 0.6, z = 0.7 + 1.1 * std::sqrt(U(e));
+    const double phase = std::fmod(u, pitch) / pitch - 0.5;
+    if (U(e) > dip + (1 - dip) * (0.5 + 0.5 * std::cos(2 * M_PI * phase))) continue;
+    put(u, v, z);
+    ++i;
+  }
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i < 150; ++i) put((k + 0.5) * pitch + 0.03 * N(e), 0.03 * N(e), 0.7 * U(e));
+  for (int i = 0; i < 12000; ++i) put(-1.5 + (length + 3) * U(e), -2 + 4 * U(e), 0);
+  return mapFromOriginal(pts);
+}
+
+TEST(PlotsHetero, AVineRowIsOnePlot) {
+  uint64_t seed = 40;
+  for (double dip : {0.2, 0.35, 0.6})
+    for (double angle : {0.0, 33.0}) {
+      const Map m = vineRow(dip, angle, seed++);
+      const GroundModel g = fitGroundByName(m, allIndices(m), "local");
+      const double a = angle * M_PI / 180;
+      const Eigen::Vector2d o(500000, 5000000), u(std::cos(a), std::sin(a)), v(-u.y(), u.x());
+      const std::array<Eigen::Vector2d, 4> hedge{o - 0.3 * v, o + 12 * u - 0.3 * v, o + 12 * u + 0.3 * v, o + 0.3 * v};
+      for (int n : {0, 1}) {
+        SCOPED_TRACE("dip " + std::to_string(dip) + ", angle " + std::to_string(angle) + ", count " + std::to_string(n));
+        const PlotDetection d = detectPlots(m, g, count(n));
+        SCOPED_TRACE(detectionSummaryJson(d));
+        ASSERT_EQ(d.occupiedCells, 1);
+        EXPECT_GE(test::quadIoU(hedge, enabledPlots(d.grid).front().corners), kMinIoU);
+      }
+    }
+}
+
+TEST(PlotsHetero, ACountOrAGridMostlyOnBareGroundIsRefused) {
+  const WheatPlotsParams wp = heterogeneous(52, 3, 4, 15.0, 800);
+  const WheatPlotsScene scene = makeWheatPlots(wp);
+  const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
+  EXPECT_EQ(test::errorKindOf([&] { detectPlots(scene.map, ground, count(30)); }), ErrorKind::Usage);
+  PlotDetectParams big;
+  big.rows = 6, big.cols = 8;
+  EXPECT_EQ(test::errorKindOf([&] { detectPlots(scene.map, ground, big); }), ErrorKind::Usage);
+  // A few more than the plots (a guess, or failed border plots): kept, and the table says so.
+  const PlotDetection d = detectPlots(scene.map, ground, count(14));
+  EXPECT_EQ(d.occupiedCells, 14);
+}
+
+}  // namespace
+}  // namespace cc
