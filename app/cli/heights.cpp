@@ -22,7 +22,7 @@ void addHeights(CLI::App& app, Runner& run) {
   struct Opts {
     std::string map, regions, grid, table, ground = "auto", percentiles = "50,75,90,95,97.5,99,99.5";
     double potHeight = 0;
-    bool perRegion = false;
+    bool perRegion = false, allPoints = false;
     PlotTableOptions plot;  // --plot-ground, --ground-ring: the polygons' own ground, as the grid's plots have
   };
   auto o = std::make_shared<Opts>();
@@ -35,12 +35,16 @@ void addHeights(CLI::App& app, Runner& run) {
   cmd->add_option("--ground", o->ground, "Ground model: auto, ransac-plane, weighted-sum, local")->capture_default_str();
   cmd->add_flag("--per-region", o->perRegion, "Fit the ground inside each polygon instead of once on the map");
   addPlotGroundOptions(*cmd, o->plot);
+  cmd->add_flag("--all-points", o->allPoints,
+                "Heights of every point above the polygon's ground, not only those above the 8 cm ground band "
+                "(a sward's low points are grass; a plot's are the soil under its canopy)");
   cmd->add_option("--percentiles", o->percentiles, "Comma-separated percentiles in [0, 100]")->capture_default_str();
   cmd->add_option("--pot-height", o->potHeight, "Subtract a known pot height from every height (seed 001), m");
   cmd->add_option("--table", o->table, "Output CSV")->required();
   cmd->callback([&run, o] {
     run = [o]() -> int {
       if (!o->grid.empty()) {
+        if (o->allPoints) throwUsage("--all-points", "applies to --regions (a grid's plots keep the plots' rule)");
         PlotTableOptions t = o->plot;
         t.ground = o->ground;
         t.percentiles = parseNumberList(o->percentiles, "--percentiles");
@@ -78,7 +82,7 @@ void addHeights(CLI::App& app, Runner& run) {
       if (!o->perRegion) {
         // Every polygon over its own ground, as the plots of a grid (the same function measures both).
         PlotMeasureParams mp = measureParams(o->plot);
-        mp.percentiles = hp.percentiles, mp.potHeightM = hp.potHeightM;
+        mp.percentiles = hp.percentiles, mp.potHeightM = hp.potHeightM, mp.allPointHeights = o->allPoints;
         const RegionHeights heights = measureRegions(m, regions, whole, mp, progress);
         for (const std::string& n : heights.notes) std::cerr << "note: " << n << "\n";
         for (size_t r = 0; r < regions.size(); ++r) {

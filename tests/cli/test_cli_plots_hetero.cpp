@@ -2,16 +2,17 @@
 // the shortest 20 of 120 plots went missing) keeps every plot, with and without --count, boxes on the true plots
 // (IoU >= 0.8 against the truth file's corners) and the p99 bar; --count 1 on one plot writes one plot; the grid's
 // plots written as polygons (plots --geojson) measure with heights --regions as with heights --grid, value for
-// value; a grid laid off the map, or rows and columns the canopy cannot fill, are refused.
+// value; a grid laid off the map, or rows and columns the canopy cannot fill, are refused; a sward measured with
+// --all-points.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
-#include <nlohmann/json.hpp>
 
 #include "core/plots_test_util.h"
 #include "core/test_util.h"
 #include "cropcloud/plot_grid.h"
+#include "cropcloud/plots.h"
 
 namespace {
 
@@ -170,6 +171,40 @@ TEST(CliPlotsHetero, AGridOffTheMapOrLargerThanTheCanopyIsRefused) {
                    out),
             1);
   EXPECT_NE(slurpFile(dir + "/err.txt").find("would hold no canopy"), std::string::npos) << slurpFile(dir + "/err.txt");
+}
+
+}  // namespace
+
+namespace {
+
+// A sward measured as a polygon over the ground around it: its low points are grass, so --all-points keeps them
+// (the plot rule leaves out the 8 cm band and reads the mean of a 0.25 m sward 3 cm high).
+TEST(CliHeightsRegions, ASwardOverItsMowedBandWithAllPoints) {
+  const std::string dir = cc::test::scratchDir("cli_heights_sward");
+  std::string out;
+  ASSERT_EQ(runCli(dir, "synth pasture --seed 5 --week 6 --out " + dir + "/p.las --truth " + dir + "/truth.csv", out), 0);
+  const Table truth = readCsvFile(dir + "/truth.csv");
+  const size_t x1 = column(truth, "x1");
+  std::string ring;
+  for (int k = 0; k <= 4; ++k)
+    ring += std::string(k ? "," : "") + "[" + truth[1][x1 + 2 * (k % 4)] + "," + truth[1][x1 + 2 * (k % 4) + 1] + "]";
+  cc::writeTextFile(dir + "/sward.geojson", "{\"type\": \"FeatureCollection\", \"features\": [{\"type\": \"Feature\", "
+                                            "\"properties\": {\"id\": \"sward\"}, \"geometry\": {\"type\": \"Polygon\", "
+                                            "\"coordinates\": [[" + ring + "]]}}]}");
+  const double mean = std::stod(truth[1][column(truth, "mean_height")]);
+  const double p99 = std::stod(truth[1][column(truth, "p99_height")]);
+  ASSERT_EQ(runCli(dir, "heights " + dir + "/p.las --regions " + dir + "/sward.geojson --ground local --all-points "
+                        "--table " + dir + "/all.csv", out), 0)
+      << slurpFile(dir + "/err.txt");
+  const Table all = readCsvFile(dir + "/all.csv");
+  EXPECT_NEAR(std::stod(all[1][column(all, "h_mean")]), mean, 0.015);
+  EXPECT_NEAR(std::stod(all[1][column(all, "h_p99")]), p99, 0.03 * p99);
+  ASSERT_EQ(runCli(dir, "heights " + dir + "/p.las --regions " + dir + "/sward.geojson --ground local --table " + dir +
+                        "/plot.csv", out), 0);
+  const Table plot = readCsvFile(dir + "/plot.csv");
+  EXPECT_GT(std::stod(plot[1][column(plot, "h_mean")]), mean + 0.02) << "the plot rule drops the sward's low grass";
+  EXPECT_EQ(runCli(dir, "heights " + dir + "/p.las --grid " + dir + "/none.json --all-points --table " + dir + "/x.csv",
+                   out), 1);
 }
 
 }  // namespace

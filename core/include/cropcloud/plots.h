@@ -127,6 +127,8 @@ struct PlotMeasureParams {
   double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's
   double touchToleranceM = 0.02;    // neighbours closer than this touch
   double potHeightM = 0;             // subtracted from every height (seed 001: a known pot height); 0 = none
+  bool allPointHeights = false;     // statistics of every point's height, not only those above groundBandM (a
+                                    // sward, whose low points are grass, not the soil under a plot's canopy)
   unsigned threads = 0;             // 0 = every core; the table never depends on it
 };
 
@@ -163,7 +165,7 @@ struct PlotTable {
 // inside (all z, 3.3.3; edges included), a plane per region through the points at the field ground's level
 // (within groundBandM) on the ground between the regions within groundRingM of its edges (inside no region), or
 // its own such points where regions touch (PlotPlane), and the statistics of the heights above groundBandM
-// (3.4.3). ground_z is the plane's elevation at the region's centroid. Refuses (Processing) regions none of which
+// (3.4.3; of every height with allPointHeights). ground_z is the plane's elevation at the region's centroid. Refuses (Processing) regions none of which
 // lies on the map; notes regions off the map or larger than it. Results in the order of regions; they never
 // depend on params.threads.
 struct RegionHeights {

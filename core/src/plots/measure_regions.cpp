@@ -143,12 +143,13 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_
     if (n > 0) m.groundResidualM = std::sqrt(ss / double(n));
   }
   m.groundZ = groundLocalZ + map.offset.z();
-  // Seed 000 3.4.3: the heights are those of the points off the ground plane.
+  // Seed 000 3.4.3: the heights are those of the points off the ground plane (a sward's low points are grass:
+  // allPointHeights keeps them).
   std::vector<float>& above = scratch.above;
   above.clear();
   for (size_t k = 0; k < count; ++k) {
     const double v = h[k];
-    if (v > p.groundBandM) above.push_back(float(v));
+    if (v > p.groundBandM || p.allPointHeights) above.push_back(float(v));
     const Eigen::Vector3f& q = map.points[idx[k]];
     if (v > canopy.at(q.x(), q.y())) ++m.nCanopyPoints;
   }
