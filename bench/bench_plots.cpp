@@ -1,5 +1,5 @@
 // Prints the time of the plot detection of 112 plots on a 5-million-point wheat-plots field (target < 3 s on the
-// 2-core machine) and of the per-plot table that follows. Never asserts speed.
+// 2-core machine), of the per-plot table that follows, and of the local canopy split alone. Never asserts speed.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,13 +41,22 @@ int main(int argc, char** argv) {
 
   t0 = std::chrono::steady_clock::now();
   const double c0 = cpuNow();
-  const cc::PlotTable table = cc::measurePlots(scene.map, det.grid, ground, {}, cc::noProgress(), det.cellConfidence);
+  cc::PlotMeasureParams mp;
+  mp.canopySplit = &det.canopySplit;  // as `cropcloud-cli plots` measures after detecting
+  const cc::PlotTable table = cc::measurePlots(scene.map, det.grid, ground, mp, cc::noProgress(), det.cellConfidence);
   const double tMeasure = since(t0), cMeasure = cpuNow() - c0;
+
+  // The local canopy split alone (detectPlots reads it, measurePlots reads it again without the detection's).
+  t0 = std::chrono::steady_clock::now();
+  const double c1 = cpuNow();
+  (void)cc::localCanopyThreshold(scene.map, ground);
+  const double tSplit = since(t0), cSplit = cpuNow() - c1;
 
   std::printf("local ground:                 %8.3f s\n", tGround);
   std::printf("plot detection (112 plots):   %8.3f s   (target < 3 s; %zu canopy points, %zu sampled for k-means)\n",
               tDetect, det.canopyPoints, det.sampledPoints);
   std::printf("per-plot table (%zu plots):   %8.3f s   (CPU %.3f s)\n", table.plots.size(), tMeasure, cMeasure);
+  std::printf("local canopy split:           %8.3f s   (CPU %.3f s)\n", tSplit, cSplit);
   std::printf("detected %d plots, %d x %d, angle %.3f deg (truth %.3f), %.3f x %.3f m, votes angle %d length %d "
               "width %d of %zu\n",
               det.occupiedCells, det.grid.rows, det.grid.cols, det.grid.angleRad * 180 / M_PI, wp.angleDeg,

@@ -128,6 +128,7 @@ void addPlots(CLI::App& app, Runner& run) {
       if (!o->corners.empty()) writeTextFile(o->corners, plotCornersCsv(det.grid));
       PlotMeasureParams mp = measureParams(o->table);
       mp.canopyThresholdM = det.canopyThresholdM;
+      mp.canopySplit = &det.canopySplit;
       PlotTable table = measurePlots(map, det.grid, ground, mp, progress, det.cellConfidence);
       writePlotTables(table, o->table);
       for (const auto& n : det.notes) std::cerr << "note: " << n << "\n";

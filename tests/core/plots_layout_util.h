@@ -70,6 +70,7 @@ inline TrialScore scoreTrial(const WheatPlotsScene& scene, const GroundModel& gr
   s.det = detectPlots(scene.map, ground, dp);
   PlotMeasureParams mp;
   mp.canopyThresholdM = s.det.canopyThresholdM;
+  mp.canopySplit = &s.det.canopySplit;
   s.table = measurePlots(scene.map, s.det.grid, ground, mp, noProgress(), s.det.cellConfidence);
   const size_t p99 = size_t(std::find(s.table.percentiles.begin(), s.table.percentiles.end(), 99.0) -
                             s.table.percentiles.begin());

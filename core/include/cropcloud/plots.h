@@ -36,16 +36,21 @@ struct CanopyThresholdParams {
 class CanopyThreshold {
  public:
   static CanopyThreshold fixed(double heightM);
-  double at(double x, double y) const;
+  double at(double x, double y) const {
+    if (fixed_ > 0) return fixed_;
+    const double fx = (x - x0_) * invCell_, fy = (y - y0_) * invCell_;
+    if (!(fx >= 0 && fy >= 0 && fx < nx_ && fy < ny_)) return floor_;
+    return thr_[size_t(fy) * size_t(nx_) + size_t(fx)];
+  }
   bool isFixed() const { return fixed_ > 0; }
-  double lowestM() const { return lowest_; }   // range of the thresholds of the cells holding canopy
+  double lowestM() const { return lowest_; }   // range of at() over the whole plane (the floor at its lowest)
   double highestM() const { return highest_; }
   double mapP99M() const { return mapP99_; }   // 99th percentile of the sampled heights (0 when fixed)
 
  private:
   friend CanopyThreshold localCanopyThreshold(const Map&, const GroundModel&, const CanopyThresholdParams&, Progress&);
   double fixed_ = 0, floor_ = 0, lowest_ = 0, highest_ = 0, mapP99_ = 0;
-  double x0_ = 0, y0_ = 0, cell_ = 1;
+  double x0_ = 0, y0_ = 0, cell_ = 1, invCell_ = 1;
   int nx_ = 0, ny_ = 0;
   std::vector<float> thr_;  // per cell, row-major
 };
@@ -82,7 +87,8 @@ struct PlotDetection {
   PlotGrid grid;                 // the result: what measurePlots, the GUI and GRID.json use
   double canopyThresholdM = 0;   // the fixed threshold the caller gave (minHeightM); 0 = the local rule decided
   bool thresholdDerived = true;  // false when the caller gave minHeightM
-  double canopyThresholdLowM = 0, canopyThresholdHighM = 0;  // range of the thresholds over the canopy's cells
+  double canopyThresholdLowM = 0, canopyThresholdHighM = 0;  // range of the thresholds (the floor at the lowest)
+  CanopyThreshold canopySplit;   // the split itself (PlotMeasureParams::canopySplit takes it)
   size_t canopyPoints = 0, sampledPoints = 0;
   int k = 0;                     // k-means k actually used
   bool countEstimated = false;   // true when k came from the periodicity (no expectedCount given)
@@ -124,6 +130,9 @@ struct PlotMeasureParams {
                                     // the box's own band points, as seed 000 did
   double canopyThresholdM = 0;      // n_canopy_points and cover use it; <= 0 = the local rule of `canopy`
   CanopyThresholdParams canopy;     // as detectPlots reads it, so a plot's canopy is the canopy it was found by
+  // The split detectPlots read on this map with this ground (PlotDetection::canopySplit), not read again; null =
+  // read it here. Must outlive the call.
+  const CanopyThreshold* canopySplit = nullptr;
   double lowDensityFraction = 0.5;  // low density: points per m^2 below this share of the median plot's
   double touchToleranceM = 0.02;    // neighbours closer than this touch
   double potHeightM = 0;             // subtracted from every height (seed 001: a known pot height); 0 = none

@@ -3,7 +3,6 @@
 // of the tallest: 13-20 % of the plots of a trial with dwarf and tall lines.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "cropcloud/error.h"
 #include "cropcloud/plots.h"
@@ -42,13 +41,6 @@ CanopyThreshold CanopyThreshold::fixed(double heightM) {
   return t;
 }
 
-double CanopyThreshold::at(double x, double y) const {
-  if (fixed_ > 0) return fixed_;
-  const double fx = (x - x0_) / cell_, fy = (y - y0_) / cell_;
-  if (!(fx >= 0 && fy >= 0 && fx < nx_ && fy < ny_)) return floor_;
-  return thr_[size_t(fy) * size_t(nx_) + size_t(fx)];
-}
-
 CanopyThreshold localCanopyThreshold(const Map& map, const GroundModel& ground, const CanopyThresholdParams& p,
                                      Progress& progress) {
   if (!(p.fraction > 0 && p.fraction < 1) || !(p.topPercentile > 0 && p.topPercentile <= 100))
@@ -76,7 +68,7 @@ CanopyThreshold localCanopyThreshold(const Map& map, const GroundModel& ground, 
   std::vector<uint32_t> cellOf(s.h.size());
   std::vector<uint32_t> start;
   for (int attempt = 0;; ++attempt) {
-    t.cell_ = cell;
+    t.cell_ = cell, t.invCell_ = 1 / cell;
     t.nx_ = int(std::floor((*x1 - *x0) / cell)) + 1, t.ny_ = int(std::floor((*y1 - *y0) / cell)) + 1;
     if (double(t.nx_) * double(t.ny_) > 64e6)
       throwProcessing("canopy threshold", "the map spans too many " + std::to_string(cell) + " m cells",
@@ -123,7 +115,6 @@ CanopyThreshold localCanopyThreshold(const Map& map, const GroundModel& ground, 
   // the short plot's edge in the canopy. Lowering the threshold near a tall plot only adds its stems, which lie
   // inside it; soil stays below the floor whatever the neighbours.
   t.thr_.assign(cells, float(p.floorM));
-  t.lowest_ = HUGE_VAL, t.highest_ = 0;
   for (int cy = 0; cy < t.ny_; ++cy)
     for (int cx = 0; cx < t.nx_; ++cx) {
       float lowest = HUGE_VALF;
@@ -137,9 +128,10 @@ CanopyThreshold localCanopyThreshold(const Map& map, const GroundModel& ground, 
       if (lowest == HUGE_VALF) continue;
       const double thr = std::max(p.floorM, p.fraction * double(lowest));
       t.thr_[size_t(cy) * t.nx_ + cx] = float(thr);
-      if (top[size_t(cy) * t.nx_ + cx] > 0) t.lowest_ = std::min(t.lowest_, thr), t.highest_ = std::max(t.highest_, thr);
     }
-  if (t.lowest_ == HUGE_VAL) t.lowest_ = t.highest_ = p.floorM;
+  // The range of at() (the floor everywhere off the cells): what lets a caller skip the lookup for most points.
+  t.lowest_ = p.floorM, t.highest_ = p.floorM;
+  for (float v : t.thr_) t.highest_ = std::max(t.highest_, double(v));
   progress.check(0.2, "canopy tops");
   return t;
 }

@@ -187,7 +187,7 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
   validate(map, p);
   PlotDetection d;
   progress.check(0.0, "canopy points");
-  CanopyThreshold threshold;
+  CanopyThreshold& threshold = d.canopySplit;
   if (p.minHeightM > 0) {
     threshold = CanopyThreshold::fixed(p.minHeightM);
     d.canopyThresholdM = p.minHeightM;

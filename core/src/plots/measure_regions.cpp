@@ -106,6 +106,14 @@ bool plotPlane(const Map& map, const uint32_t* idx, size_t count, const uint32_t
   return gp.size() >= 3 && fitPlane(gp, abc);
 }
 
+// The threshold field only where it can decide: below its lowest value or above its highest a height is soil or
+// canopy whatever the cell (most points; the lookup per point cost 30 % of the table on 5 M points).
+inline bool isCanopy(const CanopyThreshold& t, double h, const Eigen::Vector3f& q) {
+  if (h <= t.lowestM()) return false;
+  if (h > t.highestM()) return true;
+  return h > t.at(q.x(), q.y());
+}
+
 void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_t* ringIdx, size_t ringCount,
                 const Eigen::Vector2d& centreLocal, const GroundModel& field, const PlotMeasureParams& p,
                 const CanopyThreshold& canopy, Scratch& scratch, RegionMeasurement& m) {
@@ -130,12 +138,17 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_
         const Eigen::Vector3f& q = map.points[idx[k]];
         const double x = q.x() - centreLocal.x(), y = q.y() - centreLocal.y();
         h[k] = (q.z() - (abc.x() * x + abc.y() * y + abc.z())) / norm;
+        m.nCanopyPoints += isCanopy(canopy, h[k], q);
       }
       groundLocalZ = abc.z();
     }
   }
   if (!planeFitted) {
-    for (size_t k = 0; k < count; ++k) h[k] = field.heightOf(map.points[idx[k]]);
+    for (size_t k = 0; k < count; ++k) {
+      const Eigen::Vector3f& q = map.points[idx[k]];
+      h[k] = field.heightOf(q);
+      m.nCanopyPoints += isCanopy(canopy, h[k], q);
+    }
     double ss = 0;
     size_t n = 0;
     for (double v : h)
@@ -147,12 +160,8 @@ void measureOne(const Map& map, const uint32_t* idx, size_t count, const uint32_
   // allPointHeights keeps them).
   std::vector<float>& above = scratch.above;
   above.clear();
-  for (size_t k = 0; k < count; ++k) {
-    const double v = h[k];
+  for (double v : h)
     if (v > p.groundBandM || p.allPointHeights) above.push_back(float(v));
-    const Eigen::Vector3f& q = map.points[idx[k]];
-    if (v > canopy.at(q.x(), q.y())) ++m.nCanopyPoints;
-  }
   m.nHeightPoints = above.size();
   m.canopyCover = m.nPoints ? double(m.nCanopyPoints) / double(m.nPoints) : 0.0;
   m.hPercentiles.assign(p.percentiles.size(), std::numeric_limits<double>::quiet_NaN());
@@ -217,7 +226,8 @@ RegionHeights measureRegions(const Map& map, const std::vector<Region>& regions,
   out.notes = mapExtentNotes(map, regions);
   const CanopyThreshold threshold = p.canopyThresholdM > 0 || map.empty()
                                         ? CanopyThreshold::fixed(p.canopyThresholdM > 0 ? p.canopyThresholdM : 1e300)
-                                        : localCanopyThreshold(map, field, p.canopy, progress);
+                                    : p.canopySplit ? *p.canopySplit
+                                                    : localCanopyThreshold(map, field, p.canopy, progress);
   const double ringM = p.groundMode == PlotGroundMode::PlotPlane ? p.groundRingM : 0.0;
   const plots_detail::RegionMembers members =
       plots_detail::assignRegionMembers(map, regions, ringM, p.threads, progress);

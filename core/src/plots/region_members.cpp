@@ -46,27 +46,53 @@ Members merge(const std::vector<Hits>& parts, size_t regions) {
   return m;
 }
 
-// A region in the map's local frame: its rings (outer and holes, each polygon's) and bounding box.
-struct LocalRegion {
-  std::vector<std::vector<Eigen::Vector2d>> rings;
-  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+// One edge a -> a + e of a region's ring, with what the tests below need precomputed.
+struct Edge {
+  double ax, ay, by, ex, ey, invLen2, xPerY;  // b = a + e, b.y kept as given (the crossing test compares the
+                                              // same values at a vertex shared by two edges); xPerY = ex / ey
 };
 
-// Even-odd crossing test over all rings (holes and several polygons alike) and the distance to the nearest edge.
-void locate(const LocalRegion& r, double x, double y, bool& inside, double& edgeDistance) {
-  inside = false;
+// A region in the map's local frame: the edges of its rings (outer and holes, each polygon's) and its bounding box.
+struct LocalRegion {
+  std::vector<Edge> edges;
+  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+  // One convex counter-clockwise ring (a plot box): inward unit normals n and offsets c of its edges, a point p at
+  // n.p + c from each edge line (inside where every one is >= 0), tested without the crossing loop.
+  bool convex = false;
+  std::vector<Eigen::Vector3d> lines;  // (n.x, n.y, c)
+};
+
+void makeConvex(LocalRegion& L, size_t rings) {
+  if (rings != 1 || L.edges.size() < 3) return;
+  for (size_t i = 0, n = L.edges.size(); i < n; ++i) {
+    const Edge &a = L.edges[i], &b = L.edges[(i + 1) % n];
+    if (a.ex * b.ey - a.ey * b.ex <= 0) return;  // a right turn, or a repeated vertex: not a strictly convex CCW ring
+  }
+  for (const Edge& e : L.edges) {
+    const double len = std::sqrt(e.ex * e.ex + e.ey * e.ey);
+    const Eigen::Vector2d n(-e.ey / len, e.ex / len);
+    L.lines.emplace_back(n.x(), n.y(), -(n.x() * e.ax + n.y() * e.ay));
+  }
+  L.convex = true;
+}
+
+// Even-odd crossing test over all rings (holes and several polygons alike).
+bool crossingInside(const LocalRegion& r, double x, double y) {
+  bool inside = false;
+  for (const Edge& e : r.edges)
+    if ((e.by > y) != (e.ay > y) && x < e.ax + (y - e.ay) * e.xPerY) inside = !inside;
+  return inside;
+}
+
+// Squared distance from (x, y) to the nearest edge of the region.
+double edgeDistance2(const LocalRegion& r, double x, double y) {
   double d2 = HUGE_VAL;
-  for (const auto& ring : r.rings)
-    for (size_t i = 0, n = ring.size(), j = n - 1; i < n; j = i++) {
-      const Eigen::Vector2d& a = ring[j];
-      const Eigen::Vector2d& b = ring[i];
-      if ((b.y() > y) != (a.y() > y) && x < (a.x() - b.x()) * (y - b.y()) / (a.y() - b.y()) + b.x()) inside = !inside;
-      const double ex = b.x() - a.x(), ey = b.y() - a.y(), len2 = ex * ex + ey * ey;
-      const double t = len2 > 0 ? std::clamp(((x - a.x()) * ex + (y - a.y()) * ey) / len2, 0.0, 1.0) : 0.0;
-      const double dx = a.x() + t * ex - x, dy = a.y() + t * ey - y;
-      d2 = std::min(d2, dx * dx + dy * dy);
-    }
-  edgeDistance = std::sqrt(d2);
+  for (const Edge& e : r.edges) {
+    const double t = std::clamp(((x - e.ax) * e.ex + (y - e.ay) * e.ey) * e.invLen2, 0.0, 1.0);
+    const double dx = e.ax + t * e.ex - x, dy = e.ay + t * e.ey - y;
+    d2 = std::min(d2, dx * dx + dy * dy);
+  }
+  return d2;
 }
 
 }  // namespace
@@ -81,20 +107,25 @@ RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& reg
   std::vector<double> sizes;
   for (size_t k = 0; k < nr; ++k) {
     LocalRegion& L = local[k];
+    size_t rings = 0;
     for (const Polygon& poly : regions[k].polygons) {
       auto add = [&](const Ring& in) {
-        std::vector<Eigen::Vector2d> out;
-        for (const auto& p : in) {
-          out.push_back(p - map.offset.head<2>());
-          L.x0 = std::min(L.x0, out.back().x()), L.x1 = std::max(L.x1, out.back().x());
-          L.y0 = std::min(L.y0, out.back().y()), L.y1 = std::max(L.y1, out.back().y());
+        if (in.size() < 3) return;
+        ++rings;
+        for (size_t i = 0, n = in.size(), j = n - 1; i < n; j = i++) {
+          const Eigen::Vector2d a = in[j] - map.offset.head<2>(), b = in[i] - map.offset.head<2>();
+          const double ex = b.x() - a.x(), ey = b.y() - a.y(), len2 = ex * ex + ey * ey;
+          if (!(len2 > 0)) continue;  // a ring closed by repeating its first vertex (GeoJSON's rule)
+          L.edges.push_back({a.x(), a.y(), b.y(), ex, ey, 1 / len2, ey != 0 ? ex / ey : 0.0});
+          L.x0 = std::min(L.x0, b.x()), L.x1 = std::max(L.x1, b.x());
+          L.y0 = std::min(L.y0, b.y()), L.y1 = std::max(L.y1, b.y());
         }
-        if (out.size() >= 3) L.rings.push_back(std::move(out));
       };
       add(poly.outer);
       for (const Ring& h : poly.holes) add(h);
     }
-    if (L.rings.empty()) continue;
+    if (L.edges.empty()) continue;
+    makeConvex(L, rings);
     L.x0 -= ring + kEdgeM, L.y0 -= ring + kEdgeM, L.x1 += ring + kEdgeM, L.y1 += ring + kEdgeM;
     gx0 = std::min(gx0, L.x0), gy0 = std::min(gy0, L.y0), gx1 = std::max(gx1, L.x1), gy1 = std::max(gy1, L.y1);
     sizes.push_back(std::max(L.x1 - L.x0, L.y1 - L.y0));
@@ -105,9 +136,9 @@ RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& reg
     m.inside.start.assign(nr + 1, 0), m.ring.start.assign(nr + 1, 0);
     return m;
   }
-  // Bins about half a typical grown region wide, so a point meets a handful of regions; at most ~4 M bins.
+  // Bins about a quarter of a typical grown region wide, so a point meets few regions; at most ~4 M bins.
   std::nth_element(sizes.begin(), sizes.begin() + long(sizes.size() / 2), sizes.end());
-  double bin = std::max(0.5 * sizes[sizes.size() / 2], 1e-3);
+  double bin = std::max(0.25 * sizes[sizes.size() / 2], 1e-3);
   bin = std::max(bin, std::sqrt((gx1 - gx0) * (gy1 - gy0) / 4e6));
   const int bx = int(std::floor((gx1 - gx0) / bin)) + 1, by = int(std::floor((gy1 - gy0) / bin)) + 1;
   std::vector<uint32_t> binStart(size_t(bx) * by + 1, 0), binRegions;
@@ -119,7 +150,7 @@ RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& reg
     };
     for (int pass = 0; pass < 2; ++pass) {
       for (size_t k = 0; k < nr; ++k) {
-        if (local[k].rings.empty()) continue;
+        if (local[k].edges.empty()) continue;
         int i0, i1, j0, j1;
         span(local[k], i0, i1, j0, j1);
         for (int j = j0; j <= j1; ++j)
@@ -136,6 +167,7 @@ RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& reg
       }
     }
   }
+  const double ring2 = ring > 0 ? ring * ring : -1.0;
   constexpr size_t kBlock = size_t(1) << 18;
   const unsigned parts = detail::partCount(threads, n, kBlock);
   std::vector<Hits> inHits(parts), ringHits(parts);
@@ -159,13 +191,25 @@ RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& reg
         const uint32_t k = binRegions[e];
         const LocalRegion& L = local[k];
         if (x < L.x0 || x > L.x1 || y < L.y0 || y > L.y1) continue;
-        bool inside;
-        double d;
-        locate(L, x, y, inside, d);
-        if (inside || d <= kEdgeM) {
+        if (L.convex) {
+          double outside = -HUGE_VAL;  // the largest distance outside an edge line: a lower bound of the distance
+          for (const Eigen::Vector3d& l : L.lines) outside = std::max(outside, -(l.x() * x + l.y() * y + l.z()));
+          if (outside <= 0) {
+            I.push(k, i);
+            inAny = true;
+            continue;
+          }
+          if (outside > kEdgeM && outside * outside > ring2) continue;
+        } else if (crossingInside(L, x, y)) {
           I.push(k, i);
           inAny = true;
-        } else if (ring > 0 && d <= ring) {
+          continue;
+        }
+        const double d2 = edgeDistance2(L, x, y);
+        if (d2 <= kEdgeM * kEdgeM) {
+          I.push(k, i);
+          inAny = true;
+        } else if (d2 <= ring2) {
           near.push_back(k);
         }
       }
