@@ -94,7 +94,8 @@ void addPlots(CLI::App& app, Runner& run) {
   cmd->add_option("--count", o->count, "Expected number of plots (k of the k-means); estimated when omitted")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--min-height", o->minHeight,
-                  "Canopy threshold above ground, m (default: 0.4 x the map's 99th-percentile height)");
+                  "Canopy threshold above ground, m (default: read locally, 0.4 x the canopy top of each 0.5 m cell and "
+                  "its neighbours, never below 0.15 m)");
   cmd->add_option("--rows", o->rows, "Number of plot rows (with --cols)")->check(CLI::PositiveNumber);
   cmd->add_option("--cols", o->cols, "Number of plots per row (with --rows)")->check(CLI::PositiveNumber);
   cmd->add_option("--numbering", o->numbering, "Plot numbering: row-major or serpentine")

@@ -107,7 +107,8 @@ struct PlotDetection {
 // has no canopy or no periodic layout.
 PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotDetectParams& params = {},
                           Progress& progress = noProgress());
-// The detection summary: angle (degrees), sizes, votes, pitches, rows, cols, k and whether it was estimated.
+// The detection summary: angle (degrees), sizes, votes, pitches, rows, cols, k and whether it was estimated, the
+// canopy threshold (null when the local split decided) and the split's range.
 std::string detectionSummaryJson(const PlotDetection& d);
 
 // Minimum-area oriented box of 2-D points (convex hull, then the edge-aligned rectangles: a minimum-area

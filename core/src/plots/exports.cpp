@@ -133,8 +133,11 @@ std::string detectionSummaryJson(const PlotDetection& d) {
             {"origin", {g.origin.x(), g.origin.y()}},
             {"k", d.k},
             {"count_estimated", d.countEstimated},
-            {"canopy_threshold_m", d.canopyThresholdM},
+            // One height when the user gave it; the local split's range otherwise.
+            {"canopy_threshold_m", d.thresholdDerived ? json(nullptr) : json(d.canopyThresholdM)},
             {"canopy_threshold_derived", d.thresholdDerived},
+            {"canopy_threshold_low_m", d.canopyThresholdLowM},
+            {"canopy_threshold_high_m", d.canopyThresholdHighM},
             {"canopy_points", d.canopyPoints},
             {"sampled_points", d.sampledPoints},
             {"clusters", d.clusterBoxes.size()},
