@@ -127,6 +127,30 @@ TEST(PlotsHetero, RandomTrialsKeepEveryPlot) {
   }
 }
 
+// Layouts from the same draw on other seeds where the boxes sat off their plots or a row's plots were not found:
+// on sparse maps the fundamental's phase sat 0.1-0.2 m off the folded pulse's centre (two rows of four plots, a
+// row of nine), and one raw bin dipping below half inside a pulse read as a second pulse (a row of five at 4000
+// points), which refused the count. Truth: the generator's plots.
+TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
+  struct Case {
+    int rows, cols;
+    double length, width, gapLength, gapWidth, angle;
+    size_t points;
+    uint64_t seed;
+  };
+  for (const Case& c : {Case{1, 4, 3.6, 1.6, 1.2, 1.5, 16, 4420, 904}, Case{1, 4, 3.4, 1.5, 0.3, 1.4, 65, 4000, 903},
+                        Case{1, 9, 4.8, 1.3, 0.3, 0.3, 56, 5974, 902}, Case{1, 5, 4.7, 1.1, 0.6, 0.6, 13, 4000, 901},
+                        Case{2, 2, 4.7, 1.5, 0.2, 0.9, -67, 9303, 903}, Case{2, 5, 4.8, 1.5, 0.7, 1.0, -31, 6134, 906},
+                        Case{5, 6, 4.2, 1.2, 1.4, 1.2, 70, 14221, 901}}) {
+    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
+    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
+    wp.common.points = c.points;
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(c.rows * c.cols));
+    expectEveryPlot(scene, wp, count(0));
+  }
+}
+
 // The trial: 10 x 12 plots of 0.40-1.20 m, where 20 of the 120 (always the shortest) were missing and
 // `--count 120` wrote 100.
 TEST(PlotsHetero, TheShortestPlotsOfA120PlotTrialArePresent) {

@@ -19,27 +19,32 @@ namespace {
 // plot per plant.
 constexpr double kGapShare = 0.35, kBreakShare = 0.1, kPlateauShare = 0.75;
 
-// Pulse width at half its plateau around the centre bin of a folded profile, with linear interpolation at the edges.
-double halfMaxWidth(const std::vector<double>& prof, size_t centre, double binM) {
+// Distances from the centre bin of a folded profile to where the pulse around it falls to half its plateau, on
+// its left and its right, with linear interpolation at the edges. Walked on the profile smoothed over 3 bins, as
+// the plateau and the one-pulse test read it: on a sparse row of 7 plots (4000 points) one raw bin inside the
+// pulse dipped below half, stopped the walk 0.1 m short, and the rest of the pulse read as a second one.
+void halfMaxEdges(const std::vector<double>& prof, size_t centre, double binM, double& left, double& right) {
   const size_t n = prof.size();
+  std::vector<double> sm(n);
   double plateau = 0;
   for (size_t i = 0; i < n; ++i) {
-    const double s = (prof[(i + n - 1) % n] + prof[i] + prof[(i + 1) % n]) / 3;
-    plateau = std::max(plateau, s);
+    sm[i] = (prof[(i + n - 1) % n] + prof[i] + prof[(i + 1) % n]) / 3;
+    plateau = std::max(plateau, sm[i]);
   }
   const double half = 0.5 * plateau;
-  if (!(half > 0)) return 0;
+  left = right = 0;
+  if (!(half > 0)) return;
   // Walk out from the centre on each side until the profile drops below half (circularly, at most n bins).
   auto edge = [&](int dir) {
     for (size_t s = 1; s < n; ++s) {
-      const double a = prof[(centre + n + dir * int(s - 1)) % n], b = prof[(centre + n + dir * int(s)) % n];
+      const double a = sm[(centre + n + dir * int(s - 1)) % n], b = sm[(centre + n + dir * int(s)) % n];
       // The crossing between a and b; a centre already below half has none on this side (a - b can be ~0 there,
       // which gave extents of -6e12 m on a field maize scan).
       if (b < half) return (double(s) - 1 + std::clamp((a - half) / std::max(a - b, 1e-12), 0.0, 1.0)) * binM;
     }
     return double(n) * binM;
   };
-  return std::min(edge(-1) + edge(+1), double(n) * binM);
+  left = edge(-1), right = edge(+1);
 }
 
 }  // namespace
@@ -153,18 +158,23 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName,
     }
     if (!(plateau > 0) || lowest > kGapShare * plateau) return false;
     // No plateau at the phase: not a plot pitch (plants or drill rows repeating inside one plot).
-    const double extent = std::min(halfMaxWidth(fsum, 0, fb), bestP);
+    double left, right;
+    halfMaxEdges(fsum, 0, fb, left, right);
+    const double extent = std::min(left + right, bestP);
     if (!(extent > binM)) return false;
     if (lowest > kBreakShare * plateau && extent < kPlateauShare * bestP) return false;
+    // The pulse's own centre: the fundamental's phase sat 0.1-0.2 m off it on a row of four plots of uneven height.
+    const double shift = 0.5 * (right - left);
     // One pulse per pitch: a multiple of a plant spacing folds several plants into one period.
     for (size_t k = 0; k < nf; ++k) {
-      const double d = std::min(double(k), double(nf - k)) * fb;
+      double d = std::abs((k <= nf / 2 ? double(k) : double(k) - double(nf)) * fb - shift);
+      d = std::min(d, bestP - d);
       const double sm = (fsum[(k + nf - 1) % nf] + fsum[k] + fsum[(k + 1) % nf]) / 3;
       if (d > 0.5 * extent + 2 * fb && sm >= 0.5 * plateau) return false;
     }
     out.pitchM = bestP;
     out.extentM = extent;
-    out.centre0 = f.lo + c;
+    out.centre0 = f.lo + c + shift;
     return true;
   };
 
