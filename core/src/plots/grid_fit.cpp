@@ -9,35 +9,47 @@
 namespace cc::plots_detail {
 namespace {
 
-// A folded profile whose emptiest part holds more than this share of its plateau has no gap between plots.
-constexpr double kGapShare = 0.35;
+// What a gap between plots is (the rule that tells plots from plants repeating inside one canopy): plots are
+// separated by alleys where the canopy breaks, plants of a hedge or a drill row by a thinning of one canopy. A
+// folded profile whose emptiest part keeps more than kGapShare of its plateau has no gap. Below kBreakShare the
+// canopy breaks: a gap, whatever its shape. In between (a narrow alley, blurred by the bins and the residual
+// angle, reached 0.06-0.2 on 4.5 m plots with 0.2 m alleys) the pulse must be a plateau with steep sides, at
+// least kPlateauShare of the pitch wide at half height: a canopy thinning smoothly between plants is about half
+// (a hedge whose density between plants fell to 20-30 % of its peak: 0.5-0.6 of the pitch), and was read as one
+// plot per plant.
+constexpr double kGapShare = 0.35, kBreakShare = 0.1, kPlateauShare = 0.75;
 
-// Pulse width at half its plateau around the centre bin of a folded profile, with linear interpolation at the edges.
-double halfMaxWidth(const std::vector<double>& prof, size_t centre, double binM) {
+// Distances from the centre bin of a folded profile to where the pulse around it falls to half its plateau, on
+// its left and its right, with linear interpolation at the edges. Walked on the profile smoothed over 3 bins, as
+// the plateau and the one-pulse test read it: on a sparse row of 7 plots (4000 points) one raw bin inside the
+// pulse dipped below half, stopped the walk 0.1 m short, and the rest of the pulse read as a second one.
+void halfMaxEdges(const std::vector<double>& prof, size_t centre, double binM, double& left, double& right) {
   const size_t n = prof.size();
+  std::vector<double> sm(n);
   double plateau = 0;
   for (size_t i = 0; i < n; ++i) {
-    const double s = (prof[(i + n - 1) % n] + prof[i] + prof[(i + 1) % n]) / 3;
-    plateau = std::max(plateau, s);
+    sm[i] = (prof[(i + n - 1) % n] + prof[i] + prof[(i + 1) % n]) / 3;
+    plateau = std::max(plateau, sm[i]);
   }
   const double half = 0.5 * plateau;
-  if (!(half > 0)) return 0;
+  left = right = 0;
+  if (!(half > 0)) return;
   // Walk out from the centre on each side until the profile drops below half (circularly, at most n bins).
   auto edge = [&](int dir) {
     for (size_t s = 1; s < n; ++s) {
-      const double a = prof[(centre + n + dir * int(s - 1)) % n], b = prof[(centre + n + dir * int(s)) % n];
+      const double a = sm[(centre + n + dir * int(s - 1)) % n], b = sm[(centre + n + dir * int(s)) % n];
       // The crossing between a and b; a centre already below half has none on this side (a - b can be ~0 there,
       // which gave extents of -6e12 m on a field maize scan).
       if (b < half) return (double(s) - 1 + std::clamp((a - half) / std::max(a - b, 1e-12), 0.0, 1.0)) * binM;
     }
     return double(n) * binM;
   };
-  return std::min(edge(-1) + edge(+1), double(n) * binM);
+  left = edge(-1), right = edge(+1);
 }
 
 }  // namespace
 
-AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName) {
+AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName, bool mayRepeat) {
   if (x.size() < 8) throwProcessing("plot grid", std::string("too few canopy points along ") + axisName);
   AxisFit f;
   const auto [mn, mx] = std::minmax_element(x.begin(), x.end());
@@ -103,6 +115,31 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
     }
     double c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
     if (c < 0) c += bestP;
+    // The plots' own centres settle it: each period's centroid of canopy, fitted by a line over the periods. On ten
+    // rows of plots of uneven heights the harmonics peaked 9 cm off the 3.1 m pitch (the drill rows inside the plots
+    // add power of their own), which put the outer rows' boxes half off their plots.
+    for (int pass = 0; pass < 2; ++pass) {
+      const long k0 = long(std::floor((pos.front() - c) / bestP + 0.5)), k1 = long(std::ceil((pos.back() - c) / bestP - 0.5));
+      double sw = 0, sk = 0, sx = 0, skk = 0, skx = 0;
+      size_t windows = 0;
+      for (long k = k0; k <= k1; ++k) {
+        const double a = c + (double(k) - 0.5) * bestP, b = a + bestP;
+        double m = 0, mx = 0;
+        for (size_t i = size_t(std::max(0.0, std::floor(a / binM))); i < nb && pos[i] < b; ++i)
+          if (pos[i] >= a) m += h[i], mx += h[i] * pos[i];
+        if (!(m > 0)) continue;
+        const double x = mx / m;
+        sw += m, sk += m * double(k), sx += m * x, skk += m * double(k) * double(k), skx += m * double(k) * x;
+        ++windows;
+      }
+      const double det = sw * skk - sk * sk;
+      if (windows < 3 || !(det > 0)) break;
+      const double P = (sw * skx - sk * sx) / det;
+      if (!(std::abs(P - bestP) < 0.1 * bestP)) break;
+      bestP = P;
+      c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
+      if (c < 0) c += bestP;
+    }
     const size_t nf = std::max<size_t>(4, size_t(std::round(bestP / binM)));
     const double fb = bestP / double(nf);
     std::vector<double> fsum(nf, 0.0), fcnt(nf, 0.0);
@@ -121,11 +158,23 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
     }
     if (!(plateau > 0) || lowest > kGapShare * plateau) return false;
     // No plateau at the phase: not a plot pitch (plants or drill rows repeating inside one plot).
-    const double extent = std::min(halfMaxWidth(fsum, 0, fb), bestP);
+    double left, right;
+    halfMaxEdges(fsum, 0, fb, left, right);
+    const double extent = std::min(left + right, bestP);
     if (!(extent > binM)) return false;
+    if (lowest > kBreakShare * plateau && extent < kPlateauShare * bestP) return false;
+    // The pulse's own centre: the fundamental's phase sat 0.1-0.2 m off it on a row of four plots of uneven height.
+    const double shift = 0.5 * (right - left);
+    // One pulse per pitch: a multiple of a plant spacing folds several plants into one period.
+    for (size_t k = 0; k < nf; ++k) {
+      double d = std::abs((k <= nf / 2 ? double(k) : double(k) - double(nf)) * fb - shift);
+      d = std::min(d, bestP - d);
+      const double sm = (fsum[(k + nf - 1) % nf] + fsum[k] + fsum[(k + 1) % nf]) / 3;
+      if (d > 0.5 * extent + 2 * fb && sm >= 0.5 * plateau) return false;
+    }
     out.pitchM = bestP;
     out.extentM = extent;
-    out.centre0 = f.lo + c;
+    out.centre0 = f.lo + c + shift;
     return true;
   };
 
@@ -140,7 +189,7 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
       peaks.push_back(L);
       if (best == 0 || r[L] > r[best]) best = L;
     }
-  if (best > 0) {
+  if (best > 0 && mayRepeat) {
     for (size_t L : peaks)
       if (r[L] >= 0.6 * r[best]) {
         best = L;
@@ -152,14 +201,20 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName)
     for (size_t L : order)
       if (tryPitch(L, f)) return f;
   }
-  // One plot along this axis: its extent is the half-maximum width of the whole profile.
-  size_t peak = size_t(std::max_element(h.begin(), h.end()) - h.begin());
-  std::vector<double> padded(h);
-  padded.resize(nb * 2, 0.0);  // zero padding so the walk does not wrap into the other side
-  f.extentM = halfMaxWidth(padded, peak, binM);
-  double sw = 0, sx = 0;
-  for (size_t i = 0; i < nb; ++i) sw += h[i], sx += h[i] * pos[i];
-  f.centre0 = f.lo + sx / sw;
+  // One plot along this axis (or plots touching along it): the canopy's own extent, from its 0.5 % and 99.5 %
+  // quantiles (a stray return does not stretch it) scaled to the whole of an even canopy. The half-maximum width
+  // around the profile's highest bin read one plant of a vine row whose canopy thins between plants (1.0 of 12 m).
+  {
+    std::vector<double> q(x);
+    const size_t n = q.size(), ia = size_t(0.005 * double(n - 1)), ib = size_t(std::ceil(0.995 * double(n - 1)));
+    std::nth_element(q.begin(), q.begin() + long(ia), q.end());
+    const double a = q[ia];
+    std::nth_element(q.begin(), q.begin() + long(ib), q.end());
+    const double b = q[ib];
+    const double span = (b - a) / (double(ib - ia) / double(n - 1));
+    f.extentM = std::max(span, binM);
+    f.centre0 = 0.5 * (a + b);
+  }
   f.pitchM = std::max(f.extentM, binM) * 1.5;
   f.periodic = false;
   return f;
@@ -186,7 +241,23 @@ double gridSharpness(const std::vector<Eigen::Vector2d>& pts, double a, double b
 double refineAngle(const std::vector<Eigen::Vector2d>& pts, double a0, double halfRange, double step, double binM) {
   double best = a0, bestS = gridSharpness(pts, a0, binM);
   double lo = a0 - halfRange, hi = a0 + halfRange;
-  for (int pass = 0; pass < 3; ++pass) {
+  // The coarse scan follows a best found on its border (up to 4 more ranges each way): the voted angle of 12
+  // large plots with narrow alleys was 3 degrees off, and the angle stuck 0.76 degrees from the truth filled the
+  // 0.2 m alleys of the profile with the canopy of the next row.
+  auto scan = [&](double from, double to) {
+    for (double a = from; a <= to + 1e-12; a += step) {
+      const double s = gridSharpness(pts, a, binM);
+      if (s > bestS) bestS = s, best = a;
+    }
+  };
+  scan(lo, hi);
+  // The whole quarter-turn scanned already: the criterion repeats every 90 degrees.
+  const bool whole = halfRange >= M_PI / 4 - 1e-9;
+  for (int more = 0; !whole && more < 4 && best <= lo + step; ++more) scan(lo - halfRange, lo - step), lo -= halfRange;
+  for (int more = 0; !whole && more < 4 && best >= hi - step; ++more) scan(hi + step, hi + halfRange), hi += halfRange;
+  lo = best - step, hi = best + step;
+  step /= 8;
+  for (int pass = 1; pass < 3; ++pass) {
     for (double a = lo; a <= hi + 1e-12; a += step) {
       const double s = gridSharpness(pts, a, binM);
       if (s > bestS) bestS = s, best = a;
@@ -196,24 +267,6 @@ double refineAngle(const std::vector<Eigen::Vector2d>& pts, double a0, double ha
   }
   return best;
 }
-
-namespace {
-
-void fitAxes(const std::vector<Eigen::Vector2d>& pts, double a, double binM, AxisFit& fu, AxisFit& fv) {
-  const Eigen::Vector2d u(std::cos(a), std::sin(a)), v(-u.y(), u.x());
-  std::vector<double> pu(pts.size()), pv(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i) pu[i] = pts[i].dot(u), pv[i] = pts[i].dot(v);
-  fu = fitAxis(pu, binM, "the rows");
-  fv = fitAxis(pv, binM, "the columns");
-}
-
-double canonicalAngle(double a) {
-  while (a > M_PI / 2) a -= M_PI;
-  while (a <= -M_PI / 2) a += M_PI;
-  return a;
-}
-
-}  // namespace
 
 int cellOfPoint(const GridFit& g, const Eigen::Vector2d& p) {
   const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
@@ -232,73 +285,6 @@ void splitAxis(AxisFit& a, int n) {
   a.pitchM = a.extentM / n;
   a.extentM = a.pitchM;
   a.centre0 = lo + 0.5 * a.pitchM;
-}
-
-GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, double binM, double occupancyFraction,
-                int rowsFixed, int colsFixed, int plotsPerUnsplitAxis) {
-  GridFit g;
-  g.angleRad = canonicalAngle(angleRad);
-  fitAxes(pts, g.angleRad, binM, g.u, g.v);
-  if (g.u.extentM < g.v.extentM) {  // the plots' long side is across: turn the frame so u is the length
-    g.angleRad = canonicalAngle(g.angleRad + M_PI / 2);
-    fitAxes(pts, g.angleRad, binM, g.u, g.v);
-  }
-  if (g.u.periodic != g.v.periodic) splitAxis(g.u.periodic ? g.v : g.u, plotsPerUnsplitAxis);
-  // Lattice indices covering every point.
-  const long c0 = long(std::floor((g.u.lo - g.u.centre0) / g.u.pitchM)) - 1;
-  const long c1 = long(std::ceil((g.u.hi - g.u.centre0) / g.u.pitchM)) + 1;
-  const long r0 = long(std::floor((g.v.lo - g.v.centre0) / g.v.pitchM)) - 1;
-  const long r1 = long(std::ceil((g.v.hi - g.v.centre0) / g.v.pitchM)) + 1;
-  const int nc = int(c1 - c0 + 1), nr = int(r1 - r0 + 1);
-  GridFit all = g;
-  all.firstCol = int(c0), all.firstRow = int(r0), all.cols = nc, all.rows = nr;
-  std::vector<size_t> cnt(size_t(nc) * nr, 0);
-  for (const auto& p : pts) {
-    const int k = cellOfPoint(all, p);
-    if (k >= 0) ++cnt[k];
-  }
-  std::vector<size_t> nz;
-  for (size_t c : cnt)
-    if (c > 0) nz.push_back(c);
-  if (nz.empty()) throwProcessing("plot grid", "no canopy point falls in a grid cell");
-  std::nth_element(nz.begin(), nz.begin() + long(0.9 * double(nz.size() - 1)), nz.end());
-  const double full = double(nz[size_t(0.9 * double(nz.size() - 1))]);
-  auto occ = [&](int r, int c) { return double(cnt[size_t(r) * nc + c]) >= occupancyFraction * full; };
-
-  int rb = 0, re = nr - 1, cb = 0, ce = nc - 1;
-  if (rowsFixed > 0 && colsFixed > 0) {
-    if (rowsFixed > nr || colsFixed > nc) {
-      // The requested grid is larger than the canopy: centre the occupied lattice in it.
-      rb = -(rowsFixed - nr) / 2, cb = -(colsFixed - nc) / 2;
-    } else {
-      size_t bestSum = 0;
-      for (int r = 0; r + rowsFixed <= nr; ++r)
-        for (int c = 0; c + colsFixed <= nc; ++c) {
-          size_t s = 0;
-          for (int i = 0; i < rowsFixed; ++i)
-            for (int j = 0; j < colsFixed; ++j) s += cnt[size_t(r + i) * nc + c + j];
-          if (s > bestSum) bestSum = s, rb = r, cb = c;
-        }
-    }
-    re = rb + rowsFixed - 1, ce = cb + colsFixed - 1;
-  } else {
-    rb = nr, re = -1, cb = nc, ce = -1;
-    for (int r = 0; r < nr; ++r)
-      for (int c = 0; c < nc; ++c)
-        if (occ(r, c)) rb = std::min(rb, r), re = std::max(re, r), cb = std::min(cb, c), ce = std::max(ce, c);
-  }
-  g.firstRow = int(r0) + rb, g.firstCol = int(c0) + cb;
-  g.rows = re - rb + 1, g.cols = ce - cb + 1;
-  g.occupied.assign(size_t(g.rows) * g.cols, 0);
-  g.counts.assign(size_t(g.rows) * g.cols, 0);
-  for (int r = 0; r < g.rows; ++r)
-    for (int c = 0; c < g.cols; ++c) {
-      const int ar = rb + r, ac = cb + c;
-      if (ar < 0 || ac < 0 || ar >= nr || ac >= nc) continue;
-      g.counts[size_t(r) * g.cols + c] = cnt[size_t(ar) * nc + ac];
-      g.occupied[size_t(r) * g.cols + c] = occ(ar, ac) ? 1 : 0;
-    }
-  return g;
 }
 
 bool boxSizeDoubtful(const GridFit& fit, const std::vector<Eigen::Vector2d>& canopy) {
