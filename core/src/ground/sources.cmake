@@ -1,3 +1,4 @@
 list(APPEND CORE_SOURCES src/ground/ground_model.cpp src/ground/plane_fit.cpp src/ground/ransac_plane.cpp
      src/ground/plane_models.cpp)
-list(APPEND CORE_SOURCES src/ground/dtm_grid.cpp src/ground/local_ground.cpp src/ground/weighted_sum.cpp)
+list(APPEND CORE_SOURCES src/ground/dtm_grid.cpp src/ground/local_ground.cpp src/ground/weighted_sum.cpp
+     src/ground/inverse_distance_sums.cpp)

@@ -4,7 +4,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
-#include "filters/point_grid.h"
+#include "ground/inverse_distance_sums.h"
 #include "ground/dtm_grid.h"
 #include "ground/plane_fit.h"
 
@@ -66,27 +66,16 @@ GroundModel fitWeightedSum(const Map& map, const Indices& idx, const WeightedSum
   for (size_t k = 0; k < idx.size(); ++k) z[k] = map.points[idx[k]].z();
   const double base = percentileOf(z, p.baseZPercentile);
 
-  const detail::PointGrid grid(map, idx, p.radiusM);
-  std::vector<float> h2(grid.size());
-  for (size_t s = 0; s < grid.size(); ++s) {
-    const double h = std::max(0.0, double(grid.point(s).z()) - base);
-    h2[s] = float(h * h);
+  std::vector<float> h2(idx.size());
+  for (size_t k = 0; k < idx.size(); ++k) {
+    const double h = std::max(0.0, double(z[k]) - base);
+    h2[k] = float(h * h);
   }
-  const float r = float(p.radiusM), dMin = r / 100;
-  std::vector<double> J(grid.size());
-  for (size_t b = 0; b < 16; ++b) {
-    const size_t lo = grid.size() * b / 16, hi = grid.size() * (b + 1) / 16;
-    detail::parallelFor(hi - lo, [&](size_t a, size_t z2) {
-      for (size_t s = lo + a; s < lo + z2; ++s) {
-        double sum = 0;
-        grid.forEachInRadius(grid.point(s), r, [&](size_t i, float d2) {
-          if (i != s) sum += h2[i] / std::max(std::sqrt(d2), dMin);
-        });
-        J[s] = sum;
-      }
-    });
-    progress.check(0.8 * (b + 1) / 16, "weighted sums");
-  }
+  std::vector<float>().swap(z);
+  detail::InverseDistanceSumParams sp;
+  sp.radiusM = p.radiusM;
+  sp.floorM = p.radiusM / 100;
+  const std::vector<double> J = detail::inverseDistanceSums(map, idx, h2, sp, progress, "weighted sums", 0, 0.8);
 
   std::vector<double> sorted = J;
   std::sort(sorted.begin(), sorted.end());
@@ -102,7 +91,7 @@ GroundModel fitWeightedSum(const Map& map, const Indices& idx, const WeightedSum
       break;
     }
   std::vector<uint8_t> soil(map.size(), 0);
-  for (size_t s = 0; s < grid.size(); ++s) soil[grid.id(s)] = J[s] < cut;
+  for (size_t k = 0; k < idx.size(); ++k) soil[idx[k]] = J[k] < cut;
   progress.check(0.9, "soil surface");
 
   GroundModel g = soilGrid(map, idx, soil, p.gridCellM);
