@@ -1,5 +1,6 @@
 // The fast filters against brute-force references on small random clouds: voxel centroids (same double sums in
-// selection order, so equal to the last bit) and statistical outlier removal (all-pairs k nearest distances).
+// selection order, so equal to the last bit), statistical outlier removal (all-pairs k nearest distances) and
+// radius outlier removal (all-pairs neighbour counts, the same float test).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -162,6 +163,41 @@ TEST(StatisticalOutlierEquivalence, LargeKMatchesAllPairs) {
   const Map m = mixedCloud(700, 8);
   const Indices idx = shuffledSubset(m, 9);
   for (int k : {33, 70}) expectKnnMatchesAllPairs(m, idx, k);
+}
+
+Indices bruteForceRadius(const Map& m, const Indices& idx, double radius, int minNeighbours) {
+  const float r = float(radius), r2 = r * r;
+  Indices kept;
+  for (size_t a = 0; a < idx.size(); ++a) {
+    int count = 0;
+    for (size_t b = 0; b < idx.size(); ++b)
+      if (b != a && (m.points[idx[b]] - m.points[idx[a]]).squaredNorm() <= r2) ++count;
+    if (count >= minNeighbours) kept.push_back(idx[a]);
+  }
+  return kept;
+}
+
+TEST(RadiusOutlierEquivalence, KeptSetMatchesAllPairsCounts) {
+  // Radii from below the blob's spacing to wider than the sheet, counts from 0 to more than any cell holds.
+  for (uint32_t seed : {4u, 5u}) {
+    const Map m = mixedCloud(2500, seed);
+    const Indices idx = shuffledSubset(m, seed + 30);
+    for (double radius : {0.002, 0.01, 0.05, 0.3, 50.0})
+      for (int minN : {0, 1, 5, 40, 3000})
+        EXPECT_EQ(radiusOutlierRemoval(m, idx, {radius, minN}), bruteForceRadius(m, idx, radius, minN))
+            << "seed " << seed << " radius " << radius << " n " << minN;
+  }
+}
+
+TEST(RadiusOutlierEquivalence, PointsExactlyOneRadiusApartCount) {
+  // A grid whose neighbours lie exactly at the radius (boundary included, as the float test has it), duplicates.
+  Map m;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) m.points.emplace_back(0.25f * float(i), 0.25f * float(j), 0.f);
+  m.points.push_back(m.points[5]);
+  for (int minN : {1, 2, 3, 4, 5})
+    EXPECT_EQ(radiusOutlierRemoval(m, allIndices(m), {0.25, minN}), bruteForceRadius(m, allIndices(m), 0.25, minN))
+        << minN;
 }
 
 TEST(SortNetwork, SortsUpTo32AndKeepsTheSmallest32OfUpTo64) {
