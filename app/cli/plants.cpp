@@ -1,9 +1,11 @@
-// cropcloud-cli plants MAP [--tolerance 0.075] [--min-points 5] [--max-points N] [--kmeans K]
-//   [--planting-distance D [--stem-peaks]] [--pot-height H] [--min-height H] [--ground METHOD] --table OUT.csv
-// Single plants (seeds 001, 003, 004): ground, canopy points above a height, Euclidean clusters (or k-means with K
-// plants when --kmeans is given: seed 001 split touching plants with K known), clusters spanning several nominal
-// planting positions cut (seed 003, row direction = principal axis of the canopy), then per-plant traits; plants
-// are numbered along the rows, row after row (plantsAlongRows).
+// cropcloud-cli plants MAP [--outliers K,SIGMA|none] [--tolerance 0.075] [--min-points 5] [--max-points N]
+//   [--kmeans K] [--planting-distance D [--stem-peaks]] [--pot-height H] [--min-height H] [--ground METHOD]
+//   --table OUT.csv
+// Single plants (seeds 001, 003, 004) through the pipeline the GUI's Selection dock runs (plants.h): statistical
+// outlier removal (default 6,1.5), ground fitted on the points kept, canopy points above a height, Euclidean
+// clusters (or k-means with K plants when --kmeans is given: seed 001 split touching plants with K known),
+// clusters spanning several nominal planting positions cut (seed 003, row direction = principal axis of the
+// canopy), then per-plant traits; plants are numbered along the rows, row after row (plantsAlongRows).
 // --stem-peaks: row crops with thin stems and spreading leaves (seed 004 maize) are found as XY density peaks at
 // least half a planting distance apart instead; x, y are then the stem positions, not the point centroids.
 #include <cmath>
@@ -11,17 +13,17 @@
 
 #include "cli/common.h"
 #include "cli/csv_out.h"
-#include "cropcloud/cluster.h"
+#include "cli/filter_options.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
-#include "cropcloud/traits.h"
+#include "cropcloud/plants.h"
 
 namespace cc::cli {
 
 void addPlants(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("plants", "Detect single plants and measure height, crown width, area, volume");
   struct Opts {
-    std::string map, table, ground = "auto";
+    std::string map, table, ground = "auto", outliers = "6,1.5";
     double tolerance = 0.075, plantingDistance = 0, potHeight = 0, minHeight = -1;
     size_t minPoints = 5, maxPoints = 0;
     int kmeans = 0;
@@ -29,6 +31,10 @@ void addPlants(CLI::App& app, Runner& run) {
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("MAP", o->map, "Point-cloud file")->required();
+  cmd->add_option("--outliers", o->outliers,
+                  "Statistical outlier removal first: K neighbours, drop mean distances above mean + SIGMA sd "
+                  "(seed 001); none or 0 = off")
+      ->capture_default_str();
   cmd->add_option("--tolerance", o->tolerance, "Euclidean cluster distance, m (seed 003: 0.075)")
       ->capture_default_str();
   cmd->add_option("--min-points", o->minPoints, "Smallest plant cluster (seed 004: 5)")->capture_default_str();
@@ -55,58 +61,31 @@ void addPlants(CLI::App& app, Runner& run) {
       if (o->stemPeaks && o->plantingDistance <= 0)
         throwUsage("--stem-peaks", "needs --planting-distance (the nominal in-row distance, m)");
       if (o->stemPeaks && o->kmeans > 0) throwUsage("--stem-peaks", "cannot be combined with --kmeans");
+      const StatisticalOutlierParams outliers = parseOutlierOption(o->outliers, "--outliers");
       const Map m = readMap(o->map, progress);
       if (m.empty()) throwInput(o->map, "the map holds no points");
-      const GroundModel g = fitGroundByName(m, allIndices(m), o->ground, progress);
-      const double minH = o->minHeight >= 0 ? o->minHeight : (o->potHeight > 0 ? o->potHeight + 0.02 : 0.05);
-      Indices canopy;
-      for (uint32_t i = 0; i < m.size(); ++i)
-        if (g.heightOf(m.points[i]) > minH) canopy.push_back(i);
-      if (canopy.empty())
-        throwProcessing("plants", "no point is higher than " + num(minH, 3) + " m above the ground",
-                        "lower --min-height or check the ground model");
-      std::vector<Indices> plants;
-      std::vector<Eigen::Vector3d> stemPositions;
-      if (o->stemPeaks) {
-        StemPeakParams sp;
-        sp.plantingDistanceM = o->plantingDistance;
-        sp.minPoints = o->minPoints;
-        StemPeaks peaks = detectStemPeaks(m, canopy, sp, progress);
-        plants = std::move(peaks.members);
-        stemPositions = std::move(peaks.positions);
-      } else if (o->kmeans > 0) {
-        KMeansParams kp;
-        kp.k = o->kmeans;
-        const KMeansResult km = kMeans(m, canopy, kp, progress);
-        plants.resize(kp.k);
-        for (size_t i = 0; i < canopy.size(); ++i) plants[km.labels[i]].push_back(canopy[i]);
-      } else {
-        EuclideanClusterParams ep;
-        ep.toleranceM = o->tolerance;
-        ep.minPoints = o->minPoints;
-        ep.maxPoints = o->maxPoints;
-        ClusterSet cs = euclideanClusters(m, canopy, ep, progress);
-        plants = std::move(cs.clusters);
-      }
-      if (o->plantingDistance > 0 && !o->stemPeaks && !plants.empty()) {
-        PlantingSplitParams sp;
-        sp.plantingDistanceM = o->plantingDistance;
-        sp.rowDirection = principalDirectionXY(m, canopy);
-        sp.minPiecePoints = o->minPoints;
-        plants = splitByPlantingDistance(m, plants, sp);
-      }
-      PlantTraitsParams tp;
-      tp.potHeightM = o->potHeight;
-      const std::vector<PlantTraits> traits = plantTraitsAll(m, plants, g, tp, progress);
-      std::vector<Eigen::Vector2d> positions;
-      for (size_t k = 0; k < traits.size(); ++k)
-        positions.push_back((stemPositions.empty() ? traits[k].position : stemPositions[k]).head<2>());
-      const PlantOrder order = plantsAlongRows(positions);
+      if (outliers.k > 0 && size_t(outliers.k) >= m.size())
+        throwUsage("--outliers", "K = " + std::to_string(outliers.k) + " neighbours but the map holds only " +
+                                     std::to_string(m.size()) + " points", "give a smaller K or --outliers none");
+      const Indices kept = removePlantOutliers(m, allIndices(m), outliers, progress);
+      if (outliers.k > 0)
+        std::cerr << "outliers (k " << outliers.k << ", " << outliers.stdMultiplier << " sd): removed "
+                  << m.size() - kept.size() << " of " << m.size() << " points\n";
+      const GroundModel g = fitGroundByName(m, kept, o->ground, progress);
+      PlantDetectionParams pp;
+      pp.clustering = o->stemPeaks ? PlantClustering::StemPeaks
+                      : o->kmeans > 0 ? PlantClustering::KMeans : PlantClustering::Euclidean;
+      pp.euclidean = {o->tolerance, o->minPoints, o->maxPoints};
+      pp.kmeans.k = o->kmeans;
+      pp.plantingDistanceM = o->plantingDistance;
+      pp.potHeightM = o->potHeight;
+      pp.canopyMinHeightM = o->minHeight;
+      const PlantDetection found = detectPlants(m, kept, g, pp, progress);
+      for (const std::string& note : found.notes) std::cerr << "note: " << note << "\n";
       std::vector<std::vector<std::string>> rows;
-      for (size_t n = 0; n < order.order.size(); ++n) {
-        const size_t k = order.order[n];
-        const PlantTraits& t = traits[k];
-        const Eigen::Vector3d& at = stemPositions.empty() ? t.position : stemPositions[k];
+      for (size_t n = 0; n < found.traits.size(); ++n) {
+        const PlantTraits& t = found.traits[n];
+        const Eigen::Vector3d& at = found.stems.empty() ? t.position : found.stems[n];
         rows.push_back({std::to_string(n + 1), num(at.x(), 3), num(at.y(), 3), num(t.position.z(), 3),
                         std::to_string(t.points), num(t.heightM), num(t.crownWidthM), num(t.crownAreaM2, 5),
                         num(t.hullVolumeM3, 6)});

@@ -173,6 +173,8 @@ void addRun(CLI::App& app, Runner& run) {
           if (!s.routine.any()) continue;
           results.push_back(analyseSelection(m, s.polygon, s.routine, zref ? &*zref : nullptr, progress));
           named.push_back({s.name, &results.back()});
+          for (const std::string& note : results.back().notes)
+            std::cerr << "note: selection " << s.name << ": " << note << "\n";
         }
         const std::string statsPath = (fs::path(o->out) / "selection_stats.csv").string();
         const std::string plantsPath = (fs::path(o->out) / "selection_plants.csv").string();

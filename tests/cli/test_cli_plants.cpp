@@ -1,14 +1,18 @@
 // End-to-end: cropcloud-cli plants on generated scenes whose plants are known: lettuce pots (seed 001: heights
 // above the pot rim, crown widths) with k-means for touching neighbours, early maize rows (seed 004: stem positions
-// by stem peaks), compared with the scenes' truth tables through the real binary; bad parameters exit 1.
+// by stem peaks), a potted plant with 1 % scattered outliers measured with the defaults (the outlier step first),
+// compared with the scenes' truth through the real binary; a tolerance below the point spacing is noted; bad
+// parameters exit 1.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/noisy_pot.h"
 #include "core/test_util.h"
 #include "cropcloud/eval.h"
+#include "cropcloud/io.h"
 
 namespace {
 
@@ -79,13 +83,46 @@ TEST(CliPlants, MaizeStemPeaksFindThePlantsOfTheRows) {
   EXPECT_GE(matched, size_t(0.9 * double(truth.rows.size())));
 }
 
+TEST(CliPlants, NoisyPottedPlantWithTheDefaultsIsOnePlantWithinOneCentimetre) {
+  const std::string d = cc::test::scratchDir("cli_plants_noisy") + "/";
+  std::string out;
+  for (uint64_t seed : {51u, 52u}) {
+    const cc::test::NoisyPot pot = cc::test::noisyPot(seed, seed == 51 ? 0.004 : -1.0);
+    cc::writeMap(pot.map, d + "pot.las");
+    ASSERT_EQ(runCli(d, "plants " + d + "pot.las --table " + d + "plants.csv", out), 0) << slurpFile(d + "err.txt");
+    const std::string err = slurpFile(d + "err.txt");
+    EXPECT_NE(err.find("outliers (k 6, 1.5 sd): removed"), std::string::npos) << err;
+    const cc::CsvTable t = cc::readCsvTable(d + "plants.csv");
+    ASSERT_EQ(t.rows.size(), 1u) << "seed " << seed;
+    // Within 1 cm of the highest generated point (the outliers above it gone, its top kept; see test_plants.cpp).
+    EXPECT_NEAR(std::stod(t.rows[0][t.column("height")]), pot.pointsHeightM, 0.01) << "seed " << seed;
+    EXPECT_NEAR(std::stod(t.rows[0][t.column("crown_width")]), pot.crownWidthM, 0.02) << "seed " << seed;
+    // Switched off, the step is not run (and the scattered points change what the clustering sees).
+    ASSERT_EQ(runCli(d, "plants " + d + "pot.las --outliers none --table " + d + "raw.csv", out), 0);
+    EXPECT_EQ(slurpFile(d + "err.txt").find("outliers (k"), std::string::npos);
+    EXPECT_NE(slurpFile(d + "raw.csv"), slurpFile(d + "plants.csv"));
+  }
+}
+
+TEST(CliPlants, ToleranceBelowThePointSpacingIsNoted) {
+  const std::string d = cc::test::scratchDir("cli_plants_spacing") + "/";
+  std::string out;
+  cc::writeMap(cc::test::noisyPot(53, 0.004).map, d + "pot.las");
+  ASSERT_EQ(runCli(d, "plants " + d + "pot.las --table " + d + "p.csv", out), 0);
+  EXPECT_EQ(slurpFile(d + "err.txt").find("note:"), std::string::npos) << slurpFile(d + "err.txt");
+  ASSERT_EQ(runCli(d, "plants " + d + "pot.las --tolerance 0.0002 --table " + d + "p.csv", out), 0);
+  const std::string err = slurpFile(d + "err.txt");
+  EXPECT_NE(err.find("note: the cluster tolerance 0.0002 m is below the point spacing"), std::string::npos) << err;
+}
+
 TEST(CliPlants, BadParametersAreUsageErrors) {
   const std::string d = cc::test::scratchDir("cli_plants_bad") + "/";
   std::string out;
   ASSERT_EQ(runCli(d, "synth lettuce-pots --points 3000 --out " + d + "pots.las", out), 0);
   const std::string base = "plants " + d + "pots.las --table " + d + "p.csv ";
   for (const char* bad : {"--tolerance 0", "--tolerance nan", "--kmeans -2", "--pot-height inf", "--min-height nan",
-                          "--planting-distance -1", "--stem-peaks", "--kmeans 100000"}) {
+                          "--planting-distance -1", "--stem-peaks", "--kmeans 100000", "--outliers 20",
+                          "--outliers 20,x", "--outliers 0.5,2", "--outliers 4000,2"}) {
     EXPECT_EQ(runCli(d, base + bad, out), 1) << bad << ": " << slurpFile(d + "err.txt");
     EXPECT_FALSE(slurpFile(d + "err.txt").empty()) << bad;
   }

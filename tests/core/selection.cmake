@@ -1,1 +1,1 @@
-list(APPEND CORE_TEST_SOURCES core/test_selection.cpp)
+list(APPEND CORE_TEST_SOURCES core/test_selection.cpp core/test_plants.cpp)

@@ -77,6 +77,31 @@ TEST(Selection, StatisticsAndPlantsOfAHandBuiltMap) {
   EXPECT_NEAR(k.canopyThresholdM, 0.12, 1e-12);  // automatic: pot + 0.02, as `cropcloud-cli plants`
 }
 
+TEST(Selection, OutliersAreRemovedBeforeEveryStep) {
+  // A stray point 1.7 m above the plants: its 5 nearest neighbours lie ~1.72 m away, every other point's within
+  // 0.15 m (ground corners); the limit mean + 2 sd over the 132 points is ~0.39 m, so it alone goes.
+  std::vector<Eigen::Vector3d> pts;
+  const Map base = handMap();
+  for (const Eigen::Vector3f& p : base.points) pts.push_back(base.toOriginal(p));
+  pts.emplace_back(kOrigin.x() + 0.5, kOrigin.y() + 0.5, 102.0);
+  const Map m = mapFromOriginal(pts);
+  const GroundModel g = floorOf(m);
+  SelectionRoutine r;
+  r.heights = true;
+  r.clustering = SelectionClustering::Euclidean;
+  r.euclidean.toleranceM = 0.02;
+  const SelectionResult raw = analyseSelection(m, square(0.05, 0.05, 0.95, 0.95), r, &g);
+  EXPECT_EQ(raw.points.size(), 132u);
+  EXPECT_NEAR(raw.stats.maxM, 2.0, 1e-4);
+  r.outliers = {5, 2.0};
+  const SelectionResult s = analyseSelection(m, square(0.05, 0.05, 0.95, 0.95), r, &g);
+  EXPECT_EQ(s.outliersRemoved, 1u);
+  EXPECT_EQ(s.points.size(), 131u);
+  EXPECT_NEAR(s.stats.maxM, 0.3, 1e-5);
+  ASSERT_EQ(s.traits.size(), 2u);
+  for (const PlantTraits& t : s.traits) EXPECT_EQ(t.points, 25u);
+}
+
 TEST(Selection, CsvTablesHoldTheRowsOfAnalysedSelections) {
   const Map m = handMap();
   const GroundModel g = floorOf(m);
@@ -118,7 +143,11 @@ TEST(Selection, ValidationRules) {
   SelectionRoutine high;
   high.clustering = SelectionClustering::Euclidean;
   high.canopyMinHeightM = 1.0;
-  EXPECT_EQ(kindOf([&] { analyseSelection(m, all, high, &g); }), ErrorKind::Usage);
+  // No canopy above the threshold: the data cannot give plants (as `cropcloud-cli plants` says, exit 3).
+  EXPECT_EQ(kindOf([&] { analyseSelection(m, all, high, &g); }), ErrorKind::Processing);
+  SelectionRoutine fewPoints = heights;
+  fewPoints.outliers = {200, 2.0};  // more neighbours than the 131 points
+  EXPECT_EQ(kindOf([&] { analyseSelection(m, all, fewPoints, &g); }), ErrorKind::Usage);
   // Without a z-ref, a routine that only collects the points needs none.
   EXPECT_EQ(analyseSelection(m, all, SelectionRoutine{}, nullptr).points.size(), 131u);
 }
@@ -136,13 +165,19 @@ TEST(Selection, RoutineJsonRoundTripsAndOldFormsLoad) {
   r.potHeightM = 0.12;
   r.canopyMinHeightM = 0.2;
   r.computeVolume = false;
+  r.outliers = {12, 1.5};
   const SelectionRoutine b = selectionRoutineFromJson(selectionRoutineToJson(r), "t");
+  EXPECT_EQ(b.outliers.k, 12);
+  EXPECT_EQ(b.outliers.stdMultiplier, 1.5);
   EXPECT_EQ(selectionRoutineToJson(b), selectionRoutineToJson(r));
   EXPECT_EQ(b.euclidean.maxPoints, 900u);
   EXPECT_EQ(b.kmeans.seed, 99u);
   const SelectionRoutine d = selectionRoutineFromJson("{}", "t");
   EXPECT_EQ(selectionRoutineToJson(d), selectionRoutineToJson(SelectionRoutine{}));
   EXPECT_FALSE(d.any());
+  EXPECT_EQ(d.outliers.k, 0);  // files from before the outlier step ran without it
+  EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"outliers_k\": -1}", "t"); }), ErrorKind::Input);
+  EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"outliers_std\": -2}", "t"); }), ErrorKind::Input);
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"clustering\": \"dbscan\"}", "t"); }), ErrorKind::Input);
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"k\": -3}", "t"); }), ErrorKind::Input);
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"percentiles\": [120]}", "t"); }), ErrorKind::Input);

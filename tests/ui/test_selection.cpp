@@ -1,6 +1,7 @@
 #include "test_selection.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -21,7 +22,9 @@
 #include "ProjectModel.h"
 #include "actions/ToolActions.h"
 #include "commands/ProjectCommands.h"
+#include "cropcloud/filters.h"
 #include "cropcloud/io.h"
+#include "cropcloud/plants.h"
 #include "cropcloud/plots.h"
 #include "cropcloud/synth.h"
 #include "jobs/JobRunner.h"
@@ -220,6 +223,11 @@ void SelectionTest::percentilesMatchHandComputation() {
   ui::SelectionPanel* panel = w.selection()->panel();
   w.model()->selectSelection(0);
   panel->potHeight()->setValue(potsFile().scene.potHeightM);
+  // The hand computation takes every point of the box: the outlier step (on by default) off first.
+  QVERIFY(panel->removeOutliers()->isChecked());
+  QCOMPARE(panel->outlierK()->value(), defaultPlantOutliers().k);
+  QCOMPARE(panel->outlierSigma()->value(), defaultPlantOutliers().stdMultiplier);
+  panel->removeOutliers()->setChecked(false);
   QTest::mouseClick(panel->heightsButton(), Qt::LeftButton);
   ui::SelectionResults* results = w.selection()->results();
   QVERIFY2(waitUntil(*w_, [&] { return results->result(0) && results->result(0)->hasStats; }),
@@ -240,6 +248,26 @@ void SelectionTest::percentilesMatchHandComputation() {
     QVERIFY2(std::abs(t->value(0, c) - percentileBySort(h, p)) < 1e-4,
              qPrintable(QString("p%1: %2 vs %3").arg(p).arg(t->value(0, c)).arg(percentileBySort(h, p))));
   }
+  // On again (as `cropcloud-cli plants` runs it): the box's points less exactly those the core's statistical
+  // outlier removal (pinned against all-pairs k nearest distances elsewhere) drops with k 6 and 1.5 sd.
+  panel->removeOutliers()->setChecked(true);
+  QTest::mouseClick(panel->heightsButton(), Qt::LeftButton);
+  QVERIFY2(waitUntil(*w_, [&] { return results->result(0) && results->result(0)->outliersRemoved > 0; }),
+           qPrintable(w_->errors.join("\n")));
+  const auto r = results->result(0);
+  QCOMPARE(r->points.size() + r->outliersRemoved, h.size());
+  const Map& m = *w.model()->map();
+  Indices inBox;
+  const auto& box = w.model()->project().selections[0].polygon;
+  const double x0 = std::min(box[0].x(), box[2].x()), x1 = std::max(box[0].x(), box[2].x());
+  const double y0 = std::min(box[0].y(), box[2].y()), y1 = std::max(box[0].y(), box[2].y());
+  for (uint32_t i = 0; i < m.size(); ++i) {
+    const Eigen::Vector3d q = m.toOriginal(m.points[i]);
+    if (q.x() > x0 && q.x() < x1 && q.y() > y0 && q.y() < y1) inBox.push_back(i);
+  }
+  QCOMPARE(r->points, statisticalOutlierRemoval(m, inBox, defaultPlantOutliers()));
+  QCOMPARE(w.model()->project().selections[0].routine.outliers.k, defaultPlantOutliers().k);
+  QCOMPARE(t->value(0, t->column("Points")), double(r->points.size()));
 }
 
 void SelectionTest::euclideanPlantsMatchThePots() {
@@ -273,7 +301,13 @@ void SelectionTest::euclideanPlantsMatchThePots() {
   QVERIFY2(waitUntil(*w_, [&] { return results->result(0) && results->result(0)->groundName == "local"; }),
            qPrintable(w_->errors.join("\n")));
   const auto fitted = results->result(0);
-  QVERIFY(fitted->groundPoints > fitted->points.size() / 5);
+  // The outlier step (on) thins the sparser floor; of the floor points it keeps, the model labels 90 % as ground.
+  QCOMPARE(fitted->isGround.size(), fitted->points.size());
+  size_t floorKept = 0, floorFound = 0;
+  for (size_t k = 0; k < fitted->points.size(); ++k)
+    if (potsFile().scene.isGround[fitted->points[k]]) ++floorKept, floorFound += fitted->isGround[k];
+  QVERIFY2(floorKept > 1000 && floorFound > 0.9 * double(floorKept),
+           qPrintable(QString("%1 of %2 floor points labelled ground").arg(floorFound).arg(floorKept)));
   double floorMean = 0;
   size_t floorN = 0;
   for (size_t k = 0; k < fitted->points.size(); ++k)

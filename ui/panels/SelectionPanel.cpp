@@ -45,6 +45,22 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   summary_->setWordWrap(true);
 
   const SelectionRoutine d;
+  const StatisticalOutlierParams od = defaultPlantOutliers();
+  outliers_ = new QCheckBox(tr("Remove first"), this);
+  outliers_->setChecked(true);
+  outliers_->setToolTip(tr("Statistical outlier removal before every other step (seed 001): drops points whose mean "
+                           "distance to their k nearest neighbours is above the mean + sigma standard deviations; "
+                           "scattered noise otherwise chains the floor to the plants"));
+  outlierK_ = new QSpinBox(this);
+  outlierK_->setRange(1, 1000);
+  outlierK_->setValue(od.k);
+  outlierK_->setPrefix(tr("k "));
+  outlierSigma_ = new QDoubleSpinBox(this);
+  outlierSigma_->setRange(0, 100);
+  outlierSigma_->setDecimals(2);
+  outlierSigma_->setSingleStep(0.5);
+  outlierSigma_->setValue(od.stdMultiplier);
+  outlierSigma_->setSuffix(tr(" sd"));
   ground_ = new QComboBox(this);
   ground_->addItem(tr("z-ref of the project"), QString());
   for (const std::string& m : groundMethodNames()) ground_->addItem(QString::fromStdString(m), QString::fromStdString(m));
@@ -87,6 +103,11 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   listRow->addWidget(delete_, 0, Qt::AlignTop);
   QFormLayout* f = nullptr;
   QGroupBox* groundBox = group(tr("Ground and heights"), f, this);
+  auto* ob = new QHBoxLayout;
+  ob->addWidget(outliers_);
+  ob->addWidget(outlierK_);
+  ob->addWidget(outlierSigma_);
+  f->addRow(tr("Outliers"), ob);
   f->addRow(tr("Ground"), ground_);
   f->addRow(tr("Pot height"), potHeight_);
   auto* hb = new QHBoxLayout;
@@ -114,6 +135,10 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   };
   connect(method_, qOverload<int>(&QComboBox::currentIndexChanged), this, methodShown);
   methodShown();
+  connect(outliers_, &QCheckBox::toggled, this, [this](bool on) {
+    outlierK_->setEnabled(on);
+    outlierSigma_->setEnabled(on);
+  });
   connect(fit_, &QPushButton::clicked, this, [this] { runStep("ground"); });
   connect(heights_, &QPushButton::clicked, this, [this] { runStep("heights"); });
   connect(cluster_, &QPushButton::clicked, this, [this] { runStep("cluster"); });
@@ -157,6 +182,8 @@ void SelectionPanel::showRoutine() {
   if (i < 0) return;
   const SelectionRoutine& r = model_->project().selections.at(i).routine;
   if (!r.any()) return;  // a fresh selection keeps the parameters last used, so a series is quick to analyse
+  outliers_->setChecked(r.outliers.k > 0);
+  if (r.outliers.k > 0) outlierK_->setValue(r.outliers.k), outlierSigma_->setValue(r.outliers.stdMultiplier);
   ground_->setCurrentIndex(std::max(0, ground_->findData(QString::fromStdString(r.groundMethod))));
   potHeight_->setValue(r.potHeightM);
   if (r.clustering != SelectionClustering::None) method_->setCurrentIndex(method_->findData(int(r.clustering)));
@@ -181,6 +208,7 @@ void SelectionPanel::refreshSummary() {
   if (!s.routine.any()) return summary_->setText(tr("%1: nothing run yet.").arg(QString::fromStdString(s.name)));
   if (!r) return summary_->setText(tr("%1: computing...").arg(QString::fromStdString(s.name)));
   QStringList parts{tr("%L1 points").arg(r->points.size())};
+  if (s.routine.outliers.k > 0) parts << tr("%L1 outliers removed").arg(r->outliersRemoved);
   if (!s.routine.groundMethod.empty())
     parts << tr("ground %1: %L2 ground points, RMS %3 m")
                  .arg(QString::fromStdString(r->groundName))
@@ -189,11 +217,13 @@ void SelectionPanel::refreshSummary() {
   if (r->hasStats) parts << tr("max %1 m, mean %2 m").arg(r->stats.maxM, 0, 'f', 3).arg(r->stats.meanM, 0, 'f', 3);
   if (s.routine.clustering != SelectionClustering::None)
     parts << tr("%n plant(s) above %1 m", "", int(r->traits.size())).arg(r->canopyThresholdM, 0, 'f', 3);
+  for (const std::string& note : r->notes) parts << tr("note: %1").arg(QString::fromStdString(note));
   summary_->setText(QString::fromStdString(s.name) + ": " + parts.join("; "));
 }
 
 SelectionRoutine SelectionPanel::editedRoutine() const {
   SelectionRoutine r;
+  if (outliers_->isChecked()) r.outliers = {outlierK_->value(), outlierSigma_->value()};
   r.groundMethod = ground_->currentData().toString().toStdString();
   r.potHeightM = potHeight_->value();
   r.euclidean.toleranceM = tolerance_->value();

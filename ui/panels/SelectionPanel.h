@@ -24,6 +24,9 @@ class SelectionPanel : public QWidget {
  public:
   SelectionPanel(ProjectModel* model, SelectionResults* results, QWidget* parent = nullptr);
   QListWidget* list() const { return list_; }
+  QCheckBox* removeOutliers() const { return outliers_; }
+  QSpinBox* outlierK() const { return outlierK_; }
+  QDoubleSpinBox* outlierSigma() const { return outlierSigma_; }
   QComboBox* groundMethod() const { return ground_; }
   QComboBox* clustering() const { return method_; }
   QDoubleSpinBox* tolerance() const { return tolerance_; }
@@ -48,9 +51,9 @@ class SelectionPanel : public QWidget {
   QListWidget* list_;
   QLabel* summary_;
   QComboBox *ground_, *method_;
-  QDoubleSpinBox *tolerance_, *minHeight_, *potHeight_;
-  QSpinBox *minPoints_, *maxPoints_, *k_;
-  QCheckBox* volume_;
+  QDoubleSpinBox *tolerance_, *minHeight_, *potHeight_, *outlierSigma_;
+  QSpinBox *minPoints_, *maxPoints_, *k_, *outlierK_;
+  QCheckBox *volume_, *outliers_;
   QPushButton *fit_, *heights_, *cluster_, *delete_;
   bool filling_ = false;
 };

@@ -1,5 +1,5 @@
-// analyseSelection: the points inside the polygon, their ground, heights, statistics and plants, with the same
-// core routines and the same canopy rule as `cropcloud-cli plants`.
+// analyseSelection: the points inside the polygon (less the outliers), their ground, heights, statistics and
+// plants, through the single-plant pipeline `cropcloud-cli plants` runs (plants.h).
 #include <cmath>
 #include <string>
 
@@ -9,10 +9,18 @@
 
 namespace cc {
 
-double SelectionRoutine::canopyThresholdM() const {
-  if (canopyMinHeightM >= 0) return canopyMinHeightM;
-  return potHeightM > 0 ? potHeightM + 0.02 : 0.05;
+PlantDetectionParams SelectionRoutine::plantParams() const {
+  PlantDetectionParams p;
+  p.clustering = clustering == SelectionClustering::KMeans ? PlantClustering::KMeans : PlantClustering::Euclidean;
+  p.euclidean = euclidean;
+  p.kmeans = kmeans;
+  p.potHeightM = potHeightM;
+  p.canopyMinHeightM = canopyMinHeightM;
+  p.computeVolume = computeVolume;
+  return p;
 }
+
+double SelectionRoutine::canopyThresholdM() const { return plantParams().canopyThresholdM(); }
 
 SelectionResult analyseSelection(const Map& map, const std::vector<Eigen::Vector2d>& polygon,
                                  const SelectionRoutine& routine, const GroundModel* zref, Progress& progress) {
@@ -25,6 +33,12 @@ SelectionResult analyseSelection(const Map& map, const std::vector<Eigen::Vector
   r.points = pointsInPolygon(map, allIndices(map), Polygon{polygon, {}});
   if (r.points.empty())
     throwUsage("selection", "the selection holds no point of the map", "draw it over the points (top view)");
+  if (routine.outliers.k > 0) {
+    progress.check(0.02, "outliers");
+    const size_t inside = r.points.size();
+    r.points = removePlantOutliers(map, r.points, routine.outliers, progress);
+    r.outliersRemoved = inside - r.points.size();
+  }
   const bool needsGround = routine.heights || routine.clustering != SelectionClustering::None;
   GroundModel fitted;
   const GroundModel* ground = zref;
@@ -59,42 +73,11 @@ SelectionResult analyseSelection(const Map& map, const std::vector<Eigen::Vector
     r.hasStats = true;
   }
   if (routine.clustering == SelectionClustering::None) return r;
-  r.canopyThresholdM = routine.canopyThresholdM();
-  // `plants` compares the height above ground with the threshold before the pot is subtracted: do the same.
-  Indices canopy;
-  for (size_t k = 0; k < r.points.size(); ++k)
-    if (r.heightsM[k] + routine.potHeightM > r.canopyThresholdM) canopy.push_back(r.points[k]);
-  if (canopy.empty())
-    throwUsage("min height", "no point of the selection is higher than " + std::to_string(r.canopyThresholdM) +
-                                 " m above the ground", "lower the min height or check the ground");
-  progress.check(0.6, "clustering");
-  if (routine.clustering == SelectionClustering::KMeans) {
-    const KMeansParams& kp = routine.kmeans;
-    if (kp.k < 1) throwUsage("k", "k-means needs k >= 1 (the number of plants)");
-    if (static_cast<size_t>(kp.k) > canopy.size())
-      throwUsage("k", "k = " + std::to_string(kp.k) + " is larger than the " + std::to_string(canopy.size()) +
-                          " points of the selection above the min height",
-                 "lower k, lower the min height or enlarge the selection");
-    const KMeansResult km = kMeans(map, canopy, kp, progress);
-    r.plants.resize(static_cast<size_t>(kp.k));
-    for (size_t i = 0; i < canopy.size(); ++i) r.plants[static_cast<size_t>(km.labels[i])].push_back(canopy[i]);
-  } else {
-    r.plants = euclideanClusters(map, canopy, routine.euclidean, progress).clusters;
-  }
-  progress.check(0.8, "plant traits");
-  PlantTraitsParams tp;
-  tp.potHeightM = routine.potHeightM;
-  tp.computeVolume = routine.computeVolume;
-  r.traits = plantTraitsAll(map, r.plants, *ground, tp, progress);
-  // Numbered along the rows as `plants` numbers them.
-  std::vector<Eigen::Vector2d> positions;
-  for (const PlantTraits& t : r.traits) positions.push_back(t.position.head<2>());
-  const PlantOrder order = plantsAlongRows(positions);
-  std::vector<Indices> plants;
-  std::vector<PlantTraits> traits;
-  for (size_t k : order.order) plants.push_back(std::move(r.plants[k])), traits.push_back(r.traits[k]);
-  r.plants = std::move(plants);
-  r.traits = std::move(traits);
+  PlantDetection plants = detectPlants(map, r.points, *ground, routine.plantParams(), progress);
+  r.canopyThresholdM = plants.canopyThresholdM;
+  r.plants = std::move(plants.plants);
+  r.traits = std::move(plants.traits);
+  r.notes = std::move(plants.notes);
   return r;
 }
 

@@ -68,6 +68,8 @@ struct Reader {
 
 std::string selectionRoutineToJson(const SelectionRoutine& r) {
   json j;
+  j["outliers_k"] = r.outliers.k;
+  j["outliers_std"] = r.outliers.stdMultiplier;
   j["heights"] = r.heights;
   j["ground_method"] = r.groundMethod;
   j["clustering"] = clusteringName(r.clustering);
@@ -94,6 +96,11 @@ SelectionRoutine selectionRoutineFromJson(const std::string& text, const std::st
   }
   if (!j.is_object()) rd.fail("not an object");
   SelectionRoutine r;
+  const size_t outlierK = rd.count(j, "outliers_k", size_t(r.outliers.k));
+  if (outlierK > 1000000) rd.fail("'outliers_k' is above a million neighbours");
+  r.outliers.k = static_cast<int>(outlierK);
+  r.outliers.stdMultiplier = rd.num(j, "outliers_std", r.outliers.stdMultiplier);
+  if (r.outliers.stdMultiplier < 0) rd.fail("'outliers_std' is negative");
   r.heights = rd.flag(j, "heights", r.heights);
   r.groundMethod = rd.str(j, "ground_method");
   const std::string c = rd.str(j, "clustering");

@@ -1,1 +1,2 @@
-list(APPEND CORE_SOURCES src/selection/selection.cpp src/selection/selection_io.cpp)
+list(APPEND CORE_SOURCES src/selection/selection.cpp src/selection/selection_io.cpp
+     src/selection/plants.cpp)
