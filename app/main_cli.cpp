@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   cc::cli::addAlign(app, run);
   cc::cli::addAssemble(app, run);
   cc::cli::addGrowth(app, run);
+  cc::cli::addFilter(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -41,5 +41,6 @@ void addRun(CLI::App& app, Runner& run);
 void addAlign(CLI::App& app, Runner& run);
 void addAssemble(CLI::App& app, Runner& run);
 void addGrowth(CLI::App& app, Runner& run);
+void addFilter(CLI::App& app, Runner& run);
 
 }  // namespace cc::cli

@@ -14,4 +14,5 @@ list(APPEND CLI_SOURCES
   cli/align.cpp
   cli/assemble.cpp
   cli/growth.cpp
+  cli/filter.cpp
 )

@@ -22,5 +22,6 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_evaluate.cpp
   cli/test_cli_trees_real.cpp
   cli/test_cli_plants.cpp
+  cli/test_cli_filter.cpp
   cli/test_cli_trees.cpp
 )
