@@ -23,6 +23,7 @@ list(APPEND CLI_TEST_SOURCES
   cli/test_cli_evaluate.cpp
   cli/test_cli_trees_real.cpp
   cli/test_cli_plants.cpp
+  cli/test_cli_filter.cpp
   cli/test_cli_trees.cpp
   cli/test_cli_soil_free.cpp
   cli/test_cli_units.cpp
