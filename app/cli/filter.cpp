@@ -63,7 +63,7 @@ void addFilter(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand(
       "filter", "Remove outliers, voxel down-sample or crop a map, steps in the order given (format by extension)");
   struct Opts {
-    std::string in, out;
+    std::string in, out, units;
     std::vector<std::string> outliers, radius, voxel, crop, classes;
   };
   auto o = std::make_shared<Opts>();
@@ -84,6 +84,7 @@ void addFilter(CLI::App& app, Runner& run) {
   CLI::Option* cls = step("--drop-classes", o->classes,
                           "Drop the points of these LAS classification codes, e.g. 2 (ground: a soil-free scan) "
                           "or 2,7");
+  addUnitsOption(*cmd, o->units);
   cmd->callback([&run, o, cmd, sor, ror, vox, crop, cls] {
     // The steps in the order given: CLI11 records every option value in parse order.
     std::vector<std::pair<CLI::Option*, std::string>> steps;
@@ -105,7 +106,7 @@ void addFilter(CLI::App& app, Runner& run) {
         if (opt == vox) parseVoxel(text);
         if (opt == cls) parseClasses(text);
       }
-      Map m = readMap(o->in, progress);
+      Map m = readMapIn(o->in, o->units, progress);
       if (m.empty()) throwInput(o->in, "the map holds no points");
       for (const auto& [opt, text] : steps) {
         const size_t before = m.size();
@@ -139,7 +140,7 @@ void addFilter(CLI::App& app, Runner& run) {
           throwProcessing("filter", "the step '" + what + "' left no point; nothing was written",
                           "check the step's values against the map (cropcloud-cli info)");
       }
-      writeMap(m, o->out, {}, progress);
+      writeMapOut(m, o->out, progress);
       std::cerr << "wrote " << m.size() << " points to " << o->out << "\n";
       return kOk;
     };
