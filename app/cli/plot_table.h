@@ -21,6 +21,8 @@ struct PlotTableOptions {
 
 // Adds --ground, --zref, --zref-points, --plot-ground, --ground-ring, --percentiles, --design, --long, --geojson (not --table: the caller owns it).
 void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o);
+// Adds only --plot-ground and --ground-ring (heights --regions: polygons get the plots' own ground).
+void addPlotGroundOptions(CLI::App& cmd, PlotTableOptions& o);
 PlotMeasureParams measureParams(const PlotTableOptions& o);
 // The field ground of the table (groundForHeights of ground_args.h).
 GroundModel plotFieldGround(const Map& map, const PlotTableOptions& o, const std::string& context, Progress& progress);

@@ -12,8 +12,7 @@
 
 namespace cc::cli {
 
-void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
-  addGroundArgs(cmd, o.ground, "Field ground model (no z-ref given)");
+void addPlotGroundOptions(CLI::App& cmd, PlotTableOptions& o) {
   cmd.add_option("--plot-ground", o.plotGround,
                  "plot-plane: a plane per plot through the ground between the plots within 0.5 m of it (its own "
                  "points at ground level where plots touch; seed 000); "
@@ -24,6 +23,11 @@ void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
                  "box's own points at ground level (plots on raised beds, whose alleys lie lower)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+}
+
+void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o) {
+  addGroundArgs(cmd, o.ground, "Field ground model (no z-ref given)");
+  addPlotGroundOptions(cmd, o);
   cmd.add_option("--percentiles", o.percentiles, "Height percentiles, comma separated")->delimiter(',');
   cmd.add_option("--design", o.design, "Trial design CSV (plot_id, or row and col, then any columns)");
   cmd.add_option("--long", o.longTable, "Long CSV: plot_id,trait,value,unit,method");
@@ -40,6 +44,7 @@ PlotMeasureParams measureParams(const PlotTableOptions& o) {
 }
 
 void writePlotTables(PlotTable& table, const PlotTableOptions& o) {
+  for (const std::string& n : table.notes) std::cerr << "note: " << n << "\n";
   if (!o.design.empty()) {
     const DesignJoinReport rep = joinDesign(table, readTrialDesign(o.design));
     std::cerr << "design: " << rep.matched << " plots matched";
@@ -89,7 +94,8 @@ void addPlots(CLI::App& app, Runner& run) {
   cmd->add_option("--count", o->count, "Expected number of plots (k of the k-means); estimated when omitted")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--min-height", o->minHeight,
-                  "Canopy threshold above ground, m (default: 0.4 x the map's 99th-percentile height)");
+                  "Canopy threshold above ground, m (default: read locally, 0.4 x the canopy top of each 0.5 m cell and "
+                  "its neighbours, never below 0.15 m)");
   cmd->add_option("--rows", o->rows, "Number of plot rows (with --cols)")->check(CLI::PositiveNumber);
   cmd->add_option("--cols", o->cols, "Number of plots per row (with --rows)")->check(CLI::PositiveNumber);
   cmd->add_option("--numbering", o->numbering, "Plot numbering: row-major or serpentine")
@@ -124,6 +130,7 @@ void addPlots(CLI::App& app, Runner& run) {
       if (!o->corners.empty()) writeTextFile(o->corners, plotCornersCsv(det.grid));
       PlotMeasureParams mp = measureParams(o->table);
       mp.canopyThresholdM = det.canopyThresholdM;
+      mp.canopySplit = &det.canopySplit;
       PlotTable table = measurePlots(map, det.grid, ground, mp, progress, det.cellConfidence);
       writePlotTables(table, o->table);
       for (const auto& n : det.notes) std::cerr << "note: " << n << "\n";
