@@ -117,7 +117,12 @@ void addHeights(CLI::App& app, Runner& run) {
           }
           GroundModel g;
           try {
-            g = fitSoilGround(m, idx, o->ground.method, "region " + regions[r].id, noProgress());
+            // A plot polygon under a closed canopy shows its soil only through gaps (8 % of the footprint's cells
+            // on a wheat plot): the footprint rule, made for one plane across a hilly map, does not apply inside
+            // one polygon; the tilt, share, below and lowest-surface checks do.
+            GroundSanityParams sp;
+            sp.minFootprintShare = 0;
+            g = fitSoilGround(m, idx, o->ground.method, "region " + regions[r].id, noProgress(), sp);
           } catch (const Error& e) {
             if (e.kind() == ErrorKind::Cancelled) throw;
             throwProcessing("region " + regions[r].id, e.problem(),

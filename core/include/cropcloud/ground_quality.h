@@ -61,7 +61,7 @@ void requireSoilGround(const GroundQuality& q, const std::string& context);
 // The named ground model (fitGroundByName) fitted on idx and checked: what every caller that measures heights above
 // a fitted ground uses. context names what the heights are for in the refusal ("plant heights").
 GroundModel fitSoilGround(const Map& map, const Indices& idx, const std::string& method, const std::string& context,
-                          Progress& progress = noProgress());
+                          Progress& progress = noProgress(), const GroundSanityParams& params = {});
 
 // The one ground policy for heights (CLI, desktop app, `run`): the z-ref when it is a level or picked points (the
 // user's word for where the soil is: no check but degenerate picks), else the z-ref's named model (Mode::Ground), else

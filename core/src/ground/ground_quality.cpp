@@ -201,15 +201,15 @@ void requireSoilGround(const GroundQuality& q, const std::string& context) {
 }
 
 GroundModel fitSoilGround(const Map& map, const Indices& idx, const std::string& method, const std::string& context,
-                          Progress& progress) {
+                          Progress& progress, const GroundSanityParams& params) {
   if (method == "auto") {  // auto fits the local model anyway: it is also the scan's lowest surface
     GroundModel local = fitLocalGround(map, idx, {}, progress);
     GroundModel g = detail::autoGroundFrom(map, idx, local, progress);
-    requireSoilGround(assessGround(map, idx, g, {}, progress, &local), context);
+    requireSoilGround(assessGround(map, idx, g, params, progress, &local), context);
     return g;
   }
   GroundModel g = fitGroundByName(map, idx, method, progress);
-  requireSoilGround(assessGround(map, idx, g, {}, progress), context);
+  requireSoilGround(assessGround(map, idx, g, params, progress), context);
   return g;
 }
 
