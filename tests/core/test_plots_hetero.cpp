@@ -151,6 +151,33 @@ TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
   }
 }
 
+// Layouts from the same draw on other seeds (engines 1, 58, 1007, 1011) whose boxes were right but one plot's p99
+// read 6-16 % off: at 270-370 points a plot the ring held 8-29 soil points, and the plane through their level took
+// the field model's slope across the plot's middle, where the model rose 10-20 cm over the lowest leaves (tilts up
+// to 10 %); on short plots, edge leaves in the ring's band lifted the plane 2-3 cm. Truth: the generator's plots.
+// The 4 x 6 trial is given its count: without it the local ground model, 22 cm over its 0.30 m plot, hides that
+// plot's canopy from the detection (see the report).
+TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
+  struct Case {
+    int rows, cols;
+    double length, width, gapLength, gapWidth, angle;
+    size_t points;
+    uint64_t seed;
+    bool alsoWithoutCount;
+  };
+  for (const Case& c : {Case{5, 9, 5.0, 1.4, 1.0, 1.4, 4, 17639, 905, true},
+                        Case{4, 6, 4.2, 1.7, 1.2, 1.3, 53, 9595, 903, true},
+                        Case{4, 6, 3.9, 1.8, 0.5, 1.5, 83, 8852, 902, false},
+                        Case{10, 12, 4.2, 0.8, 0.5, 1.4, 69, 45771, 905, true}}) {
+    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
+    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
+    wp.common.points = c.points;
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(c.rows * c.cols));
+    if (c.alsoWithoutCount) expectEveryPlot(scene, wp, count(0));
+  }
+}
+
 // The trial: 10 x 12 plots of 0.40-1.20 m, where 20 of the 120 (always the shortest) were missing and
 // `--count 120` wrote 100.
 TEST(PlotsHetero, TheShortestPlotsOfA120PlotTrialArePresent) {

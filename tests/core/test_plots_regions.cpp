@@ -105,6 +105,52 @@ TEST(PlotsRegions, WithoutTheRingThePolygonsOwnLowPointsLiftThePlane) {
   EXPECT_NEAR(r.regions[1].groundZ, kZ0 + kSlope * (2.3 + 3.5 + 2.3) / 3 + 0.02, 1e-5) << "B on its own points";
 }
 
+// A sparse map's plot (issue 14 sweep: a plot of 4.2 x 1.7 m at 300 points read 16 % high): a 3 x 1.5 m box on
+// the tilted soil with only 20 soil points in its ring (fewer than minRingGroundPoints: the plane's level through
+// them at the field's slope), and two leaves of a neighbour 6 cm over the soil among them (in the band). The field
+// model is a grid that rises 15 cm under the box's east half (the lowest leaves taken for soil): its slope across
+// the box's middle is 7.5 % off, the ring's own soil is not. Canopy 0.5 m over the soil: every height 0.5 m.
+TEST(PlotsRegions, ASparseRingSetsThePlaneOnItsSoilNotOnTheFieldsHumpNorStrayLeaves) {
+  std::vector<Eigen::Vector3d> pts;
+  auto soil = [](double x) { return kZ0 + kSlope * x; };
+  for (int k = 0; k < 5; ++k) {
+    const double t = k / 4.0;
+    for (const Eigen::Vector2d& q : {Eigen::Vector2d(3 * t, -0.25), Eigen::Vector2d(3 * t, 1.75),
+                                     Eigen::Vector2d(-0.25, 1.5 * t), Eigen::Vector2d(3.25, 1.5 * t)})
+      pts.push_back({kX0 + q.x(), kY0 + q.y(), soil(q.x())});
+  }
+  pts.push_back({kX0 + 1.0, kY0 - 0.3, soil(1.0) + 0.06});
+  pts.push_back({kX0 + 2.0, kY0 - 0.3, soil(2.0) + 0.06});
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const double x = 0.15 + 0.3 * i, y = 0.15 + 0.3 * j;
+      pts.push_back({kX0 + x, kY0 + y, soil(x) + 0.5});
+    }
+  const Map m = mapFromOriginal(pts);
+  GroundModel field;
+  field.kind = GroundModel::Kind::Grid;
+  field.method = "humped grid";
+  field.cellM = 0.5, field.nx = 11, field.ny = 8;
+  field.x0 = kX0 - 1 - m.offset.x(), field.y0 = kY0 - 1 - m.offset.y();
+  for (int j = 0; j < field.ny; ++j)
+    for (int i = 0; i < field.nx; ++i) {
+      const double x = -1 + 0.5 * i, y = -1 + 0.5 * j;
+      const bool hump = x >= 1.5 && x <= 2.5 && y >= 0.5 && y <= 1.0;
+      field.gridZ.push_back(float(soil(x) + (hump ? 0.15 : 0.0) - m.offset.z()));
+    }
+  PlotMeasureParams p;
+  p.canopyThresholdM = 0.2;
+  const RegionHeights r = measureRegions(m, {polygon("A", {{0, 0}, {3, 0}, {3, 1.5}, {0, 1.5}})}, field, p);
+  const RegionMeasurement& a = r.regions.at(0);
+  const double norm = std::sqrt(1 + kSlope * kSlope);
+  EXPECT_NEAR(a.groundZ, soil(1.5), 1e-4) << "the plane's level is the ring's soil, the leaves left out";
+  EXPECT_NEAR(a.groundResidualM, 0.0, 1e-4);
+  EXPECT_EQ(a.nHeightPoints, 50u);
+  EXPECT_NEAR(a.hMax, 0.5 / norm, 1e-3);
+  EXPECT_NEAR(a.hPercentiles[0], 0.5 / norm, 1e-3);
+  EXPECT_NEAR(a.hPercentiles[5], 0.5 / norm, 1e-3) << "p99";
+}
+
 // The boxes of a detected grid, exported as GeoJSON polygons and read back, measure exactly as the grid.
 TEST(PlotsRegions, TheGridsBoxesAsPolygonsGiveTheGridsHeights) {
   WheatPlotsParams wp;

@@ -84,6 +84,39 @@ void bandPoints(const Map& map, const uint32_t* idx, size_t count, const GroundM
   }
 }
 
+// The ring's band points off the soil dropped, and the plane (its slope kept when keepSlope) fitted again: the edge
+// leaves of a plot the box did not take, or of a short neighbour, fall in the band (10-20 cm over the soil) and
+// lifted a 0.3 m plot's plane by 2-3 cm (p99 7 % low). Off: over 2.5 robust standard deviations (the residuals'
+// MAD) from their median, never nearer than 1.25 cm (soil read to the millimetre keeps its spread).
+void trimOffSoil(std::vector<Eigen::Vector3d>& gp, Eigen::Vector3d& abc, bool keepSlope) {
+  std::vector<double> r(gp.size()), dev(gp.size());
+  for (int round = 0; round < 3 && gp.size() >= 3; ++round) {
+    for (size_t k = 0; k < gp.size(); ++k) r[k] = gp[k].z() - abc.dot(Eigen::Vector3d(gp[k].x(), gp[k].y(), 1));
+    r.resize(gp.size());
+    std::vector<double> sorted(r);
+    std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+    const double med = sorted[sorted.size() / 2];
+    dev.resize(r.size());
+    for (size_t k = 0; k < r.size(); ++k) dev[k] = std::abs(r[k] - med);
+    sorted = dev;
+    std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+    const double limit = 2.5 * std::max(1.4826 * sorted[sorted.size() / 2], 0.005);
+    std::vector<Eigen::Vector3d> kept;
+    for (size_t k = 0; k < gp.size(); ++k)
+      if (dev[k] <= limit) kept.push_back(gp[k]);
+    if (kept.size() == gp.size() || kept.size() < 3) return;
+    Eigen::Vector3d next = abc;
+    if (keepSlope) {
+      double c = 0;
+      for (const auto& q : kept) c += q.z() - abc.x() * q.x() - abc.y() * q.y();
+      next.z() = c / double(kept.size());
+    } else if (!fitPlane(kept, next)) {
+      return;
+    }
+    gp.swap(kept), abc = next;
+  }
+}
+
 // The plane z = a x + b y + c (centred on centre) of a plot: through the ground between the plots when the ring
 // holds enough of it; through its mean level at the field model's slope when it holds a few (the alleys of a sparse
 // map: 8-29 ground points around a plot of a 330-point-per-plot trial left it to the box's own low points, which
@@ -92,15 +125,29 @@ bool plotPlane(const Map& map, const uint32_t* idx, size_t count, const uint32_t
                const Eigen::Vector2d& centre, const GroundModel& field, const PlotMeasureParams& p,
                std::vector<Eigen::Vector3d>& gp, Eigen::Vector3d& abc) {
   bandPoints(map, ringIdx, ringCount, field, p.groundBandM, centre, gp);
-  if (gp.size() >= std::max<size_t>(p.minRingGroundPoints, 3) && fitPlane(gp, abc)) return true;
+  if (gp.size() >= std::max<size_t>(p.minRingGroundPoints, 3) && fitPlane(gp, abc)) {
+    trimOffSoil(gp, abc, false);
+    return true;
+  }
   if (gp.size() >= std::max<size_t>(p.minRingOffsetPoints, 1)) {
-    constexpr double d = 1.0;  // the field's slope over a plot's size
-    const double a = (field.groundZAt(centre.x() + d, centre.y()) - field.groundZAt(centre.x() - d, centre.y())) / (2 * d);
-    const double b = (field.groundZAt(centre.x(), centre.y() + d) - field.groundZAt(centre.x(), centre.y() - d)) / (2 * d);
+    // The field's slope where it stands on the soil it was read from, the ring's points: under the box a sparse
+    // map's field model rises 10-20 cm over the plot's lowest leaves, and its slope across the plot's middle
+    // (+-1 m) tilted the plane by up to 10 % (residual 0.2 m over the ring; p99 of a 0.83 m plot 16 % high).
+    std::vector<Eigen::Vector3d> onField(gp);
+    for (auto& q : onField) q.z() = field.groundZAt(q.x() + centre.x(), q.y() + centre.y());
+    Eigen::Vector3d slope;
+    if (!fitPlane(onField, slope)) {
+      constexpr double d = 1.0;  // collinear ring points: the field's slope over a plot's size
+      slope.x() = (field.groundZAt(centre.x() + d, centre.y()) - field.groundZAt(centre.x() - d, centre.y())) / (2 * d);
+      slope.y() = (field.groundZAt(centre.x(), centre.y() + d) - field.groundZAt(centre.x(), centre.y() - d)) / (2 * d);
+    }
     double c = 0;
-    for (const auto& q : gp) c += q.z() - a * q.x() - b * q.y();
-    abc = {a, b, c / double(gp.size())};
-    if (abc.allFinite()) return true;
+    for (const auto& q : gp) c += q.z() - slope.x() * q.x() - slope.y() * q.y();
+    abc = {slope.x(), slope.y(), c / double(gp.size())};
+    if (abc.allFinite()) {
+      trimOffSoil(gp, abc, true);
+      return true;
+    }
   }
   bandPoints(map, idx, count, field, p.groundBandM, centre, gp);
   return gp.size() >= 3 && fitPlane(gp, abc);
