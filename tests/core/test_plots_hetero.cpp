@@ -155,8 +155,8 @@ TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
 // read 6-16 % off: at 270-370 points a plot the ring held 8-29 soil points, and the plane through their level took
 // the field model's slope across the plot's middle, where the model rose 10-20 cm over the lowest leaves (tilts up
 // to 10 %); on short plots, edge leaves in the ring's band lifted the plane 2-3 cm. Truth: the generator's plots.
-// The 4 x 6 trial is given its count: without it the local ground model, 22 cm over its 0.30 m plot, hides that
-// plot's canopy from the detection (see the report).
+// The 4 x 6 trial is given its count: without it the local ground model, 22 cm over its 0.30 m plot R03C04, hides
+// that plot's canopy from the detection.
 TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
   struct Case {
     int rows, cols;
@@ -176,6 +176,31 @@ TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
     expectEveryPlot(scene, wp, count(c.rows * c.cols));
     if (c.alsoWithoutCount) expectEveryPlot(scene, wp, count(0));
   }
+}
+
+// Layouts from the same draw (engines 59, 1025) where a fold over a pitch that does not divide the canopy's range
+// found a "gap" in the range's end bins: a column of three 2.9 m plots read as six half plots (pitch 1.78 m), a
+// row pair of 4.8 m plots with a 0.2 m alley as two 6.8 m plots 7.1 m apart (IoU 0.55 and 0.67, exit 0). A pitch
+// now needs two pulses inside the range. Without a count the pair's single alley gives no pitch: one plot per
+// row, and the note says so (the count gives the plots).
+TEST(PlotsHetero, APitchNeedsTwoPlotsInsideTheCanopy) {
+  WheatPlotsParams column = heterogeneous(901, 3, 1, -65, 0);
+  column.plotLengthM = 2.9, column.plotWidthM = 1.1, column.gapLengthM = 0.9, column.gapWidthM = 1.4;
+  column.common.points = 6595;
+  const WheatPlotsScene a = makeWheatPlots(column);
+  expectEveryPlot(a, column, count(3));
+  expectEveryPlot(a, column, count(0));
+
+  WheatPlotsParams pairs = heterogeneous(900, 7, 2, -30, 0);
+  pairs.plotLengthM = 4.8, pairs.plotWidthM = 1.2, pairs.gapLengthM = 0.2, pairs.gapWidthM = 0.8;
+  pairs.common.points = 23469;
+  const WheatPlotsScene b = makeWheatPlots(pairs);
+  expectEveryPlot(b, pairs, count(14));
+  const GroundModel ground = fitGroundByName(b.map, allIndices(b.map), "local");
+  const PlotDetection d = detectPlots(b.map, ground, count(0));
+  bool noted = false;
+  for (const std::string& n : d.notes) noted = noted || n.find("no gap repeats along the rows") != std::string::npos;
+  EXPECT_TRUE(noted) << detectionSummaryJson(d);
 }
 
 // The trial: 10 x 12 plots of 0.40-1.20 m, where 20 of the 120 (always the shortest) were missing and

@@ -172,6 +172,13 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName,
       const double sm = (fsum[(k + nf - 1) % nf] + fsum[k] + fsum[(k + 1) % nf]) / 3;
       if (d > 0.5 * extent + 2 * fb && sm >= 0.5 * plateau) return false;
     }
+    // Two plots at least inside the canopy's range: a fold over a pitch that does not divide the range gives its
+    // end bins (partial, or empty beyond the last point) a folded bin of their own, a "gap" no alley made. A
+    // column of three 2.9 m plots read as two plots per plot (pitch 1.78 m), a row of two 4.8 m plots with a 0.2 m
+    // alley as two 6.8 m plots 7.1 m apart: each has one pulse inside its range.
+    const double first = c + shift, span = f.hi - f.lo, margin = 0.25 * extent;
+    const double kLo = std::ceil((margin - first) / bestP), kHi = std::floor((span - margin - first) / bestP);
+    if (kHi - kLo < 1) return false;
     out.pitchM = bestP;
     out.extentM = extent;
     out.centre0 = f.lo + c + shift;
