@@ -155,8 +155,8 @@ TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
 // read 6-16 % off: at 270-370 points a plot the ring held 8-29 soil points, and the plane through their level took
 // the field model's slope across the plot's middle, where the model rose 10-20 cm over the lowest leaves (tilts up
 // to 10 %); on short plots, edge leaves in the ring's band lifted the plane 2-3 cm. Truth: the generator's plots.
-// The 4 x 6 trial is given its count: without it the local ground model, 22 cm over its 0.30 m plot R03C04, hides
-// that plot's canopy from the detection.
+// Without its count the 4 x 6 trial loses its 0.30 m plot R03C04 (the local ground model stands 22 cm over it and
+// hides its canopy from the detection): a note names the cell.
 TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
   struct Case {
     int rows, cols;
@@ -174,7 +174,17 @@ TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
     wp.common.points = c.points;
     const WheatPlotsScene scene = makeWheatPlots(wp);
     expectEveryPlot(scene, wp, count(c.rows * c.cols));
-    if (c.alsoWithoutCount) expectEveryPlot(scene, wp, count(0));
+    if (c.alsoWithoutCount) {
+      expectEveryPlot(scene, wp, count(0));
+    } else {
+      const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
+      const PlotDetection d = detectPlots(scene.map, ground, count(0));
+      bool named = false;
+      for (const std::string& n : d.notes)
+        named = named || (n.find("cell(s) inside the grid hold little canopy") != std::string::npos &&
+                          n.find("R03C04") != std::string::npos);
+      EXPECT_TRUE(d.occupiedCells == c.rows * c.cols || named) << detectionSummaryJson(d);
+    }
   }
 }
 
@@ -263,6 +273,14 @@ TEST(PlotsHetero, PlotsWithoutCanopyStayInTheTableFlagged) {
                         n.find("R01C01") != std::string::npos && n.find("R03C04") != std::string::npos);
     EXPECT_TRUE(named) << "the kept plots without canopy are named";
   }
+  // Without a count they are not plots, but the grid around them says where they would be: named in a note.
+  const PlotDetection d = detectPlots(scene.map, ground, count(0));
+  EXPECT_EQ(d.occupiedCells, 27);
+  bool named = false;
+  for (const std::string& n : d.notes)
+    named = named || (n.find("3 cell(s) inside the grid hold little canopy") != std::string::npos &&
+                      n.find("R01C01 R03C04 R05C02") != std::string::npos);
+  EXPECT_TRUE(named) << detectionSummaryJson(d);
 }
 
 // A vine row: one hedge of 10 plants 1.2 m apart, its foliage (0.6 m wide, 0.7-1.8 m high) thinning between the

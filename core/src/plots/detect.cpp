@@ -154,8 +154,8 @@ void keptCellNotes(const GridFit& f, const PlotGrid& g, const PlotDetectParams& 
                                    " plots (it holds " + std::to_string(kept) + " cells of a grid)",
                     "give --rows and --cols");
   int bare = 0;
-  std::string little, left;
-  int nLittle = 0, nLeft = 0;
+  std::string little, left, holes;
+  int nLittle = 0, nLeft = 0, nHoles = 0;
   auto add = [&](std::string& list, int& n, int r, int c) {
     if (++n <= 8) list += (list.empty() ? "" : " ") + plotId(r + 1, c + 1, g.rows, g.cols);
   };
@@ -165,6 +165,7 @@ void keptCellNotes(const GridFit& f, const PlotGrid& g, const PlotDetectParams& 
       if (f.occupied[k] && f.counts[k] == 0) ++bare;
       if (f.occupied[k] && !f.hasCanopy[k]) add(little, nLittle, r, c);
       if (!f.occupied[k] && f.hasCanopy[k]) add(left, nLeft, r, c);
+      if (!f.occupied[k] && !f.hasCanopy[k] && p.expectedCount <= 0 && p.rows <= 0) add(holes, nHoles, r, c);
     }
   // More plots on bare ground than on canopy cannot be what the user meant (a count or a grid for another map).
   if (bare > kept - bare)
@@ -175,6 +176,12 @@ void keptCellNotes(const GridFit& f, const PlotGrid& g, const PlotDetectParams& 
     notes.push_back(std::to_string(nLittle) + " plot(s) with little canopy kept, as " +
                     (p.expectedCount > 0 ? std::string("--count") : std::string("--rows/--cols")) + " says (" +
                     little + (nLittle > 8 ? " ..." : "") + "); the table flags them (empty, low_density)");
+  // Without a count a cell of the grid with little canopy is not a plot; inside the grid it may be a short or a
+  // failed line (on sparse maps the field model can stand 20 cm over a 0.3 m plot, hiding its canopy): say so.
+  if (nHoles > 0)
+    notes.push_back(std::to_string(nHoles) + " cell(s) inside the grid hold little canopy and are not in the table (" +
+                    holes + (nHoles > 8 ? " ..." : "") +
+                    "): if they are plots (a short or failed line), give --count or --rows/--cols to keep them");
   if (nLeft > 0)
     notes.push_back(std::to_string(nLeft) + " cell(s) holding canopy are beyond the " +
                     std::to_string(p.expectedCount) + " plots of --count and were left out (" + left +
