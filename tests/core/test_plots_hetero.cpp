@@ -151,6 +151,68 @@ TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
   }
 }
 
+// Layouts from the same draw on other seeds (engines 1, 58, 1007, 1011) whose boxes were right but one plot's p99
+// read 6-16 % off: at 270-370 points a plot the ring held 8-29 soil points, and the plane through their level took
+// the field model's slope across the plot's middle, where the model rose 10-20 cm over the lowest leaves (tilts up
+// to 10 %); on short plots, edge leaves in the ring's band lifted the plane 2-3 cm. Truth: the generator's plots.
+// Without its count the 4 x 6 trial loses its 0.30 m plot R03C04 (the local ground model stands 22 cm over it and
+// hides its canopy from the detection): a note names the cell.
+TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
+  struct Case {
+    int rows, cols;
+    double length, width, gapLength, gapWidth, angle;
+    size_t points;
+    uint64_t seed;
+    bool alsoWithoutCount;
+  };
+  for (const Case& c : {Case{5, 9, 5.0, 1.4, 1.0, 1.4, 4, 17639, 905, true},
+                        Case{4, 6, 4.2, 1.7, 1.2, 1.3, 53, 9595, 903, true},
+                        Case{4, 6, 3.9, 1.8, 0.5, 1.5, 83, 8852, 902, false},
+                        Case{10, 12, 4.2, 0.8, 0.5, 1.4, 69, 45771, 905, true}}) {
+    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
+    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
+    wp.common.points = c.points;
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(c.rows * c.cols));
+    if (c.alsoWithoutCount) {
+      expectEveryPlot(scene, wp, count(0));
+    } else {
+      const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
+      const PlotDetection d = detectPlots(scene.map, ground, count(0));
+      bool named = false;
+      for (const std::string& n : d.notes)
+        named = named || (n.find("cell(s) inside the grid hold little canopy") != std::string::npos &&
+                          n.find("R03C04") != std::string::npos);
+      EXPECT_TRUE(d.occupiedCells == c.rows * c.cols || named) << detectionSummaryJson(d);
+    }
+  }
+}
+
+// Layouts from the same draw (engines 59, 1025) where a fold over a pitch that does not divide the canopy's range
+// found a "gap" in the range's end bins: a column of three 2.9 m plots read as six half plots (pitch 1.78 m), a
+// row pair of 4.8 m plots with a 0.2 m alley as two 6.8 m plots 7.1 m apart (IoU 0.55 and 0.67, exit 0). A pitch
+// now needs two pulses inside the range. Without a count the pair's single alley gives no pitch: one plot per
+// row, and the note says so (the count gives the plots).
+TEST(PlotsHetero, APitchNeedsTwoPlotsInsideTheCanopy) {
+  WheatPlotsParams column = heterogeneous(901, 3, 1, -65, 0);
+  column.plotLengthM = 2.9, column.plotWidthM = 1.1, column.gapLengthM = 0.9, column.gapWidthM = 1.4;
+  column.common.points = 6595;
+  const WheatPlotsScene a = makeWheatPlots(column);
+  expectEveryPlot(a, column, count(3));
+  expectEveryPlot(a, column, count(0));
+
+  WheatPlotsParams pairs = heterogeneous(900, 7, 2, -30, 0);
+  pairs.plotLengthM = 4.8, pairs.plotWidthM = 1.2, pairs.gapLengthM = 0.2, pairs.gapWidthM = 0.8;
+  pairs.common.points = 23469;
+  const WheatPlotsScene b = makeWheatPlots(pairs);
+  expectEveryPlot(b, pairs, count(14));
+  const GroundModel ground = fitGroundByName(b.map, allIndices(b.map), "local");
+  const PlotDetection d = detectPlots(b.map, ground, count(0));
+  bool noted = false;
+  for (const std::string& n : d.notes) noted = noted || n.find("no gap repeats along the rows") != std::string::npos;
+  EXPECT_TRUE(noted) << detectionSummaryJson(d);
+}
+
 // The trial: 10 x 12 plots of 0.40-1.20 m, where 20 of the 120 (always the shortest) were missing and
 // `--count 120` wrote 100.
 TEST(PlotsHetero, TheShortestPlotsOfA120PlotTrialArePresent) {
@@ -211,6 +273,14 @@ TEST(PlotsHetero, PlotsWithoutCanopyStayInTheTableFlagged) {
                         n.find("R01C01") != std::string::npos && n.find("R03C04") != std::string::npos);
     EXPECT_TRUE(named) << "the kept plots without canopy are named";
   }
+  // Without a count they are not plots, but the grid around them says where they would be: named in a note.
+  const PlotDetection d = detectPlots(scene.map, ground, count(0));
+  EXPECT_EQ(d.occupiedCells, 27);
+  bool named = false;
+  for (const std::string& n : d.notes)
+    named = named || (n.find("3 cell(s) inside the grid hold little canopy") != std::string::npos &&
+                      n.find("R01C01 R03C04 R05C02") != std::string::npos);
+  EXPECT_TRUE(named) << detectionSummaryJson(d);
 }
 
 // A vine row: one hedge of 10 plants 1.2 m apart, its foliage (0.6 m wide, 0.7-1.8 m high) thinning between the
