@@ -138,6 +138,37 @@ TEST(GroundAls, RoofsWiderThanAnyWindowAreNotGroundButTheCourtyardIs) {
   // Under the hall's middle the DTM is bridged from around it (push-pull filling flattens a 60 m gap a little),
   // not carried over the roof 6 m up.
   EXPECT_NEAR(g.groundZAt(60, 60), 0.03 * 60 - 0.02 * 60, 0.5);
+
+  // The opening alone cannot remove the hall: without the raised-plateau step its roof is terrain.
+  LocalGroundParams p;
+  p.raisedPlateaus = false;
+  const GroundModel opened = fitLocalGround(t.map, allIndices(t.map), p);
+  size_t hallGround = 0, hall = 0;
+  for (size_t i = 0; i < t.map.size(); ++i)
+    if (t.roof[i] && t.map.points[i].x() < 110) ++hall, hallGround += opened.isGround[i];
+  EXPECT_GT(hallGround, 0.5 * hall);
+}
+
+// Bare raised beds (1.2 m wide with 0.1 m shoulders, 0.25 m tall, 0.5 m furrows; 5000 points per m2, 5 mm noise)
+// have the shape of flat roofs at another scale. They cover most of the scan, so the raised level is the terrain:
+// the bed tops stay ground.
+TEST(GroundAls, BareRaisedBedsCoveringTheScanStayGround) {
+  std::mt19937_64 rng(33);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> noise(0, 0.005);
+  Map m;
+  std::vector<uint8_t> top;
+  for (int k = 0; k < 400000; ++k) {
+    const double x = 10 * u(rng), y = 8 * u(rng), q = std::fmod(x, 1.7) - 0.5;  // q < 0: furrow
+    const double h = q < 0 ? 0 : 0.25 * std::min(1.0, std::min(q, 1.2 - q) / 0.1);
+    m.points.emplace_back(float(x), float(y), float(h + noise(rng)));
+    top.push_back(q >= 0.1 && q <= 1.1);
+  }
+  const GroundModel g = fitLocalGround(m, allIndices(m));
+  size_t n = 0, hit = 0;
+  for (size_t i = 0; i < m.size(); ++i)
+    if (top[i]) ++n, hit += g.isGround[i];
+  EXPECT_GT(hit, 0.95 * n);
 }
 
 // A V-shaped ditch 5 m wide and 0.8 m deep (sides of slope 0.32, gentler than maxSlope) across a flat field at 4

@@ -94,23 +94,26 @@ GroundModel fitWeightedSum(const Map& map, const Indices& idx, const WeightedSum
 struct LocalGroundParams {
   double cellM = 0;             // DTM node spacing; 0 = cellSpacings x the map's mean XY point spacing
   double cellSpacings = 2;      // automatic cell in point spacings (about 1-2 m on airborne lidar)
-  double maxWindowM = 0;        // widest object to remove (crowns, buildings); 0 = windowCells x cell
+  double maxWindowM = 0;        // widest object the opening removes (crowns, houses); 0 = windowCells x cell
   double windowCells = 24;
+  bool raisedPlateaus = true;   // also remove wider objects that stand on walls (halls); see below
   double maxSlope = 0.4;        // opening threshold (rise over run); on the real files 0.2-0.5 all pass the bar
-  double groundToleranceM = 0;  // |z - DTM| at most this is ground; 0 = toleranceSigmas x measured ground noise
+  double groundToleranceM = 0;  // z - DTM at most this is ground (below: see below); 0 = toleranceSigmas x noise
   double toleranceSigmas = 3;
 };
 // A slope-tolerant grid terrain model (the simple morphological filter of Pingel et al. 2013, then node refits):
 // lowest point per cell; progressive openings with windows up to maxWindowM flag cells that drop more than
 // maxSlope x window (planar slopes of any steepness survive an opening; only objects and sharp convex crests
-// drop); raised plateaus are flagged too (regions of the lowest surface that stand above everything around them
-// on steps of more than maxSlope x cell plus 3 sigma: roofs wider than any window, which an opening leaves
-// alone); flagged cells are filled by push-pull interpolation; each node is then refitted as a least-squares
-// plane through the points from max(3 sigma, maxSlope x cell) below the surface to 3 sigma above it (sigma = RMS
-// of the residuals below the surface, which vegetation cannot reach; nothing but ground lies under the terrain,
-// so a node that sits high comes down to the points under it), 3 passes. Ground = from max(tolerance,
-// maxSlope x cell) below the bilinear DTM to tolerance above it, tolerance = toleranceSigmas x sigma (a surface
-// of cells stays above the floor of hollows narrower than its nodes, ditches and stream beds).
+// drop). Raised plateaus are flagged too: regions of the lowest surface that stand above everything around them
+// on steps of more than maxSlope x cell + 3 sigma, i.e. roofs wider than any window, which an opening leaves
+// alone (none when they would cover a third of the map: the raised level is then the terrain; to geometry a
+// bare raised bed on a scan of mostly flat ground is a roof, raisedPlateaus = false keeps it). Flagged cells are
+// filled by push-pull interpolation; each node is then refitted as a least-squares plane through the points from
+// max(3 sigma, maxSlope x cell) below the surface to 3 sigma above it (sigma = RMS of the residuals below the
+// surface, which vegetation cannot reach; nothing but ground lies under the terrain, so a node that sits high
+// comes down to the points under it), 3 passes. Ground = from max(tolerance, maxSlope x cell) below the bilinear
+// DTM to tolerance above it, tolerance = toleranceSigmas x sigma (a surface of cells stays above the floor of
+// hollows narrower than its nodes: ditches, stream beds).
 // Scale-free: cell from point spacing, window in cells, slope a ratio, tolerance from measured noise, so a map in
 // feet gives the same labels as the same map in metres. Measured on the real ALS files (bench_ground_real,
 // against the providers' class 2): recall >= 0.98, specificity (of points over 1 m above their ground) >= 0.99

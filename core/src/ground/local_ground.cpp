@@ -285,7 +285,8 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   double sigma = noiseBelow(dtm, drop);
   // Roofs wider than the largest window survive the opening; their walls still set them apart.
   // (sigma stays: the roofs' own cell minima spread like the ground's.)
-  if (detail::flagRaisedPlateaus(zmin, object, drop + kBandSigmas * sigma) > 0) dtm = terrainFrom(object);
+  if (params.raisedPlateaus && detail::flagRaisedPlateaus(zmin, object, drop + kBandSigmas * sigma) > 0)
+    dtm = terrainFrom(object);
   progress.check(0.6, "local ground: refining");
 
   // Each pass refits the nodes through the points from `below` under the surface to `above` over it, which lifts

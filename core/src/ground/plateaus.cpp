@@ -4,7 +4,9 @@
 // it on a cliff. The regions below are the lowest surface cut along every edge that rises by more than the
 // terrain can between neighbouring cells; a region standing above the regions around it on most of its step edges
 // is an object of any size. A region lower than some of its neighbours (a courtyard, a terrace below the next, a
-// hillside fragment between the contour steps of a slope steeper than the step) is not.
+// hillside fragment between the contour steps of a slope steeper than the step) is not. Geometry alone cannot
+// tell a bare raised bed from a roof (the same shape at another scale), so when raised regions would cover a
+// third of the footprint, none is flagged: the raised level is then the terrain.
 #include "ground/plateaus.h"
 
 #include <algorithm>
@@ -79,11 +81,17 @@ size_t flagRaisedPlateaus(const Raster& zmin, std::vector<uint8_t>& object, doub
   for (uint32_t a = 1; a < regions; ++a)
     if (t[a].cells > t[largest].cells) largest = a;
   std::vector<uint8_t> raised(regions, 0);
+  size_t known = 0, raisedCells = 0;
   for (uint32_t a = 0; a < regions; ++a) {
     const Tally& ta = t[a];
     raised[a] = a != largest && ta.unflagged > 0 && ta.above > 0 && 3 * size_t(ta.below) <= ta.above &&
                 ta.border <= 2 * size_t(ta.above);
+    known += ta.cells;
+    if (raised[a]) raisedCells += ta.cells;
   }
+  // Objects stand on the terrain; when the raised level would cover a third of the footprint or more, it is the
+  // terrain (raised beds with their paths, terraces), not what stands on it.
+  if (3 * raisedCells >= known) return 0;
   size_t flagged = 0;
   for (size_t c = 0; c < cells; ++c)
     if (region[c] != kEmpty && raised[region[c]] && !object[c]) object[c] = 1, ++flagged;
