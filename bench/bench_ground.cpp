@@ -1,7 +1,7 @@
 // Filters and the RANSAC ground on a generated 5-million-point field, each next to PCL's class on the same data
 // (pcl::VoxelGrid, pcl::StatisticalOutlierRemoval, pcl::SACSegmentation), in one run. Prints ms and points/s,
-// and resident memory. Never asserts. Usage: bench_ground [points] [voxel] (default 5,000,000; "voxel" stops after
-// the voxel grids, to time or profile that routine alone).
+// and resident memory. Never asserts. Usage: bench_ground [points] [voxel|local] (default 5,000,000; "voxel" stops
+// after the voxel grids, "local" times only the local ground model, three runs: to time or profile one routine).
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
@@ -93,6 +93,16 @@ int main(int argc, char** argv) {
   const cc::Indices all = cc::allIndices(field);
   std::printf("resident after generating the map: %ld kB (%.1f bytes/point)\n", statusKb("VmRSS:"),
               statusKb("VmRSS:") * 1024.0 / n);
+  auto timeLocal = [&] {
+    cc::GroundModel local;
+    const double ms = timeMs([&] { local = cc::fitLocalGround(field, all, {}); });
+    row("cropcloud local ground (grid DTM)", ms, n,
+      std::to_string(local.groundPoints) + " ground, cell " + std::to_string(local.cellM));
+  };
+  if (argc > 2 && std::string(argv[2]) == "local") {
+    for (int run = 0; run < 3; ++run) timeLocal();
+    return 0;
+  }
   const auto cloud = toPcl(field);
 
   cc::Map voxels;
@@ -157,12 +167,7 @@ int main(int argc, char** argv) {
     row("pcl::SACSegmentation plane 0.05", ms, n, std::to_string(inl.indices.size()) + " inliers");
   };
 
-  cc::GroundModel local;
-  {
-    const double ms = timeMs([&] { local = cc::fitLocalGround(field, all, {}); });
-    row("cropcloud local ground (grid DTM)", ms, n,
-      std::to_string(local.groundPoints) + " ground, cell " + std::to_string(local.cellM));
-  };
+  timeLocal();
   std::printf("peak resident: %ld kB (%.1f bytes/point incl. the PCL copy)\n", statusKb("VmHWM:"),
               statusKb("VmHWM:") * 1024.0 / n);
   return 0;
