@@ -114,6 +114,15 @@ struct LocalGroundParams {
 // comes down to the points under it), 3 passes. Ground = from max(tolerance, maxSlope x cell) below the bilinear
 // DTM to tolerance above it, tolerance = toleranceSigmas x sigma (a surface of cells stays above the floor of
 // hollows narrower than its nodes: ditches, stream beds).
+// Close-range scans, whose noise exceeds what the terrain may drop between nodes (cells of a centimetre, noise of
+// 1-3 cm; told apart by the spread of the cells' lowest points, or the RMS grown about the surface if smaller,
+// exceeding maxSlope x cell), would leave sigma cut to that drop and the surface 1.5-2 sigma under the soil:
+// there sigma starts from that spread (dense canopy over sparse soil: the grown RMS), the node planes take cells
+// within 2 sigma /
+// (maxSlope x cell) of the node (at most 8), and up to 4 more passes fit them through the points from 3 sigma
+// below to 0.5 sigma above the surface, raised by what that band takes off a normal noise's centre, so that
+// stems and pot walls standing on the soil weigh little. Generated maize rows at 1-3 cm noise: ground under the
+// stems within 2.5 mm (before: 15-46 mm under). Airborne lidar never meets the condition (unchanged).
 // Scale-free: cell from point spacing, window in cells, slope a ratio, tolerance from measured noise, so a map in
 // feet gives the same labels as the same map in metres. Measured on the real ALS files (bench_ground_real,
 // against the providers' class 2): recall >= 0.98, specificity (of points over 1 m above their ground) >= 0.99

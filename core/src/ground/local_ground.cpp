@@ -109,13 +109,76 @@ std::pair<double, size_t> sumOverPoints(const Frame& f, const CellPoints& cp, Fn
 }
 
 constexpr int kRefinePasses = 3;
+constexpr int kMaxSettlePasses = 4;
+constexpr double kSettledSigmas = 0.05;
+constexpr double kSettledShare = 0.01;
+constexpr double kTopSigmas = 0.5;      // the second stage's band: up to 0.5 sigma above the surface
+constexpr double kPatchPerNoise = 2;    // node plane half-width in cells per sigma / drop, on fine cells
+constexpr int kMaxPatch = 8;
+constexpr double kFineNoiseDrops = 1;  // see fineCells
 constexpr double kBandSigmas = 3;  // candidates for the node planes: up to 3 sigma above the surface
 // Smallest spread (variance across the weakest direction, in cells squared) of the candidates that still fixes a
 // plane's tilt; a 3 x 3 patch evenly covered has about 0.75.
 constexpr double kMinSpreadCells2 = 0.02;
 
+// Lower quartile over the cells holding at least kSpreadPoints points of the standard deviation of the z of their
+// kSpreadPoints lowest points.
+constexpr int kSpreadPoints = 4;
+double cellSpread(const Frame& f, const CellPoints& cp) {
+  const size_t cells = size_t(f.nx) * f.ny;
+  std::vector<float> sd(cells, NAN);
+  forCellRows(f, [&](size_t c0, size_t c1) {
+    for (size_t c = c0; c < c1; ++c) {
+      const uint32_t a = cp.start[c], b = cp.start[c + 1];
+      if (b - a < uint32_t(kSpreadPoints)) continue;
+      std::array<float, kSpreadPoints> low;
+      low.fill(INFINITY);
+      for (uint32_t q = a; q < b; ++q) {
+        const float z = cp.pts[q].z();
+        if (z >= low.back()) continue;
+        int k = kSpreadPoints - 1;
+        for (; k > 0 && low[k - 1] > z; --k) low[k] = low[k - 1];
+        low[k] = z;
+      }
+      double s = 0, s2 = 0;
+      for (float z : low) s += z - low[0], s2 += double(z - low[0]) * (z - low[0]);
+      sd[c] = float(std::sqrt(std::max(0.0, (s2 - s * s / kSpreadPoints) / (kSpreadPoints - 1))));
+    }
+  });
+  sd.erase(std::remove_if(sd.begin(), sd.end(), [](float v) { return std::isnan(v); }), sd.end());
+  if (sd.empty()) return 0;
+  auto q = sd.begin() + sd.size() / 4;
+  std::nth_element(sd.begin(), q, sd.end());
+  return *q;
+}
+
+// The RMS of the residuals within kBandSigmas of itself either side of surface, grown from `from` until it stops
+// growing by 5 % (or passes `limit`), on an evenly strided sample of the points (in their fixed cell order).
+// It stops on the ground's own spread about the surface where plants stand well above it (dense canopy over
+// sparse ground, whose cells' lowest points are mostly plants: a wheat plot, where the cells' spread is the
+// canopy's), and keeps growing where upright objects stand on the ground (pot walls), whose cells still show
+// the ground's spread: the caller takes the smaller of the two. Roughly 2 sigma over the low starting surface:
+// it only starts the refit bands, which measure the noise again from the ground's centre.
+double grownNoise(const Frame& f, const CellPoints& cp, const Raster& surface, double from, double limit) {
+  const size_t stride = std::max<size_t>(1, cp.pts.size() / 262144);
+  double s = from;
+  for (int k = 0; k < 10 && s > 0 && s <= limit; ++k) {
+    double s2 = 0;
+    size_t n = 0;
+    for (size_t q = 0; q < cp.pts.size(); q += stride) {
+      const auto& p = cp.pts[q];
+      const double r = p.z() - bilinear(surface, f, p.x(), p.y());
+      if (std::abs(r) <= kBandSigmas * s) s2 += r * r, ++n;
+    }
+    const double next = n ? std::sqrt(s2 / double(n)) : s;
+    if (!(next > 1.05 * s)) break;
+    s = next;
+  }
+  return s;
+}
+
 // A node's value from the summed moments (n >= 4) of the candidates around it, here = its current value.
-float nodePlaneZ(const Frame& f, double here, double lo, double hi, double n, double sx, double sy, double sz,
+float nodePlaneZ(const Frame& f, int k, double here, double lo, double hi, double n, double sx, double sy, double sz,
                  double sxx, double sxy, double syy, double sxz, double syz) {
   // Candidates along a line (a pot rim, a furrow edge) leave the plane's tilt across it undetermined: its value
   // at the node is then an extrapolation that can land metres away. Such nodes take the candidates' mean.
@@ -123,7 +186,8 @@ float nodePlaneZ(const Frame& f, double here, double lo, double hi, double n, do
   const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
   const double minSpread = 0.5 * (cxx + cyy) - std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
   const double mean = sz / n;
-  if (!(minSpread > kMinSpreadCells2 * f.cell * f.cell)) return float(mean);
+  // (The bar grows with the patch: (2k + 1)^2 / 9 of a 3 x 3 patch's.)
+  if (!(minSpread > kMinSpreadCells2 * f.cell * f.cell * (2 * k + 1) * (2 * k + 1) / 9.0)) return float(mean);
   // The plane z = mean + b (x - mx) + c (y - my) from the centred moments (a 2 x 2 system whose determinant,
   // the product of the two spreads, the test above keeps positive), then its value at the node (0, 0).
   const double cxz = sxz / n - mx * mean, cyz = syz / n - my * mean;
@@ -162,43 +226,80 @@ void cellMoments(const CellPoints& cp, const Frame& f, const Raster& dtm, double
 constexpr size_t kMomentCells = 65536;
 
 // Node values from least-squares planes through the candidates (residual within [-lo, hi] of the current
-// surface) of the 3 x 3 cells around each node; nodes with too few candidates keep the current value. Node rows
+// surface) of the (2k + 1) x (2k + 1) cells around each node, raised by lift; nodes with too few candidates keep
+// the current value; refitted = how many nodes were refitted. Node rows
 // go in fixed parts, one per thread, each in blocks of rows with the moments of the block and the rows around
 // it: a cell's moments depend on its points only, so the result is the same for any parts and blocks.
 // scratch holds one moment buffer per part, kept by the caller across passes: fresh pages cost more than the sums.
-Raster refineNodes(const CellPoints& cp, const Frame& f, const Raster& dtm, double lo, double hi,
-                   std::vector<std::vector<std::array<double, 9>>>& scratch) {
+Raster refineNodes(const CellPoints& cp, const Frame& f, const Raster& dtm, double lo, double hi, double lift, int k,
+                   std::vector<std::vector<std::array<double, 9>>>& scratch, size_t& refitted) {
   Raster out = dtm;
   const int blockRows = int(std::max<size_t>(1, kMomentCells / size_t(f.nx)));
   const unsigned parts = detail::partCount(0, size_t(f.ny), size_t(blockRows));
-  scratch.resize(std::max<size_t>(scratch.size(), parts));
+  scratch.resize(std::max<size_t>(scratch.size(), 2 * size_t(parts)));
+  std::vector<size_t> counts(parts, 0);
   detail::runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
-    auto& mom = scratch[part];
+    auto& mom = scratch[2 * part];
+    auto& rowSums = scratch[2 * part + 1];
     const int end = int(size_t(f.ny) * (part + 1) / parts);
     for (int j0 = int(size_t(f.ny) * part / parts); j0 < end && !stop; j0 += blockRows) {
-      const int j1 = std::min(end, j0 + blockRows), r0 = std::max(0, j0 - 1), r1 = std::min(f.ny, j1 + 1);
+      const int j1 = std::min(end, j0 + blockRows), r0 = std::max(0, j0 - k), r1 = std::min(f.ny, j1 + k);
       cellMoments(cp, f, dtm, lo, hi, r0, r1, mom);
+      if (k > 1) {
+        // Wide patches in two passes, along x then along y, each shifting the moments to the node as it adds
+        // them: 2 (2k + 1) cells a node instead of (2k + 1)^2.
+        rowSums.resize(mom.size());
+        for (int b = r0; b < r1; ++b)
+          for (int i = 0; i < f.nx; ++i) {
+            std::array<double, 9> h{};
+            for (int a = std::max(0, i - k); a <= std::min(f.nx - 1, i + k); ++a) {
+              const auto& m = mom[size_t(b - r0) * f.nx + a];
+              if (m[0] == 0) continue;
+              const double dx = (a - i) * f.cell;
+              h[0] += m[0], h[1] += m[1] + dx * m[0], h[2] += m[2], h[3] += m[3];
+              h[4] += m[4] + 2 * dx * m[1] + dx * dx * m[0], h[5] += m[5] + dx * m[2], h[6] += m[6];
+              h[7] += m[7] + dx * m[3], h[8] += m[8];
+            }
+            rowSums[size_t(b - r0) * f.nx + i] = h;
+          }
+      }
       for (int j = j0; j < j1; ++j)
         for (int i = 0; i < f.nx; ++i) {
           double n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
-          for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
-            for (int a = std::max(0, i - 1); a <= std::min(f.nx - 1, i + 1); ++a) {
-              const auto& m = mom[size_t(b - r0) * f.nx + a];
+          if (k > 1) {
+            for (int b = std::max(0, j - k); b <= std::min(f.ny - 1, j + k); ++b) {
+              const auto& m = rowSums[size_t(b - r0) * f.nx + i];
               if (m[0] == 0) continue;
-              // Shift the neighbour's moments to this node: x' = x + dx.
-              const double dx = (a - i) * f.cell, dy = (b - j) * f.cell;
-              n += m[0], sz += m[3];
-              sx += m[1] + dx * m[0], sy += m[2] + dy * m[0];
-              sxx += m[4] + 2 * dx * m[1] + dx * dx * m[0];
+              const double dy = (b - j) * f.cell;  // y' = y + dy; x is already the node's
+              n += m[0], sz += m[3], sx += m[1], sxx += m[4], sxz += m[7];
+              sy += m[2] + dy * m[0];
               syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
-              sxy += m[5] + dx * m[2] + dy * m[1] + dx * dy * m[0];
-              sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
+              sxy += m[5] + dy * m[1];
+              syz += m[8] + dy * m[3];
             }
+          } else {
+            for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
+              for (int a = std::max(0, i - 1); a <= std::min(f.nx - 1, i + 1); ++a) {
+                const auto& m = mom[size_t(b - r0) * f.nx + a];
+                if (m[0] == 0) continue;
+                // Shift the neighbour's moments to this node: x' = x + dx.
+                const double dx = (a - i) * f.cell, dy = (b - j) * f.cell;
+                n += m[0], sz += m[3];
+                sx += m[1] + dx * m[0], sy += m[2] + dy * m[0];
+                sxx += m[4] + 2 * dx * m[1] + dx * dx * m[0];
+                syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
+                sxy += m[5] + dx * m[2] + dy * m[1] + dx * dy * m[0];
+                sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
+              }
+          }
           if (n < 4) continue;
-          out.at(i, j) = nodePlaneZ(f, dtm.at(i, j), lo, hi, n, sx, sy, sz, sxx, sxy, syy, sxz, syz);
+          out.at(i, j) = float(nodePlaneZ(f, k, dtm.at(i, j), lo, hi, n, sx, sy, sz, sxx, sxy, syy, sxz, syz) + lift);
+          ++counts[part];
         }
     }
   });
+  refitted = 0;
+  for (size_t c : counts) refitted += c;
   return out;
 }
 
@@ -283,22 +384,70 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   };
   Raster dtm = terrainFrom(object);
   double sigma = noiseBelow(dtm, drop);
+  // Within drop below the cell minima, the noise of a scan whose noise exceeds drop (close range: cells of a
+  // centimetre) is cut to a fraction of itself, and refit bands of a few such sigmas hold too few points to lift
+  // the nodes off the minima (the surface stayed 1.5-2 sigma under the soil). The spread of the cells' lowest
+  // points and the noise grown about the surface (see grownNoise) tell such scans apart: the smaller of the two
+  // exceeds drop there (1.3-4.9 drops on generated maize rows, lettuce pots, cabbage strips and wheat plots at
+  // 2-3 cm noise), and stays far under it on airborne lidar (0.16-0.39 drops on the seven real files), where
+  // nothing below applies. Between (0.5-0.7 drops: cabbage strips at 1-1.2 cm, a VLP-16 field at 3 cm) the
+  // surface stays where the three passes leave it.
+  const double spread = cellSpread(f, cp);
+  const double start =
+      spread > kFineNoiseDrops * drop ? std::min(spread, grownNoise(f, cp, dtm, sigma, spread)) : 0.0;
+  const bool fineCells = start > kFineNoiseDrops * drop;
+  if (fineCells) sigma = std::max(sigma, start);
   // Roofs wider than the largest window survive the opening; their walls still set them apart.
   // (sigma stays: the roofs' own cell minima spread like the ground's.)
   if (params.raisedPlateaus && detail::flagRaisedPlateaus(zmin, object, drop + kBandSigmas * sigma) > 0)
     dtm = terrainFrom(object);
   progress.check(0.6, "local ground: refining");
 
-  // Each pass refits the nodes through the points from `below` under the surface to `above` over it, which lifts
+  // Each pass refits the nodes through the points from `reach` under the surface to `above` over it, which lifts
   // the surface from the cell minima onto the ground's centre. Above: kBandSigmas x the noise, from the first pass
   // on, so that low vegetation the opening kept (within drop over the minima) stays out. Below: the noise band or
   // drop, whichever is more, since nothing but ground lies under the terrain: a node that sits high (over a hollow
-  // narrower than the planes, or on vegetation the opening kept) comes down to the points under it.
+  // narrower than the planes, or on vegetation the opening kept) comes down to the points under it. More passes
+  // of this band would not settle on the soil: objects standing on it (a dome's rim, pot walls) have points
+  // within the band and each pass climbs a little further onto them.
   std::vector<std::vector<std::array<double, 9>>> moments;
+  // Where the noise exceeds drop, the terrain's own relief between nodes is below the noise: the node planes
+  // then take the cells within sigma / drop x kPatchPerNoise cells (at most kMaxPatch) of the node, so that an
+  // upright object (a stem of a centimetre) holds a small share of the points near the soil.
+  auto patchCells = [&] {
+    return fineCells ? std::clamp(int(std::ceil(kPatchPerNoise * sigma / drop)), 1, kMaxPatch) : 1;
+  };
+  int patch = patchCells();
+  double reach = drop;
   for (int pass = 0; pass < kRefinePasses; ++pass) {
-    const double above = std::max(kBandSigmas * sigma, 1e-6 * f.cell), below = std::max(drop, above);
-    dtm = refineNodes(cp, f, dtm, below, above, moments);
-    sigma = noiseBelow(dtm, below);
+    const double above = std::max(kBandSigmas * sigma, 1e-6 * f.cell);
+    reach = std::max(drop, above);
+    size_t refitted = 0;
+    dtm = refineNodes(cp, f, dtm, reach, above, 0.0, patch, moments, refitted);
+    sigma = noiseBelow(dtm, reach);
+  }
+  // Plants standing on the soil (stems, pot walls, low leaves) put their own points within that band: where they
+  // are dense, as on close-range scans, the band's mean sits over the ground (by 1.6 sigma at maize stems). The
+  // second stage fits the nodes through the points from `reach` under the surface to kTopSigmas x the noise over
+  // it, where such objects weigh little, and raises each node by what that lopsided band takes off the centre of
+  // a normal noise; it runs until the nodes settle: all but kSettledShare of the refitted nodes move by less than
+  // kSettledSigmas x the noise in a pass (a count: the same on any number of threads), at most kMaxSettlePasses.
+  // On airborne lidar the noise is far inside the band already and the stage does not run.
+  if (fineCells && sigma > 0) {
+    patch = patchCells();
+    const double a = reach / sigma, b = kTopSigmas;
+    auto pdf = [](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2 * M_PI); };
+    auto cdf = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+    const double lift = sigma * (pdf(b) - pdf(a)) / (cdf(b) - cdf(-a));
+    for (int pass = 0; pass < kMaxSettlePasses; ++pass) {
+      size_t refitted = 0;
+      Raster next = refineNodes(cp, f, dtm, reach, b * sigma, lift, patch, moments, refitted);
+      size_t moving = 0;
+      for (size_t c = 0; c < next.v.size(); ++c)
+        moving += std::abs(double(next.v[c]) - dtm.v[c]) > kSettledSigmas * sigma;
+      dtm = std::move(next);
+      if (double(moving) <= kSettledShare * double(refitted)) break;
+    }
   }
   const double tol = params.groundToleranceM > 0 ? params.groundToleranceM : params.toleranceSigmas * sigma;
   cp = CellPoints();  // the labels below read the map itself
