@@ -67,6 +67,15 @@ QString framed(ui::MainWindow& w) {
 }
 }  // namespace
 
+namespace {
+void colourBy(ui::MainWindow& w, ui::ColourBy mode) {
+  QComboBox* box = w.viewActions()->colourBy();
+  box->setCurrentIndex(box->findData(int(mode)));
+  w.scene()->flush();
+  renderNow(w);
+}
+}  // namespace
+
 void RealDataTest::anotherMapStartsANewProject() {
   CC_REQUIRE_REAL(real(kChablais));
   auto w = makeWindow();
@@ -110,6 +119,7 @@ void RealDataTest::feetMapsAreLabelledInFeet() {
   auto w = makeWindow();
   for (const auto& c : cases) {
     QVERIFY(openMapAndWait(*w, real(c.file)));
+    colourBy(*w->window, ui::ColourBy::Elevation);  // autzen has real RGB and opens coloured by it
     renderNow(*w->window);
     const QString title = w->window->scene()->legendTitle();
     QVERIFY2(title.contains("(" + c.unit + ")"), qPrintable(c.file + ": legend " + title));
@@ -123,7 +133,8 @@ void RealDataTest::feetMapsAreLabelledInFeet() {
     // The length boxes of the other docks too (selection tolerance and pot height, plot sizes, band width).
     int lengths = 0;
     for (const QDoubleSpinBox* b : w->window->findChildren<QDoubleSpinBox*>()) {
-      if (b->suffix().isEmpty() || b->suffix().contains("°")) continue;
+      // Not lengths: angles, and the outlier step's standard deviations.
+      if (b->suffix().isEmpty() || b->suffix().contains("°") || b->suffix() == " sd") continue;
       QVERIFY2(b->suffix() == " " + c.unit, qPrintable(c.file + ": a box says '" + b->suffix() + "'"));
       ++lengths;
     }
@@ -137,12 +148,6 @@ void RealDataTest::feetMapsAreLabelledInFeet() {
 }
 
 namespace {
-void colourBy(ui::MainWindow& w, ui::ColourBy mode) {
-  QComboBox* box = w.viewActions()->colourBy();
-  box->setCurrentIndex(box->findData(int(mode)));
-  w.scene()->flush();
-  renderNow(w);
-}
 // Pixel box (widget coordinates, y down) of the map's local bounds.
 QRect projectedBox(ui::MainWindow& w) {
   const Bounds b = localBounds(*w.model()->map());
@@ -211,7 +216,17 @@ void RealDataTest::planViewLeavesTheScaleBarFree() {
     QTest::qWait(30);
   QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
   QVERIFY(w->window->model()->plotGrid().has_value());
-  QVERIFY(w->window->model()->plotGrid()->rows * w->window->model()->plotGrid()->cols > 16);
+  // The scan is one field plot, which detection now reads as such (plants thinning along a row are not plots):
+  // more than 16 plots are laid over it by hand, as a user splitting it into sub-plots would.
+  PlotGrid grid = *model->plotGrid();
+  const Bounds b = originalBounds(*model->map());
+  grid.origin = b.min.head<2>(), grid.angleRad = 0;
+  grid.rows = 9, grid.cols = 2;
+  grid.rowPitchM = (b.max.y() - b.min.y()) / 9, grid.colPitchM = (b.max.x() - b.min.x()) / 2;
+  grid.plotLengthM = 0.9 * grid.colPitchM, grid.plotWidthM = 0.9 * grid.rowPitchM;
+  grid.enabled.clear(), grid.nudges.clear();
+  model->undoStack()->push(new ui::SetPlotGridCommand(model, plotGridToJson(grid), {}, "grid"));
+  QVERIFY(model->plotGrid()->rows * model->plotGrid()->cols > 16);
   colourBy(*w->window, ui::ColourBy::Plot);
   const QRect after = projectedBox(*w->window);
   QVERIFY2(after.bottom() < h - 40, qPrintable(QString("without a legend the map reaches y = %1 of %2").arg(after.bottom()).arg(h)));

@@ -49,7 +49,8 @@ struct GroundSanityParams {
 };
 
 // Figures of g fitted to the points idx of map, and the verdict under params.
-// lowestSurface: the local model fitted on idx when the caller has it (else fitted here unless g is local).
+// lowestSurface: the scan's plain lowest surface when the caller has it (else fitted here: the local model without
+// its close-range settling, which smooths away the steps of leaves the check looks for).
 GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel& g,
                            const GroundSanityParams& params = {}, Progress& progress = noProgress(),
                            const GroundModel* lowestSurface = nullptr);

@@ -156,13 +156,14 @@ GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel
   } else {
     q.steepShare = gridSteepShare(map, idx, g, &q.tiltDeg);
   }
-  // The scan's lowest surface: the local model's own DTM (fitted here unless g is that model).
-  if (g.method == "local")
-    q.lowestSurfaceSteepShare = q.steepShare;
-  else if (lowestSurface)
+  // The scan's lowest surface: the local model without its close-range settling (which centres the surface in the
+  // noise and smooths away the steps of leaves and crowns the check looks for: the thresholds were measured on the
+  // plain lowest surface), fitted here unless the caller has it.
+  if (lowestSurface) {
     q.lowestSurfaceSteepShare = gridSteepShare(map, idx, *lowestSurface, nullptr);
-  else
-    q.lowestSurfaceSteepShare = gridSteepShare(map, idx, fitLocalGround(map, idx, {}, progress), nullptr);
+  } else {
+    q.lowestSurfaceSteepShare = gridSteepShare(map, idx, detail::fitLowestSurface(map, idx, progress), nullptr);
+  }
 
   const std::string name = "the " + g.method + " ground";
   if (q.groundPoints == 0)
@@ -202,12 +203,6 @@ void requireSoilGround(const GroundQuality& q, const std::string& context) {
 
 GroundModel fitSoilGround(const Map& map, const Indices& idx, const std::string& method, const std::string& context,
                           Progress& progress, const GroundSanityParams& params) {
-  if (method == "auto") {  // auto fits the local model anyway: it is also the scan's lowest surface
-    GroundModel local = fitLocalGround(map, idx, {}, progress);
-    GroundModel g = detail::autoGroundFrom(map, idx, local, progress);
-    requireSoilGround(assessGround(map, idx, g, params, progress, &local), context);
-    return g;
-  }
   GroundModel g = fitGroundByName(map, idx, method, progress);
   requireSoilGround(assessGround(map, idx, g, params, progress), context);
   return g;

@@ -305,7 +305,10 @@ Raster refineNodes(const CellPoints& cp, const Frame& f, const Raster& dtm, doub
 
 }  // namespace
 
-GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGroundParams& params, Progress& progress) {
+namespace {
+// closeRange: the close-range path below (off: the plain lowest surface ground sanity reads, see plane_fit.h).
+GroundModel fitLocal(const Map& map, const Indices& idx, const LocalGroundParams& params, bool closeRange,
+                     Progress& progress) {
   const std::string stage = "local";
   detail::requireSelection(map, idx, stage);
   if (params.cellM < 0 || !std::isfinite(params.cellM)) throwUsage("--cell", "the DTM cell must be >= 0 (0 = auto)");
@@ -395,7 +398,7 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   const double spread = cellSpread(f, cp);
   const double start =
       spread > kFineNoiseDrops * drop ? std::min(spread, grownNoise(f, cp, dtm, sigma, spread)) : 0.0;
-  const bool fineCells = start > kFineNoiseDrops * drop;
+  const bool fineCells = closeRange && start > kFineNoiseDrops * drop;
   if (fineCells) sigma = std::max(sigma, start);
   // Roofs wider than the largest window survive the opening; their walls still set them apart.
   // (sigma stays: the roofs' own cell minima spread like the ground's.)
@@ -489,6 +492,16 @@ GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGround
   for (double v : sum2) total += v;
   g.residualRms = g.groundPoints ? std::sqrt(total / double(g.groundPoints)) : 0.0;
   return g;
+}
+
+}  // namespace
+
+GroundModel fitLocalGround(const Map& map, const Indices& idx, const LocalGroundParams& params, Progress& progress) {
+  return fitLocal(map, idx, params, true, progress);
+}
+
+GroundModel detail::fitLowestSurface(const Map& map, const Indices& idx, Progress& progress) {
+  return fitLocal(map, idx, {}, false, progress);
 }
 
 }  // namespace cc

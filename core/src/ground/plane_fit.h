@@ -29,4 +29,9 @@ void requireSelection(const Map& map, const Indices& idx, const std::string& sta
 // fitAutoGround's choice given the local model already fitted on idx: local, or ransac-plane on a flat field.
 GroundModel autoGroundFrom(const Map& map, const Indices& idx, GroundModel local, Progress& progress);
 
+// The local model with its defaults but without the close-range settling (which centres the surface in the noise of
+// centimetre cells and smooths away the steps of leaves and crowns): the scan's plain lowest surface, on which ground
+// sanity's lowest-surface thresholds were measured (ground_quality.cpp).
+GroundModel fitLowestSurface(const Map& map, const Indices& idx, Progress& progress);
+
 }  // namespace cc::detail
