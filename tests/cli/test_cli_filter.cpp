@@ -145,11 +145,11 @@ TEST(CliFilter, DropClassesMakesASoilFreeScanInTheOriginalFrame) {
   for (const auto& [c, n] : classes)
     if (c != 2) EXPECT_EQ(keptClasses[c], n) << "class " << c;
   EXPECT_TRUE(got == expected) << "the points kept moved or changed";
-  // The header: the frame the input was read in (not recentred on the points kept; the reader takes the floor of
-  // the header's minimum, so a synth file's 4999999 reads as 5000000 here), bounds those of the points kept.
-  const LasFrame b = lasFrame(d + "plants.las");
+  // The header: the input file's own LAS offset (a LAS written from a LAS keeps its grid, so no coordinate moves;
+  // not recentred on the points kept), bounds those of the points kept.
+  const LasFrame b = lasFrame(d + "plants.las"), source = lasFrame(d + "pots.las");
   for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(b.offset[k], in.offset[k]) << "axis " << k;
+    EXPECT_EQ(b.offset[k], source.offset[k]) << "axis " << k;
     EXPECT_NEAR(b.min[k], lo[k], 1e-6) << "axis " << k;
     EXPECT_NEAR(b.max[k], hi[k], 1e-6) << "axis " << k;
   }

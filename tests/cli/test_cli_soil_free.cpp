@@ -210,14 +210,16 @@ TEST(CliSoilFree, AMillimetreScanWithoutSoilIsMeasuredWithUnitsAndAZRef) {
   // millimetres; declared with --units mm and given the soil level (0, in metres after the conversion) it measures
   // as the plant the generator made.
   const std::string d = cc::test::scratchDir("cli_soilfree_mm") + "/";
-  const cc::test::SegmentedPlant plant = cc::test::segmentedMaizePlant(11, 1000);
+  // Seed 7: the plant the metre test refuses without a z-ref, so the refusal below checks the units, not the rule.
+  const cc::test::SegmentedPlant plant = cc::test::segmentedMaizePlant(7, 1000);
   cc::writeMap(plant.map, d + "plant_mm.ply");
   std::string out;
   ASSERT_EQ(runCli(d, "plants " + d + "plant_mm.ply --units mm --zref 0 --table " + d + "p.csv", out), 0)
       << slurpFile(d + "err.txt");
   const cc::CsvTable t = cc::readCsvTable(d + "p.csv");
   ASSERT_EQ(t.rows.size(), 1u);
-  EXPECT_NEAR(column(t, 0, "height"), plant.heightM, 0.03 * plant.heightM);
+  const double heightM = plant.heightM / 1000;  // the generator's top, in the file's millimetres
+  EXPECT_NEAR(column(t, 0, "height"), heightM, 0.03 * heightM);
   // The same without the soil level: refused, as the scan in metres is.
   expectRefused(d, "plants " + d + "plant_mm.ply --units mm --table " + d + "p.csv", "plant heights");
   // Without --units: a warning that names the file and the option.
