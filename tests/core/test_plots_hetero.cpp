@@ -155,8 +155,8 @@ TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
 // read 6-16 % off: at 270-370 points a plot the ring held 8-29 soil points, and the plane through their level took
 // the field model's slope across the plot's middle, where the model rose 10-20 cm over the lowest leaves (tilts up
 // to 10 %); on short plots, edge leaves in the ring's band lifted the plane 2-3 cm. Truth: the generator's plots.
-// Without its count the 4 x 6 trial loses its 0.30 m plot R03C04 (the local ground model stands 22 cm over it and
-// hides its canopy from the detection): a note names the cell.
+// Without its count the 4 x 6 trial's 0.30 m plot R03C04 holds little canopy (the local ground model stands 22 cm
+// over it): it was left out of the table; it lies between plots, so it is kept, flagged, and named in a note.
 TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
   struct Case {
     int rows, cols;
@@ -174,16 +174,16 @@ TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
     wp.common.points = c.points;
     const WheatPlotsScene scene = makeWheatPlots(wp);
     expectEveryPlot(scene, wp, count(c.rows * c.cols));
-    if (c.alsoWithoutCount) {
-      expectEveryPlot(scene, wp, count(0));
-    } else {
+    expectEveryPlot(scene, wp, count(0));
+    if (!c.alsoWithoutCount) {
+      // R03C04 holds little canopy here: it is kept because plots lie on both sides of it, and named.
       const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
       const PlotDetection d = detectPlots(scene.map, ground, count(0));
-      bool named = false;
+      bool named = d.occupiedCells == c.rows * c.cols;
       for (const std::string& n : d.notes)
-        named = named || (n.find("cell(s) inside the grid hold little canopy") != std::string::npos &&
+        named = named || (n.find("with little canopy kept, as they lie between plots") != std::string::npos &&
                           n.find("R03C04") != std::string::npos);
-      EXPECT_TRUE(d.occupiedCells == c.rows * c.cols || named) << detectionSummaryJson(d);
+      EXPECT_TRUE(named) << detectionSummaryJson(d);
     }
   }
 }
@@ -191,8 +191,8 @@ TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
 // Layouts from the same draw (engines 59, 1025) where a fold over a pitch that does not divide the canopy's range
 // found a "gap" in the range's end bins: a column of three 2.9 m plots read as six half plots (pitch 1.78 m), a
 // row pair of 4.8 m plots with a 0.2 m alley as two 6.8 m plots 7.1 m apart (IoU 0.55 and 0.67, exit 0). A pitch
-// now needs two pulses inside the range. Without a count the pair's single alley gives no pitch: one plot per
-// row, and the note says so (the count gives the plots).
+// now needs two pulses inside the range. Without a count the pair's single alley gives no pitch; it read as one
+// plot per row (a note said so) until the pieces between clear breaks were read as the plots.
 TEST(PlotsHetero, APitchNeedsTwoPlotsInsideTheCanopy) {
   WheatPlotsParams column = heterogeneous(901, 3, 1, -65, 0);
   column.plotLengthM = 2.9, column.plotWidthM = 1.1, column.gapLengthM = 0.9, column.gapWidthM = 1.4;
@@ -206,11 +206,54 @@ TEST(PlotsHetero, APitchNeedsTwoPlotsInsideTheCanopy) {
   pairs.common.points = 23469;
   const WheatPlotsScene b = makeWheatPlots(pairs);
   expectEveryPlot(b, pairs, count(14));
-  const GroundModel ground = fitGroundByName(b.map, allIndices(b.map), "local");
-  const PlotDetection d = detectPlots(b.map, ground, count(0));
-  bool noted = false;
-  for (const std::string& n : d.notes) noted = noted || n.find("no gap repeats along the rows") != std::string::npos;
-  EXPECT_TRUE(noted) << detectionSummaryJson(d);
+  expectEveryPlot(b, pairs, count(0));
+}
+
+// Axes with one to three alleys, where no gap repeats: rows of two plots with 0.2 m alleys (sweep engines 77, 1003,
+// 1025, 1069; they read as one 9-10 m plot per row), three columns with 0.2 m alleys (engine 35), and a 1 x 2 trial
+// whose count of 2 was refused (engine 60). Truth: the generator's plots.
+TEST(PlotsHetero, PlotsBetweenFewAlleysAreFound) {
+  struct Case {
+    int rows, cols;
+    double length, width, gapLength, gapWidth, angle;
+    size_t points;
+    uint64_t seed;
+  };
+  for (const Case& c : {Case{8, 2, 4.9, 1.5, 0.2, 0.6, -27, 24391, 907}, Case{2, 2, 4.1, 1.7, 0.2, 1.3, -24, 4000, 901},
+                        Case{10, 2, 3.4, 1.1, 0.2, 0.5, -72, 30288, 901}, Case{10, 3, 4.6, 1.5, 0.2, 0.6, 55, 41225, 902},
+                        Case{1, 2, 4.4, 2.0, 1.4, 0.6, 76, 4000, 905}, Case{1, 3, 3.1, 1.2, 0.3, 1.0, 12, 4000, 911},
+                        Case{2, 1, 2.6, 1.4, 0.8, 0.4, -48, 4000, 912}}) {
+    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
+    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
+    wp.common.points = c.points;
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(c.rows * c.cols));
+    expectEveryPlot(scene, wp, count(0));
+  }
+}
+
+// Pitches the autocorrelation misread, from the same draw on engines never used before (1028, 2070, 5047, 7039):
+// twelve 4.9 m plots whose pitch stopped at 6.01 m of 6.1 after two centroid passes (the last box a metre off); a
+// sparse row of eleven plots (three points a 5 cm bin) whose counting noise hid the pitch's peak (one 52 m plot);
+// two rows with a 0.2 m alley folded at 2.11 m, both boxes 0.4 m beyond the canopy; nine rows with 0.2 m alleys
+// whose canopy range strays stretch 1 m past the last row (kept periodic: the boxes are checked against the
+// canopy's half-plateau ends, not its extreme points).
+TEST(PlotsHetero, PitchesOfLongSparseAndTwoPlotAxes) {
+  struct Case {
+    int rows, cols;
+    double length, width, gapLength, gapWidth, angle;
+    size_t points;
+    uint64_t seed;
+  };
+  for (const Case& c : {Case{2, 12, 4.9, 1.6, 1.2, 0.5, 86, 12469, 904}, Case{1, 11, 4.5, 0.9, 0.3, 0.4, -13, 4079, 906},
+                        Case{2, 8, 4.5, 1.5, 1.0, 0.2, 88, 7525, 901}, Case{9, 11, 2.5, 1.0, 1.1, 0.2, 37, 77551, 901}}) {
+    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
+    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
+    wp.common.points = c.points;
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(c.rows * c.cols));
+    expectEveryPlot(scene, wp, count(0));
+  }
 }
 
 // The trial: 10 x 12 plots of 0.40-1.20 m, where 20 of the 120 (always the shortest) were missing and
@@ -273,14 +316,24 @@ TEST(PlotsHetero, PlotsWithoutCanopyStayInTheTableFlagged) {
                         n.find("R01C01") != std::string::npos && n.find("R03C04") != std::string::npos);
     EXPECT_TRUE(named) << "the kept plots without canopy are named";
   }
-  // Without a count they are not plots, but the grid around them says where they would be: named in a note.
-  const PlotDetection d = detectPlots(scene.map, ground, count(0));
-  EXPECT_EQ(d.occupiedCells, 27);
-  bool named = false;
-  for (const std::string& n : d.notes)
-    named = named || (n.find("3 cell(s) inside the grid hold little canopy") != std::string::npos &&
-                      n.find("R01C01 R03C04 R05C02") != std::string::npos);
-  EXPECT_TRUE(named) << detectionSummaryJson(d);
+  // Without a count: R03C04 and R05C02 lie between plots along their row or column and stay, flagged; the corner
+  // R01C01 cannot be told from the field's edge: left out, and named.
+  const test::TrialScore s = test::scoreTrial(scene, ground, count(0));
+  SCOPED_TRACE(detectionSummaryJson(s.det));
+  ASSERT_EQ(s.table.plots.size(), 29u);
+  for (const PlotMeasurement& m : s.table.plots) {
+    EXPECT_NE(m.cell.id, "R01C01");
+    EXPECT_EQ(m.empty, m.cell.id == "R03C04" || m.cell.id == "R05C02") << m.cell.id;
+  }
+  bool flagged = false, named = false;
+  for (const std::string& n : s.det.notes) {
+    flagged = flagged || (n.find("2 plot(s) with little canopy kept, as they lie between plots") != std::string::npos &&
+                    n.find("R03C04") != std::string::npos && n.find("R05C02") != std::string::npos);
+    named = named || (n.find("1 cell(s) on the grid's rim hold little canopy") != std::string::npos &&
+                      n.find("R01C01") != std::string::npos);
+  }
+  EXPECT_TRUE(flagged);
+  EXPECT_TRUE(named);
 }
 
 // A vine row: one hedge of 10 plants 1.2 m apart, its foliage (0.6 m wide, 0.7-1.8 m high) thinning between the

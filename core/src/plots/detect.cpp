@@ -168,18 +168,21 @@ void keptCellNotes(const GridFit& f, const PlotGrid& g, const PlotDetectParams& 
       if (!f.occupied[k] && !f.hasCanopy[k] && p.expectedCount <= 0 && p.rows <= 0) add(holes, nHoles, r, c);
     }
   // More plots on bare ground than on canopy cannot be what the user meant (a count or a grid for another map).
-  if (bare > kept - bare)
+  if (bare > kept - bare && (p.expectedCount > 0 || p.rows > 0))
     throwUsage(p.rows > 0 ? "--rows/--cols" : "--count",
                std::to_string(bare) + " of the " + std::to_string(kept) + " plots asked for would hold no canopy",
                "check the count, the rows and columns, and that the map is the trial's");
+  const std::string why = p.expectedCount > 0 ? "as --count says"
+                          : p.rows > 0        ? "as --rows/--cols says"
+                                              : "as they lie between plots of the grid";
   if (nLittle > 0)
-    notes.push_back(std::to_string(nLittle) + " plot(s) with little canopy kept, as " +
-                    (p.expectedCount > 0 ? std::string("--count") : std::string("--rows/--cols")) + " says (" +
-                    little + (nLittle > 8 ? " ..." : "") + "); the table flags them (empty, low_density)");
-  // Without a count a cell of the grid with little canopy is not a plot; inside the grid it may be a short or a
-  // failed line (on sparse maps the field model can stand 20 cm over a 0.3 m plot, hiding its canopy): say so.
+    notes.push_back(std::to_string(nLittle) + " plot(s) with little canopy kept, " + why + " (" + little +
+                    (nLittle > 8 ? " ..." : "") + "); the table flags them (empty, low_density)" +
+                    (p.expectedCount > 0 || p.rows > 0 ? "" : ": if they are not plots, disable them in the grid"));
+  // Without a count a cell on the grid's rim with little canopy is not taken for a plot (it cannot be told from
+  // the field's edge); it may be a short or a failed line: say so.
   if (nHoles > 0)
-    notes.push_back(std::to_string(nHoles) + " cell(s) inside the grid hold little canopy and are not in the table (" +
+    notes.push_back(std::to_string(nHoles) + " cell(s) on the grid's rim hold little canopy and are not in the table (" +
                     holes + (nHoles > 8 ? " ..." : "") +
                     "): if they are plots (a short or failed line), give --count or --rows/--cols to keep them");
   if (nLeft > 0)

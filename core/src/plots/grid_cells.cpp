@@ -158,7 +158,23 @@ GridFit fitGrid(const std::vector<Eigen::Vector2d>& pts, double angleRad, const 
   } else if (o.rows > 0) {
     g.occupied.assign(cells, 1);
   } else {
+    // Without a count: the cells holding canopy, and those lying between such cells along their row or their
+    // column. A plot there is a short or failed line (on sparse maps the field model can stand 20 cm over a 0.3 m
+    // plot and hide its canopy): it stays in the table, flagged, where leaving it out made the trial one plot short
+    // without a word in the table. A cell on the grid's rim with little canopy cannot be told from the field's
+    // edge (an L-shaped trial's missing corner): left out, and named in a note.
     g.occupied = g.hasCanopy;
+    auto canopyAt = [&](int r, int c) { return g.hasCanopy[size_t(r) * g.cols + c] != 0; };
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.cols; ++c) {
+        if (canopyAt(r, c)) continue;
+        bool left = false, right = false, below = false, above = false;
+        for (int j = 0; j < c; ++j) left = left || canopyAt(r, j);
+        for (int j = c + 1; j < g.cols; ++j) right = right || canopyAt(r, j);
+        for (int i = 0; i < r; ++i) below = below || canopyAt(i, c);
+        for (int i = r + 1; i < g.rows; ++i) above = above || canopyAt(i, c);
+        if ((left && right) || (below && above)) g.occupied[size_t(r) * g.cols + c] = 1;
+      }
   }
   return g;
 }

@@ -47,6 +47,91 @@ void halfMaxEdges(const std::vector<double>& prof, size_t centre, double binM, d
   left = edge(-1), right = edge(+1);
 }
 
+// An axis whose alleys are too few to repeat (two to four plots along it: one to three alleys, where the
+// autocorrelation has no second gap to pair a first with): the plots are the canopy's pieces between clear interior
+// breaks, when they look like plots of one trial: two to four pieces (more would have repeated), each at least
+// kMinPieceM long, of one length (within 20 % of their median) and evenly spaced (within 10 % of the median
+// spacing). A break is a run of the 3-bin profile under kGapShare of the canopy's median level reaching
+// kNarrowBreakShare; one not reaching kBreakShare also needs plateaus (kPlateauShare of the spacing wide at half
+// the level), the hedge rule of the folded profiles. Found on random trials: rows of two 4.1-4.9 m plots with
+// 0.2 m alleys read as one 9 m plot per row, and a 1 x 2 trial with a 1.4 m alley as one plot.
+constexpr double kNarrowBreakShare = 0.2, kMinPieceM = 0.3;
+constexpr size_t kMaxPieces = 4;
+
+bool piecesBetweenBreaks(const std::vector<double>& h, double binM, double a, double b, AxisFit& f) {
+  const size_t nb = h.size();
+  if (nb < 8) return false;
+  std::vector<double> sm(nb);
+  for (size_t i = 0; i < nb; ++i)
+    sm[i] = (h[i == 0 ? 0 : i - 1] + h[i] + h[std::min(nb - 1, i + 1)]) / 3;
+  const size_t ia = size_t(std::clamp((a - f.lo) / binM, 0.0, double(nb - 1)));
+  const size_t ib = size_t(std::clamp((b - f.lo) / binM, 0.0, double(nb - 1)));
+  if (ib < ia + 8) return false;
+  std::vector<double> inside(sm.begin() + long(ia), sm.begin() + long(ib) + 1);
+  std::nth_element(inside.begin(), inside.begin() + long(inside.size() / 2), inside.end());
+  const double level = inside[inside.size() / 2], half = 0.5 * level;
+  if (!(level > 0)) return false;
+  // Breaks strictly inside [ia, ib] with canopy at half the level on both sides.
+  struct Run { size_t b, e; double low; };
+  std::vector<Run> breaks;
+  for (size_t i = ia; i <= ib;) {
+    if (sm[i] >= kGapShare * level) { ++i; continue; }
+    Run r{i, i, sm[i]};
+    while (r.e + 1 <= ib && sm[r.e + 1] < kGapShare * level) r.low = std::min(r.low, sm[++r.e]);
+    i = r.e + 1;
+    bool leftCanopy = false, rightCanopy = false;
+    for (size_t k = ia; k < r.b && !leftCanopy; ++k) leftCanopy = sm[k] >= half;
+    for (size_t k = r.e + 1; k <= ib && !rightCanopy; ++k) rightCanopy = sm[k] >= half;
+    if (leftCanopy && rightCanopy && r.low <= kNarrowBreakShare * level) breaks.push_back(r);
+  }
+  if (breaks.empty() || breaks.size() + 1 > kMaxPieces) return false;
+  // Each piece between its half-level crossings (linear between bin centres).
+  std::vector<double> lo, hi;
+  bool clean = true;
+  for (size_t k = 0; k <= breaks.size(); ++k) {
+    const size_t from = k == 0 ? ia : breaks[k - 1].e + 1, to = k == breaks.size() ? ib : breaks[k].b - 1;
+    if (to < from) return false;
+    size_t first = from, last = to;
+    while (first < to && sm[first] < half) ++first;
+    while (last > from && sm[last] < half) --last;
+    if (sm[first] < half || last < first) return false;
+    auto cross = [&](size_t in, size_t out) {  // in >= half, out < half (or the piece's end)
+      if (out == in || sm[out] >= half) return (double(in) + 0.5) * binM;
+      const double t = (sm[in] - half) / std::max(sm[in] - sm[out], 1e-12);
+      return (double(in) + 0.5 + (double(out) - double(in)) * std::clamp(t, 0.0, 1.0)) * binM;
+    };
+    lo.push_back(f.lo + cross(first, first > 0 ? first - 1 : first));
+    hi.push_back(f.lo + cross(last, std::min(nb - 1, last + 1)));
+    if (k < breaks.size()) clean = clean && breaks[k].low <= kBreakShare * level;
+  }
+  // The outer ends: the canopy's own range, as a single plot's extent reads it.
+  lo.front() = std::max(lo.front(), a), hi.back() = std::min(hi.back(), b);
+  const size_t n = lo.size();
+  std::vector<double> len(n), centre(n), spacing;
+  for (size_t k = 0; k < n; ++k) len[k] = hi[k] - lo[k], centre[k] = 0.5 * (lo[k] + hi[k]);
+  for (size_t k = 1; k < n; ++k) spacing.push_back(centre[k] - centre[k - 1]);
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  const double L = median(len), P = median(spacing);
+  if (!(L >= std::max(kMinPieceM, 4 * binM)) || !(P > L)) return false;
+  for (double l : len)
+    if (std::abs(l - L) > 0.2 * L) return false;
+  for (double s : spacing)
+    if (std::abs(s - P) > 0.1 * P) return false;
+  if (!clean && L < kPlateauShare * P) return false;
+  // Centres by least squares on their index: the pitch and the first centre.
+  double sk = 0, sx = 0, skk = 0, skx = 0;
+  for (size_t k = 0; k < n; ++k) sk += double(k), sx += centre[k], skk += double(k * k), skx += double(k) * centre[k];
+  const double det = double(n) * skk - sk * sk;
+  f.pitchM = (double(n) * skx - sk * sx) / det;
+  f.centre0 = (sx - f.pitchM * sk) / double(n);
+  f.extentM = std::min(L, f.pitchM);
+  f.periodic = true;
+  return true;
+}
+
 }  // namespace
 
 AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName, bool mayRepeat) {
@@ -117,8 +202,25 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName,
     if (c < 0) c += bestP;
     // The plots' own centres settle it: each period's centroid of canopy, fitted by a line over the periods. On ten
     // rows of plots of uneven heights the harmonics peaked 9 cm off the 3.1 m pitch (the drill rows inside the plots
-    // add power of their own), which put the outer rows' boxes half off their plots.
-    for (int pass = 0; pass < 2; ++pass) {
+    // add power of their own), which put the outer rows' boxes half off their plots. Passes after the second are
+    // kept only while they sharpen the folded profile: on twelve 4.9 m plots with 1.2 m alleys the autocorrelation
+    // peaked at 5.76 m of 6.1 and two passes stopped at 6.01 m, a metre off at the last plot; letting every pass
+    // through walked rows of five and twelve plots off their pitch altogether.
+    auto foldContrast = [&](double P) {
+      const size_t nf = std::max<size_t>(4, size_t(std::round(P / binM)));
+      std::vector<double> s(nf, 0.0), n(nf, 0.0);
+      for (size_t i = 0; i < nb; ++i) {
+        const double d = pos[i] - P * std::floor(pos[i] / P);
+        const size_t k = std::min(nf - 1, size_t(d / P * double(nf)));
+        s[k] += h[i], n[k] += 1;
+      }
+      double m1 = 0, m2 = 0, w = 0;
+      for (size_t k = 0; k < nf; ++k)
+        if (n[k] > 0) m1 += s[k], m2 += s[k] * s[k] / n[k], w += n[k];
+      return w > 0 && m1 > 0 ? m2 * w / (m1 * m1) : 0.0;  // mean square over square mean of the folded bins
+    };
+    double kept = bestP, keptC = c, keptContrast = -1;
+    for (int pass = 0; pass < 12; ++pass) {
       const long k0 = long(std::floor((pos.front() - c) / bestP + 0.5)), k1 = long(std::ceil((pos.back() - c) / bestP - 0.5));
       double sw = 0, sk = 0, sx = 0, skk = 0, skx = 0;
       size_t windows = 0;
@@ -136,10 +238,19 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName,
       if (windows < 3 || !(det > 0)) break;
       const double P = (sw * skx - sk * sx) / det;
       if (!(std::abs(P - bestP) < 0.1 * bestP)) break;
+      const bool settled = std::abs(P - bestP) < 0.02 * binM;
       bestP = P;
       c = std::arg(fundamental(bestP)) / (2 * M_PI) * bestP;
       if (c < 0) c += bestP;
+      if (pass >= 1) {
+        const double contrast = foldContrast(bestP);
+        if (pass == 1 || contrast > keptContrast) kept = bestP, keptC = c, keptContrast = contrast;
+      } else {
+        kept = bestP, keptC = c;
+      }
+      if (settled) break;
     }
+    bestP = kept, c = keptC;
     const size_t nf = std::max<size_t>(4, size_t(std::round(bestP / binM)));
     const double fb = bestP / double(nf);
     std::vector<double> fsum(nf, 0.0), fcnt(nf, 0.0);
@@ -179,20 +290,38 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName,
     const double first = c + shift, span = f.hi - f.lo, margin = 0.25 * extent;
     const double kLo = std::ceil((margin - first) / bestP), kHi = std::floor((span - margin - first) / bestP);
     if (kHi - kLo < 1) return false;
+    // The outermost boxes end where the canopy does (its first and last bins at half the plateau, on the profile
+    // smoothed over 3 bins: a stray return does not move them): on two rows of 1.5 m plots with a 0.2 m alley a
+    // fold at 2.11 m (boxes 1.9 m wide) put its single gap on the alley and both boxes 0.4 m beyond the canopy.
+    {
+      size_t cs = nb, ce = 0;
+      for (size_t i = 0; i < nb; ++i) {
+        const double v = (h[i == 0 ? 0 : i - 1] + h[i] + h[std::min(nb - 1, i + 1)]) / 3;
+        if (v >= 0.5 * plateau) cs = std::min(cs, i), ce = i;
+      }
+      if (cs > ce) return false;
+      const double from = double(cs) * binM, to = double(ce + 1) * binM, tol = std::max(2 * binM, 0.1 * extent);
+      const double k0 = std::ceil((from - first) / bestP), k1 = std::floor((to - first) / bestP);
+      if (first + k0 * bestP - 0.5 * extent < from - tol || first + k1 * bestP + 0.5 * extent > to + tol) return false;
+    }
     out.pitchM = bestP;
     out.extentM = extent;
     out.centre0 = f.lo + c + shift;
     return true;
   };
 
-  // Candidates: autocorrelation peaks after the first trough holding 15 % of r(0). The first reaching 60 % of the
-  // highest is tried first (the highest can be a multiple of the pitch), then the others by lag.
+  // Candidates: autocorrelation peaks after the first trough holding 15 % of r(0) without its counting noise (the
+  // bins' Poisson variance, their mean count, correlates at lag 0 only; on a sparse row of eleven plots with 0.3 m
+  // alleys, three points a bin, it held r(0) several times over the profile's own variance, hiding the pitch's peak),
+  // at most half of r(0) taken off. The first reaching 60 % of the highest is tried first (the highest can be a
+  // multiple of the pitch), then the others by lag.
+  const double signal0 = std::max(r[0] - mean, 0.5 * r[0]);
   size_t start = 1;
   while (start < maxLag && r[start] > 0) ++start;
   std::vector<size_t> peaks;
   size_t best = 0;
   for (size_t L = start; L <= maxLag; ++L)
-    if (L >= 1 && r[L] > r[L - 1] && r[L] >= r[L + 1] && r[L] > 0.15 * r[0]) {
+    if (L >= 1 && r[L] > r[L - 1] && r[L] >= r[L + 1] && r[L] > 0.15 * signal0) {
       peaks.push_back(L);
       if (best == 0 || r[L] > r[best]) best = L;
     }
@@ -208,20 +337,23 @@ AxisFit fitAxis(const std::vector<double>& x, double binM, const char* axisName,
     for (size_t L : order)
       if (tryPitch(L, f)) return f;
   }
-  // One plot along this axis (or plots touching along it): the canopy's own extent, from its 0.5 % and 99.5 %
-  // quantiles (a stray return does not stretch it) scaled to the whole of an even canopy. The half-maximum width
-  // around the profile's highest bin read one plant of a vine row whose canopy thins between plants (1.0 of 12 m).
+  // The canopy's own range, from its 0.5 % and 99.5 % quantiles (a stray return does not stretch it) scaled to the
+  // whole of an even canopy. The half-maximum width around the profile's highest bin read one plant of a vine row
+  // whose canopy thins between plants (1.0 of 12 m).
+  double a, b, span;
   {
     std::vector<double> q(x);
-    const size_t n = q.size(), ia = size_t(0.005 * double(n - 1)), ib = size_t(std::ceil(0.995 * double(n - 1)));
-    std::nth_element(q.begin(), q.begin() + long(ia), q.end());
-    const double a = q[ia];
-    std::nth_element(q.begin(), q.begin() + long(ib), q.end());
-    const double b = q[ib];
-    const double span = (b - a) / (double(ib - ia) / double(n - 1));
-    f.extentM = std::max(span, binM);
-    f.centre0 = 0.5 * (a + b);
+    const size_t n = q.size(), ja = size_t(0.005 * double(n - 1)), jb = size_t(std::ceil(0.995 * double(n - 1)));
+    std::nth_element(q.begin(), q.begin() + long(ja), q.end());
+    a = q[ja];
+    std::nth_element(q.begin(), q.begin() + long(jb), q.end());
+    b = q[jb];
+    span = (b - a) / (double(jb - ja) / double(n - 1));
   }
+  if (mayRepeat && piecesBetweenBreaks(h, binM, a - 0.5 * (span - (b - a)), b + 0.5 * (span - (b - a)), f)) return f;
+  // One plot along this axis (or plots touching along it).
+  f.extentM = std::max(span, binM);
+  f.centre0 = 0.5 * (a + b);
   f.pitchM = std::max(f.extentM, binM) * 1.5;
   f.periodic = false;
   return f;
