@@ -42,11 +42,13 @@ void expectRefused(const std::string& dir, const std::string& args, const std::s
 
 TEST(CliSoilFree, ASegmentedPlantIsRefusedThenMeasuredAboveItsZRef) {
   const std::string d = cc::test::scratchDir("cli_soilfree_plant") + "/";
-  for (uint64_t seed : {2u, 7u}) {
+  // Seed 11: leaf tips lying flat on the floor, whose local ground followed the leaves up (0.133 m for 0.224 m,
+  // exit 0) until the outline rule: its leaves leave most of the scan's outline empty.
+  for (uint64_t seed : {2u, 7u, 11u}) {
     const cc::test::SegmentedPlant plant = cc::test::segmentedMaizePlant(seed);
     const std::string map = d + "plant" + std::to_string(seed) + ".ply";
     cc::writeMap(plant.map, map);
-    for (const char* method : {"auto", "ransac-plane", "weighted-sum"})
+    for (const char* method : {"auto", "local", "ransac-plane", "weighted-sum"})
       expectRefused(d, "plants " + map + " --ground " + method + " --table " + d + "p.csv", "plant heights");
     std::string out;
     ASSERT_EQ(runCli(d, "plants " + map + " --zref 0 --table " + d + "p.csv", out), 0) << slurpFile(d + "err.txt");

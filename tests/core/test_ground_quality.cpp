@@ -91,6 +91,51 @@ TEST(GroundQuality, ScansWithoutSoilAreRefusedWhateverTheModel) {
     }
 }
 
+// Segmented maize plants of many seeds (not chosen for the rule; drooping leaf tips lie flat on the floor at z = 0, so
+// some lowest points are level) in metres and in millimetres: every ground model either is refused or gives the
+// plant its true height (the generator's highest noiseless point above the stem base at 0) within 3 %.
+TEST(GroundQuality, ASegmentedPlantOfAnySeedIsRefusedOrMeasuredRight) {
+  auto check = [](uint64_t seed, double scale, const char* method) {
+    const test::SegmentedPlant plant = test::segmentedMaizePlant(seed, scale);
+    const Indices all = allIndices(plant.map);
+    const GroundModel g = fitGroundByName(plant.map, all, method);
+    const GroundQuality q = assessGround(plant.map, all, g);
+    if (!q.problem.empty()) return;
+    double top = -INFINITY;
+    for (const auto& p : plant.map.points) top = std::max(top, g.heightOf(p));
+    EXPECT_NEAR(top, plant.heightM, 0.03 * plant.heightM)
+        << "seed " << seed << " scale " << scale << " " << method << " accepted: tilt " << q.tiltDeg
+        << ", outline empty " << q.outlineEmptyShare << ", lowest surface steep " << q.lowestSurfaceSteepShare;
+  };
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    for (const char* method : {"auto", "local", "ransac-plane"}) check(seed, 1.0, method);
+    if (seed % 4 == 0) check(seed, 1.0, "weighted-sum");
+    if (seed % 4 == 1) check(seed, 1000.0, "auto");  // the same plant in millimetres
+  }
+}
+
+// The outline's empty share against a hand count: a 10 x 10 square of evenly spread points with an empty 6 x 6
+// square in its middle is empty over 36 % of its outline, and the same square full over none.
+TEST(GroundQuality, TheOutlineEmptyShareIsTheHoleInTheScan) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Eigen::Vector3d> full, holed;
+  for (int k = 0; k < 200000; ++k) {
+    // Every fifth point on a canopy half a metre up, so that the plane's verdict reaches the outline check.
+    const double x = u(rng), y = u(rng), z = 0.01 * std::sin(x) + (k % 5 == 0 ? 0.5 : 0.0);
+    full.emplace_back(x, y, z);
+    if (!(x > 2 && x < 8 && y > 2 && y < 8)) holed.emplace_back(x, y, z);
+  }
+  const Map f = mapFromOriginal(full), h = mapFromOriginal(holed);
+  const GroundModel gf = fitGroundByName(f, allIndices(f), "ransac-plane");
+  const GroundModel gh = fitGroundByName(h, allIndices(h), "ransac-plane");
+  EXPECT_LT(assessGround(f, allIndices(f), gf).outlineEmptyShare, 0.01);
+  const GroundQuality q = assessGround(h, allIndices(h), gh);
+  // The cells cut by the hole's edges hold points: the count is a little under 36 %.
+  EXPECT_NEAR(q.outlineEmptyShare, 0.36, 0.04);
+  EXPECT_NE(q.problem.find("outline holds no point"), std::string::npos) << q.problem;
+}
+
 TEST(GroundQuality, AZRefGivesASoilFreeScanItsHeightInAnyUnit) {
   for (uint64_t seed : {1u, 6u})
     for (double scale : {1.0, 1000.0}) {  // metres, and the same plant in millimetres

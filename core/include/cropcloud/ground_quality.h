@@ -32,6 +32,12 @@ struct GroundQuality {
   // at any density and noise, 0 on the real ALS files); the lower surfaces of leaves and crowns of a scan without
   // soil do (9-33 %).
   double lowestSurfaceSteepShare = 0;
+  // Whether the scan has a soil surface around its plants, whatever the model: the share of the cells of its outline
+  // (the convex hull of the cells of 8 point spacings that hold points) that hold no point. Soil fills the gaps
+  // between and around the plants (at most 0.3 % empty on the synthetic fields, 12 % on the real ALS tiles: water,
+  // gaps between flight lines); the leaves of a segmented plant leave much of their outline empty (19-76 % on
+  // generated maize plants, 36 % or more on all but one in 120).
+  double outlineEmptyShare = 0;
   // The verdict: empty when the model can be the soil under the plants, else what is wrong with it.
   std::string problem;
 };
@@ -45,6 +51,8 @@ struct GroundSanityParams {
   double maxSteepShare = 0.05;     // a lowest surface or grid rising 1:1 at more of its nodes is no soil (fields
                                    // <= 1.7 %, real ALS 0, scans without soil 9-33 %)
   double maxBelowShare = 0.1;      // more points 3 residuals below it: not the lowest surface (soil planes <= 4 %)
+  double maxOutlineEmptyShare = 0.25;  // more of the scan's outline empty: no soil between and around the plants
+                                       // (soil scans <= 12 %, segmented maize plants >= 36 % but one in 120)
   double maxGridTiltDeg = 60;      // a terrain model tilted more on the whole lies on a wall or an upright plant
 };
 

@@ -88,6 +88,82 @@ double gridSteepShare(const Map& map, const Indices& idx, const GroundModel& g, 
   return pairs ? double(steep) / double(pairs) : 0.0;
 }
 
+// The outline's emptiness is read on cells of this many point spacings (64 points a cell on average where the scan
+// has points): wide enough that a scan with its soil leaves few cells empty (at most 0.3 % on the synthetic fields,
+// 0-12 % on the real ALS tiles, whose empty cells are water and gaps between flight lines; 23 % on Autzen at 4
+// spacings), narrow enough to see the gaps between a plant's leaves (leaves 1.5-3 cm wide, sampled every mm).
+constexpr double kOutlineCellSpacings = 8;
+
+// Share of the cells inside the convex hull of the occupied cells (the scan's outline) that hold no point. Soil is
+// a continuous surface under and between the plants: a scan that has it holds points all over its outline. A scan
+// whose soil was removed holds points only where the plants stand: the gaps between a segmented plant's leaves, or
+// between the crowns of an orchard without its soil, are empty.
+double outlineEmptyShare(const Map& map, const Indices& idx) {
+  if (idx.size() < 3) return 0;
+  float lox = INFINITY, loy = INFINITY, hix = -INFINITY, hiy = -INFINITY;
+  for (uint32_t i : idx) {
+    const auto& p = map.points[i];
+    lox = std::min(lox, p.x()), hix = std::max(hix, p.x()), loy = std::min(loy, p.y()), hiy = std::max(hiy, p.y());
+  }
+  const double w = std::max(double(hix - lox), 1e-9), h = std::max(double(hiy - loy), 1e-9);
+  auto occupancy = [&](double cell, int& nx, int& ny) {
+    nx = int(w / cell) + 1, ny = int(h / cell) + 1;
+    std::vector<uint8_t> occ(size_t(nx) * ny, 0);
+    for (uint32_t i : idx) {
+      const auto& p = map.points[i];
+      occ[size_t(std::min(int((p.y() - loy) / cell), ny - 1)) * nx + std::min(int((p.x() - lox) / cell), nx - 1)] = 1;
+    }
+    return occ;
+  };
+  // The mean XY point spacing where the scan has points (cells of about 8 points on the bounding box counted, as
+  // the local model measures it).
+  int nx = 0, ny = 0;
+  const double c0 = std::max({std::sqrt(w * h * 8.0 / double(idx.size())), w / 2000, h / 2000});
+  size_t n = 0;
+  for (uint8_t o : occupancy(c0, nx, ny)) n += o;
+  const double spacing = std::sqrt(double(n) * c0 * c0 / double(idx.size()));
+  const double cell = std::max({kOutlineCellSpacings * spacing, w / 1000, h / 1000});
+  const std::vector<uint8_t> occ = occupancy(cell, nx, ny);
+  // Convex hull of the occupied cells' indices (monotone chain, counter-clockwise).
+  std::vector<Eigen::Vector2d> pts;
+  for (int b = 0; b < ny; ++b)
+    for (int a = 0; a < nx; ++a)
+      if (occ[size_t(b) * nx + a]) pts.emplace_back(a, b);  // already sorted by (y, x): sort by (x, y) below
+  std::sort(pts.begin(), pts.end(),
+            [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) { return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y()); });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  if (pts.size() < 3) return 0;
+  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  if (hull.size() < 3) return 0;  // the occupied cells lie on a line: no outline to be empty
+  // Row by row, the hull's span in x; the cells within it are inside the outline.
+  size_t inside = 0, empty = 0;
+  for (int b = 0; b < ny; ++b) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t e = 0; e < hull.size(); ++e) {
+      const Eigen::Vector2d &p = hull[e], &q = hull[(e + 1) % hull.size()];
+      if (b < std::min(p.y(), q.y()) || b > std::max(p.y(), q.y())) continue;
+      const double x = p.y() == q.y() ? p.x() : p.x() + (b - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
+      lo = std::min({lo, x, p.y() == q.y() ? q.x() : x}), hi = std::max({hi, x, p.y() == q.y() ? q.x() : x});
+    }
+    if (!(hi >= lo)) continue;
+    for (int a = std::max(0, int(std::ceil(lo - 1e-9))); a <= std::min(nx - 1, int(std::floor(hi + 1e-9))); ++a)
+      ++inside, empty += !occ[size_t(b) * nx + a];
+  }
+  return inside ? double(empty) / double(inside) : 0.0;
+}
+
 }  // namespace
 
 GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel& g, const GroundSanityParams& sp,
@@ -165,6 +241,8 @@ GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel
     q.lowestSurfaceSteepShare = gridSteepShare(map, idx, detail::fitLowestSurface(map, idx, progress), nullptr);
   }
 
+  q.outlineEmptyShare = outlineEmptyShare(map, idx);
+
   const std::string name = "the " + g.method + " ground";
   if (q.groundPoints == 0)
     q.problem = name + " holds no point";
@@ -182,6 +260,11 @@ GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel
                 percent(q.lowestSurfaceSteepShare) +
                 " of the places where they were found (leaves or crowns, not "
                 "soil: a scan without soil?), so the " +
+                g.method + " ground cannot be the soil under the plants";
+  else if (q.outlineEmptyShare > sp.maxOutlineEmptyShare)
+    q.problem = "no soil surface in the scan: " + percent(q.outlineEmptyShare) +
+                " of its outline holds no point (soil would fill the gaps between and around the plants: a "
+                "segmented plant or a scan whose soil was removed?), so the " +
                 g.method + " ground cannot be the soil under the plants";
   else if (q.steepShare > sp.maxSteepShare)
     q.problem = name + " rises more than 1:1 at " + percent(q.steepShare) +
@@ -242,6 +325,7 @@ std::string groundQualityJson(const GroundQuality& q) {
                       {"residual_rms", q.residualM}, {"footprint_share", q.footprintShare},
                       {"steep_share", q.steepShare}, {"lowest_surface_steep_share", q.lowestSurfaceSteepShare},
                       {"below_share", q.belowShare}, {"relief", q.reliefM},
+                      {"outline_empty_share", q.outlineEmptyShare},
                       {"height_p99", q.heightP99M}};
   return j.dump();
 }
