@@ -34,9 +34,9 @@ struct GroundQuality {
   double lowestSurfaceSteepShare = 0;
   // Whether the scan has a soil surface around its plants, whatever the model: the share of the cells of its outline
   // (the convex hull of the cells of 8 point spacings that hold points) that hold no point. Soil fills the gaps
-  // between and around the plants (at most 0.3 % empty on the synthetic fields, 12 % on the real ALS tiles: water,
-  // gaps between flight lines); the leaves of a segmented plant leave much of their outline empty (19-76 % on
-  // generated maize plants, 36 % or more on all but one in 120).
+  // between and around the plants (at most 0.3 % empty on the synthetic fields, 12 % on the real ALS tiles, whose
+  // water and other unsampled patches hold no point); the leaves of a segmented plant leave much of their outline
+  // empty (19-76 % on generated maize plants, 36 % or more on all but one in 120).
   double outlineEmptyShare = 0;
   // The verdict: empty when the model can be the soil under the plants, else what is wrong with it.
   std::string problem;

@@ -90,7 +90,7 @@ double gridSteepShare(const Map& map, const Indices& idx, const GroundModel& g, 
 
 // The outline's emptiness is read on cells of this many point spacings (64 points a cell on average where the scan
 // has points): wide enough that a scan with its soil leaves few cells empty (at most 0.3 % on the synthetic fields,
-// 0-12 % on the real ALS tiles, whose empty cells are water and gaps between flight lines; 23 % on Autzen at 4
+// 0-12 % on the real ALS tiles, whose empty cells are water and other unsampled patches; 23 % on Autzen at 4
 // spacings), narrow enough to see the gaps between a plant's leaves (leaves 1.5-3 cm wide, sampled every mm).
 constexpr double kOutlineCellSpacings = 8;
 
@@ -126,11 +126,9 @@ double outlineEmptyShare(const Map& map, const Indices& idx) {
   const std::vector<uint8_t> occ = occupancy(cell, nx, ny);
   // Convex hull of the occupied cells' indices (monotone chain, counter-clockwise).
   std::vector<Eigen::Vector2d> pts;
-  for (int b = 0; b < ny; ++b)
-    for (int a = 0; a < nx; ++a)
-      if (occ[size_t(b) * nx + a]) pts.emplace_back(a, b);  // already sorted by (y, x): sort by (x, y) below
-  std::sort(pts.begin(), pts.end(),
-            [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) { return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y()); });
+  for (int a = 0; a < nx; ++a)  // in (x, y) order, as the chain needs them
+    for (int b = 0; b < ny; ++b)
+      if (occ[size_t(b) * nx + a]) pts.emplace_back(a, b);
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
   };
@@ -321,10 +319,14 @@ GroundModel groundForHeights(const Map& map, const Indices& idx, const ZRef& zre
 }
 
 std::string groundQualityJson(const GroundQuality& q) {
-  nlohmann::json j = {{"tilt_deg", q.tiltDeg},       {"ground_share", q.groundShare},
-                      {"residual_rms", q.residualM}, {"footprint_share", q.footprintShare},
-                      {"steep_share", q.steepShare}, {"lowest_surface_steep_share", q.lowestSurfaceSteepShare},
-                      {"below_share", q.belowShare}, {"relief", q.reliefM},
+  nlohmann::json j = {{"tilt_deg", q.tiltDeg},
+                      {"ground_share", q.groundShare},
+                      {"residual_rms", q.residualM},
+                      {"footprint_share", q.footprintShare},
+                      {"steep_share", q.steepShare},
+                      {"lowest_surface_steep_share", q.lowestSurfaceSteepShare},
+                      {"below_share", q.belowShare},
+                      {"relief", q.reliefM},
                       {"outline_empty_share", q.outlineEmptyShare},
                       {"height_p99", q.heightP99M}};
   return j.dump();
