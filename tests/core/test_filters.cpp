@@ -106,6 +106,30 @@ TEST(StatisticalOutlierRemoval, MeanDistanceByHand) {
   EXPECT_EQ(statisticalOutlierRemoval(m, allIndices(m), {1, 3.0}).size(), 6u);
 }
 
+// The spacing rule by hand: seven points on a line 1 apart (x 0..6), one at x 11 and one at x 31. With k = 1 the
+// mean distances are 1 (seven times), 5 and 20; their median is 1. At 4 x the median both far points go, at 6 x
+// only the one 20 away, at 25 x none. Seed 001's rule at 1 sd (mean 32/9 = 3.56, sd 6.31: limit 9.86) keeps x 11.
+TEST(StatisticalOutlierRemoval, SpacingRuleByHand) {
+  const Map m = mapOf({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {5, 0, 0}, {6, 0, 0}, {11, 0, 0},
+                       {31, 0, 0}});
+  EXPECT_EQ(statisticalOutlierRemoval(m, allIndices(m), {1, 0.0, 4.0}), (Indices{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(statisticalOutlierRemoval(m, allIndices(m), {1, 0.0, 6.0}), (Indices{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(statisticalOutlierRemoval(m, allIndices(m), {1, 0.0, 25.0}).size(), 9u);
+  EXPECT_EQ(statisticalOutlierRemoval(m, allIndices(m), {1, 1.0}), (Indices{0, 1, 2, 3, 4, 5, 6, 7}));
+  // Points repeated more than k times (mean distance 0) do not pull the reference to 0: the median of the positive
+  // means (1, 1, 1, 1, 1, 1, 5, 20: the upper median 1) is taken, so the line stays and the two far points go.
+  Map d = m;
+  for (int r = 0; r < 20; ++r) d.points.emplace_back(0.f, 0.f, 0.f);
+  EXPECT_EQ(statisticalOutlierRemoval(d, allIndices(d), {1, 0.0, 4.0}).size(), d.size() - 2);
+  // Every point repeated: nothing is isolated, nothing goes.
+  const Map same = mapOf({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}});
+  EXPECT_EQ(statisticalOutlierRemoval(same, allIndices(same), {1, 0.0, 4.0}).size(), 3u);
+  EXPECT_THROW(statisticalOutlierRemoval(m, allIndices(m), {1, 0.0, -1.0}), Error);
+  EXPECT_THROW(statisticalOutlierRemoval(m, allIndices(m), {1, 0.0, NAN}), Error);
+  EXPECT_EQ(outlierRuleText({3, 0.0, 4.0}), "k 3, 4 x the median spacing");
+  EXPECT_EQ(outlierRuleText({6, 1.5}), "k 6, 1.5 sd");
+}
+
 TEST(StatisticalOutlierRemoval, Validation) {
   const Map m = mapOf({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
   EXPECT_THROW(statisticalOutlierRemoval(m, allIndices(m), {3, 1.0}), Error);  // k >= point count

@@ -169,6 +169,12 @@ TEST(Selection, RoutineJsonRoundTripsAndOldFormsLoad) {
   const SelectionRoutine b = selectionRoutineFromJson(selectionRoutineToJson(r), "t");
   EXPECT_EQ(b.outliers.k, 12);
   EXPECT_EQ(b.outliers.stdMultiplier, 1.5);
+  EXPECT_EQ(b.outliers.spacingMultiple, 0.0);
+  r.outliers = {3, 0.0, 4.5};
+  const SelectionRoutine sp = selectionRoutineFromJson(selectionRoutineToJson(r), "t");
+  EXPECT_EQ(sp.outliers.k, 3);
+  EXPECT_EQ(sp.outliers.spacingMultiple, 4.5);
+  r.outliers = {12, 1.5};
   EXPECT_EQ(selectionRoutineToJson(b), selectionRoutineToJson(r));
   EXPECT_EQ(b.euclidean.maxPoints, 900u);
   EXPECT_EQ(b.kmeans.seed, 99u);
@@ -178,6 +184,7 @@ TEST(Selection, RoutineJsonRoundTripsAndOldFormsLoad) {
   EXPECT_EQ(d.outliers.k, 0);  // files from before the outlier step ran without it
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"outliers_k\": -1}", "t"); }), ErrorKind::Input);
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"outliers_std\": -2}", "t"); }), ErrorKind::Input);
+  EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"outliers_spacing\": -1}", "t"); }), ErrorKind::Input);
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"clustering\": \"dbscan\"}", "t"); }), ErrorKind::Input);
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"k\": -3}", "t"); }), ErrorKind::Input);
   EXPECT_EQ(kindOf([] { selectionRoutineFromJson("{\"percentiles\": [120]}", "t"); }), ErrorKind::Input);

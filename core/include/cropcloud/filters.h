@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 
 #include "cropcloud/ground.h"
 #include "cropcloud/map.h"
@@ -42,12 +43,21 @@ Indices cropBox(const Map& map, const Indices& idx, const CropBoxParams& box);
 struct StatisticalOutlierParams {
   int k = 20;                 // neighbours per point (seed 001's SOR; the issue benchmarks k = 20)
   double stdMultiplier = 2.0;  // keep mean distance <= global mean + stdMultiplier * sd (seed 001: "standard range")
+  // > 0: keep mean distance <= spacingMultiple * the median of the points' mean distances (the scan's own spacing)
+  // instead; stdMultiplier is then unused. Only points isolated far beyond the spacing go, whatever the share of
+  // noise: seed 001's rule cuts the tail of even a clean scan (sd is small there) and keeps more strays the more
+  // there are (they inflate sd). See defaultPlantOutliers() for the measurements.
+  double spacingMultiple = 0;
 };
 // Statistical outlier removal (seed 001): for each point, the mean 3D distance to its k nearest neighbours (the
-// point itself excluded); the points whose mean is above mean + stdMultiplier * sd over the selection are dropped.
-// Returns the kept indices in selection order. Exact kNN on a uniform XY grid; parallel, thread-count independent.
+// point itself excluded); the points whose mean is above mean + stdMultiplier * sd over the selection (or above
+// spacingMultiple * the median of the positive means, when spacingMultiple > 0; nothing is dropped when every
+// mean is 0) are dropped. Returns the kept indices in selection order. Exact kNN on a uniform XY grid; parallel,
+// thread-count independent.
 Indices statisticalOutlierRemoval(const Map& map, const Indices& idx, const StatisticalOutlierParams& params = {},
                                   Progress& progress = noProgress());
+// "k 6, 1.5 sd" or "k 3, 4 x the median spacing": the rule in words, for messages.
+std::string outlierRuleText(const StatisticalOutlierParams& params);
 
 struct RadiusOutlierParams {
   double radiusM = 0.04;   // seed 004 Table II: noise radius 0.03-0.05 m

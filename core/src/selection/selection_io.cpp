@@ -72,6 +72,7 @@ std::string selectionRoutineToJson(const SelectionRoutine& r) {
   json j;
   j["outliers_k"] = r.outliers.k;
   j["outliers_std"] = r.outliers.stdMultiplier;
+  j["outliers_spacing"] = r.outliers.spacingMultiple;
   j["heights"] = r.heights;
   j["ground_method"] = r.groundMethod;
   j["clustering"] = clusteringName(r.clustering);
@@ -103,6 +104,9 @@ SelectionRoutine selectionRoutineFromJson(const std::string& text, const std::st
   r.outliers.k = static_cast<int>(outlierK);
   r.outliers.stdMultiplier = rd.num(j, "outliers_std", r.outliers.stdMultiplier);
   if (r.outliers.stdMultiplier < 0) rd.fail("'outliers_std' is negative");
+  // Absent in files from before the spacing rule: 0, seed 001's mean + sd rule they ran.
+  r.outliers.spacingMultiple = rd.num(j, "outliers_spacing", r.outliers.spacingMultiple);
+  if (r.outliers.spacingMultiple < 0) rd.fail("'outliers_spacing' is negative");
   r.heights = rd.flag(j, "heights", r.heights);
   r.groundMethod = rd.str(j, "ground_method");
   const std::string c = rd.str(j, "clustering");
