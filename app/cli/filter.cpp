@@ -74,7 +74,7 @@ void addFilter(CLI::App& app, Runner& run) {
   };
   CLI::Option* sor = step("--outliers", o->outliers,
                           "Statistical outlier removal: mean distance to K neighbours above the mean + SIGMA sd "
-                          "(seed 001), e.g. 20,2");
+                          "(seed 001), e.g. 20,2, or above M x its median (K,Mx: isolated strays only), e.g. 3,4x");
   CLI::Option* ror = step("--radius-outliers", o->radius,
                           "Radius outlier removal: fewer than N other points within R (seed 004), e.g. 0.04,15");
   CLI::Option* vox = step("--voxel", o->voxel, "Voxel grid: one centroid per S x S x S voxel (map units)");
@@ -101,7 +101,7 @@ void addFilter(CLI::App& app, Runner& run) {
       // Every option is parsed before the map is read, so a typo costs nothing.
       for (const auto& [opt, text] : steps) {
         if (opt == sor && parseOutlierOption(text, "--outliers").k == 0)
-          throwUsage("--outliers", "'" + text + "' switches the step off", "give K,SIGMA, e.g. 20,2");
+          throwUsage("--outliers", "'" + text + "' switches the step off", "give K,SIGMA or K,Mx, e.g. 20,2 or 3,4x");
         if (opt == ror) parseRadiusOutlierOption(text, "--radius-outliers");
         if (opt == vox) parseVoxel(text);
         if (opt == cls) parseClasses(text);

@@ -52,6 +52,13 @@ TEST(CliFilter, EachStepRemovesWhatTheConstructionSays) {
   EXPECT_EQ(pointsIn(d + "sor.laz"), 2500u);
   EXPECT_NEAR(topZ(d + "sor.laz"), 100.0, 1e-3);
   EXPECT_NE(slurpFile(d + "err.txt").find("removed 10 of 2510 points"), std::string::npos) << slurpFile(d + "err.txt");
+  // Spacing rule: the grid's mean distance to 3 neighbours is 2-2.3 cm (median 2 cm), a lifted point's over 22 cm,
+  // far above 4 x 2 cm.
+  ASSERT_EQ(runCli(d, "filter " + in + " " + d + "sp.las --outliers 3,4x", out), 0) << slurpFile(d + "err.txt");
+  EXPECT_EQ(pointsIn(d + "sp.las"), 2500u);
+  EXPECT_NEAR(topZ(d + "sp.las"), 100.0, 1e-3);
+  EXPECT_NE(slurpFile(d + "err.txt").find("statistical outliers 3,4x: removed 10 of 2510 points"), std::string::npos)
+      << slurpFile(d + "err.txt");
   // Radius: a grid corner has 7 others within 4.5 cm (2, 2, 2.8, 4, 4, 4.5, 4.5 cm), the lifted points none.
   ASSERT_EQ(runCli(d, "filter " + in + " " + d + "ror.las --radius-outliers 0.045,5", out), 0);
   EXPECT_EQ(pointsIn(d + "ror.las"), 2500u);
@@ -206,7 +213,8 @@ TEST(CliFilter, BadInputIsRefusedAndNothingIsWritten) {
   };
   for (const Case& c :
        {Case{"--outliers 5000,2", 1}, Case{"--outliers 20", 1}, Case{"--outliers none", 1}, Case{"--outliers 2.5,1", 1},
-        Case{"--outliers 20,-1", 1}, Case{"--radius-outliers 0,3", 1}, Case{"--radius-outliers nan,3", 1},
+        Case{"--outliers 20,-1", 1}, Case{"--outliers 3,0x", 1}, Case{"--outliers 3x", 1},
+        Case{"--outliers 3,-2x", 1}, Case{"--radius-outliers 0,3", 1}, Case{"--radius-outliers nan,3", 1},
         Case{"--voxel nan", 1}, Case{"--voxel 0", 1}, Case{"--crop 1,2,3", 1}, Case{"--crop 1,2,0,0", 1}, Case{"", 1},
         Case{"--crop 0,0,100,1,1,101", 3}, Case{"--radius-outliers 0.001,3", 3}}) {
     EXPECT_EQ(runCli(d, "filter " + in + " " + o + " " + c.args, out), c.code)
