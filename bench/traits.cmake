@@ -7,3 +7,7 @@ target_compile_definitions(bench_traits PRIVATE ${PCL_DEFINITIONS})
 if(EXISTS ${CMAKE_SOURCE_DIR}/core/src/filters/sources.cmake AND EXISTS ${CMAKE_SOURCE_DIR}/core/src/ground/ransac_plane.cpp)
   target_compile_definitions(bench_traits PRIVATE CC_HAVE_FILTERS)
 endif()
+# bench_plant_outliers: the single-plant pipeline's outlier step swept over rules and parameters (issue 14).
+add_executable(bench_plant_outliers ${CMAKE_CURRENT_LIST_DIR}/bench_plant_outliers.cpp)
+target_link_libraries(bench_plant_outliers PRIVATE cropcloud_core)
+target_include_directories(bench_plant_outliers PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/core/src)

@@ -1,9 +1,10 @@
-// cropcloud-cli plants MAP [--outliers K,SIGMA|none] [--tolerance 0.075] [--min-points 5] [--max-points N]
+// cropcloud-cli plants MAP [--outliers K,Mx|K,SIGMA|none] [--tolerance 0.075] [--min-points 5] [--max-points N]
 //   [--kmeans K] [--planting-distance D [--stem-peaks]] [--pot-height H] [--min-height H] [--ground METHOD]
 //   --table OUT.csv
 // Single plants (seeds 001, 003, 004) through the pipeline the GUI's Selection dock runs (plants.h): statistical
-// outlier removal (default 6,1.5), ground fitted on the points kept, canopy points above a height, Euclidean
-// clusters (or k-means with K plants when --kmeans is given: seed 001 split touching plants with K known),
+// outlier removal (default defaultPlantOutliers(), 3,4x: isolated points only), ground fitted on the points kept,
+// canopy points above a height, Euclidean clusters (or k-means with K plants when --kmeans is given: seed 001 split
+// touching plants with K known),
 // clusters spanning several nominal planting positions cut (seed 003, row direction = principal axis of the
 // canopy), then per-plant traits; plants are numbered along the rows, row after row (plantsAlongRows).
 // --stem-peaks: row crops with thin stems and spreading leaves (seed 004 maize) are found as XY density peaks at
@@ -24,7 +25,7 @@ namespace cc::cli {
 void addPlants(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("plants", "Detect single plants and measure height, crown width, area, volume");
   struct Opts {
-    std::string map, table, units, outliers = "6,1.5";
+    std::string map, table, units, outliers = formatOutlierOption(defaultPlantOutliers());
     GroundArgs ground{"auto"};
     double tolerance = 0.075, plantingDistance = 0, potHeight = 0, minHeight = -1;
     size_t minPoints = 5, maxPoints = 0;
@@ -34,8 +35,8 @@ void addPlants(CLI::App& app, Runner& run) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("MAP", o->map, "Point-cloud file")->required();
   cmd->add_option("--outliers", o->outliers,
-                  "Statistical outlier removal first: K neighbours, drop mean distances above mean + SIGMA sd "
-                  "(seed 001); none or 0 = off")
+                  "Outlier removal first: mean distance to K neighbours above M x its median (K,Mx: isolated "
+                  "strays only) or above mean + SIGMA sd (K,SIGMA: seed 001); none or 0 = off")
       ->capture_default_str();
   cmd->add_option("--tolerance", o->tolerance, "Euclidean cluster distance, m (seed 003: 0.075)")
       ->capture_default_str();
@@ -72,7 +73,7 @@ void addPlants(CLI::App& app, Runner& run) {
                                      std::to_string(m.size()) + " points", "give a smaller K or --outliers none");
       const Indices kept = removePlantOutliers(m, allIndices(m), outliers, progress);
       if (outliers.k > 0)
-        std::cerr << "outliers (k " << outliers.k << ", " << outliers.stdMultiplier << " sd): removed "
+        std::cerr << "outliers (" << outlierRuleText(outliers) << "): removed "
                   << m.size() - kept.size() << " of " << m.size() << " points\n";
       const GroundModel g = groundForHeights(m, o->ground, "plant heights", progress, kept);
       PlantDetectionParams pp;

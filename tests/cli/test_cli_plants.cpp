@@ -5,7 +5,9 @@
 // parameters exit 1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -91,7 +93,7 @@ TEST(CliPlants, NoisyPottedPlantWithTheDefaultsIsOnePlantWithinOneCentimetre) {
     cc::writeMap(pot.map, d + "pot.las");
     ASSERT_EQ(runCli(d, "plants " + d + "pot.las --table " + d + "plants.csv", out), 0) << slurpFile(d + "err.txt");
     const std::string err = slurpFile(d + "err.txt");
-    EXPECT_NE(err.find("outliers (k 6, 1.5 sd): removed"), std::string::npos) << err;
+    EXPECT_NE(err.find("outliers (k 3, 4 x the median spacing): removed"), std::string::npos) << err;
     const cc::CsvTable t = cc::readCsvTable(d + "plants.csv");
     ASSERT_EQ(t.rows.size(), 1u) << "seed " << seed;
     // Within 1 cm of the highest generated point (the outliers above it gone, its top kept; see test_plants.cpp).
@@ -102,6 +104,36 @@ TEST(CliPlants, NoisyPottedPlantWithTheDefaultsIsOnePlantWithinOneCentimetre) {
     EXPECT_EQ(slurpFile(d + "err.txt").find("outliers (k"), std::string::npos);
     EXPECT_NE(slurpFile(d + "raw.csv"), slurpFile(d + "plants.csv"));
   }
+}
+
+// The real cos lettuce (no soil) above a z-ref at its lowest point: with the default outlier step as high as with
+// every point (its highest points are leaf tips, not strays; core test PlantsReal checks them by hand); seed 001's
+// rule, still available as --outliers 6,1.5, reads it more than 3 % short.
+TEST(CliPlantsReal, CosLettuceHeightKeepsItsLeafTips) {
+  CC_REQUIRE_SHARED(dir, "real/lettuce-cos");
+  const std::string d = cc::test::scratchDir("cli_plants_lettuce_real") + "/";
+  const cc::Map m = cc::readMap(dir + "/pc-plant.pcd");
+  double zLow = INFINITY;
+  for (const auto& p : m.points) zLow = std::min(zLow, m.toOriginal(p).z());
+  char zref[64];
+  std::snprintf(zref, sizeof zref, "%.9g", zLow);
+  std::string out;
+  auto height = [&](const std::string& outliers) {
+    const std::string args = "plants " + dir + "/pc-plant.pcd --zref " + zref + outliers + " --table " + d + "p.csv";
+    EXPECT_EQ(runCli(d, args, out), 0) << args << ": " << slurpFile(d + "err.txt");
+    const cc::CsvTable t = cc::readCsvTable(d + "p.csv");
+    double best = 0, points = 0;
+    for (const auto& r : t.rows)
+      if (std::stod(r[t.column("n_points")]) > points)
+        points = std::stod(r[t.column("n_points")]), best = std::stod(r[t.column("height")]);
+    return best;
+  };
+  const double all = height(" --outliers none");
+  ASSERT_GT(all, 0.15);
+  EXPECT_NEAR(height(""), all, 0.005 * all);
+  EXPECT_NE(slurpFile(d + "err.txt").find("outliers (k 3, 4 x the median spacing)"), std::string::npos);
+  EXPECT_LT(height(" --outliers 6,1.5"), 0.97 * all);
+  EXPECT_NE(slurpFile(d + "err.txt").find("outliers (k 6, 1.5 sd)"), std::string::npos);
 }
 
 TEST(CliPlants, ToleranceBelowThePointSpacingIsNoted) {
@@ -122,7 +154,7 @@ TEST(CliPlants, BadParametersAreUsageErrors) {
   const std::string base = "plants " + d + "pots.las --table " + d + "p.csv ";
   for (const char* bad : {"--tolerance 0", "--tolerance nan", "--kmeans -2", "--pot-height inf", "--min-height nan",
                           "--planting-distance -1", "--stem-peaks", "--kmeans 100000", "--outliers 20",
-                          "--outliers 20,x", "--outliers 0.5,2", "--outliers 4000,2"}) {
+                          "--outliers 20,x", "--outliers 0.5,2", "--outliers 4000,2", "--outliers 3,0x"}) {
     EXPECT_EQ(runCli(d, base + bad, out), 1) << bad << ": " << slurpFile(d + "err.txt");
     EXPECT_FALSE(slurpFile(d + "err.txt").empty()) << bad;
   }

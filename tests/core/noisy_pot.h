@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "cropcloud/synth.h"
 
@@ -18,13 +19,16 @@ struct NoisyPot {
                              //   the outliers): what an estimator taking the highest point can at best recover
   double jitterM = 0;        // sd of the jitter (vertical)
   double crownWidthM = 0;
+  std::vector<uint8_t> kind;  // per point: kFloor, kPlant (the pot and its plant) or kStray (a scattered outlier)
 };
+enum : uint8_t { kFloor = 0, kPlant = 1, kStray = 2 };
 
 // One potted lettuce (jitter sd jitterM vertically, 0.3 of it horizontally; < 0: 1 % of the plant's size, its
 // larger extent with the pot) on a 1.5 m square of
 // floor (the generator's own floor, continued at its density); then 1 % of the points scattered uniformly in the
-// scene's box widened by 10 cm and raised 20 cm above the plant (sensor outliers: mixed pixels, dust, multipath).
-inline NoisyPot noisyPot(uint64_t seed, double jitterM) {
+// scene's box widened by 10 cm and raised 20 cm above the plant (sensor outliers: mixed pixels, dust, multipath);
+// strayPercent 0: a clean scan, jitter only.
+inline NoisyPot noisyPot(uint64_t seed, double jitterM, int strayPercent = 1) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> gauss(0, 1);
@@ -44,6 +48,7 @@ inline NoisyPot noisyPot(uint64_t seed, double jitterM) {
   out.jitterM = p.common.noiseM;
   out.map.offset = scene.map.offset;
   out.map.points = scene.map.points;
+  for (uint8_t g : scene.isGround) out.kind.push_back(g ? kFloor : kPlant);
   double top = -INFINITY;
   for (size_t i = 0; i < scene.map.size(); ++i)
     if (!scene.isGround[i]) top = std::max(top, double(scene.map.points[i].z()));
@@ -63,14 +68,17 @@ inline NoisyPot noisyPot(uint64_t seed, double jitterM) {
     if (x >= glo.x() && x <= ghi.x() && y >= glo.y() && y <= ghi.y()) continue;  // the generator's floor
     out.map.points.emplace_back(float(x + 0.3 * s * gauss(rng)), float(y + 0.3 * s * gauss(rng)),
                                 float(floorZ + s * gauss(rng)));
+    out.kind.push_back(kFloor);
   }
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
   for (const auto& q : out.map.points) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   lo -= Eigen::Vector3f(0.1f, 0.1f, 0.f), hi += Eigen::Vector3f(0.1f, 0.1f, 0.2f);
-  const size_t outliers = out.map.size() / 100;
-  for (size_t k = 0; k < outliers; ++k)
+  const size_t outliers = out.map.size() * size_t(strayPercent) / 100;
+  for (size_t k = 0; k < outliers; ++k) {
     out.map.points.emplace_back(lo.x() + float(u(rng)) * (hi.x() - lo.x()), lo.y() + float(u(rng)) * (hi.y() - lo.y()),
                                 lo.z() + float(u(rng)) * (hi.z() - lo.z()));
+    out.kind.push_back(kStray);
+  }
   return out;
 }
 

@@ -1,14 +1,17 @@
 // The single-plant pipeline (cropcloud/plants.h) as `cropcloud-cli plants` runs it with its defaults, on generated
 // potted plants (one pot of seed 001's lettuce scene on a floor: random seeds, point counts, plant and pot sizes;
 // seeds other than those the defaults were chosen on) with 1 % of the points scattered around the scene as
-// outliers, at three jitters. Truth from the generator (core/noisy_pot.h). Also the outlier step's switch, the
-// warning for a tolerance below the point spacing, and the spacing measure by hand.
+// outliers, at three jitters, and the same pots clean; the real cos lettuce when ../shared/data/real is there.
+// Truth from the generator (core/noisy_pot.h) or computed here by brute force. Also the outlier step's switch,
+// the warning for a tolerance below the point spacing, and the spacing measure by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/noisy_pot.h"
 #include "cropcloud/ground.h"
+#include "cropcloud/io.h"
 #include "cropcloud/plants.h"
 #include "cropcloud/synth.h"
 #include "test_util.h"
@@ -16,11 +19,23 @@
 namespace cc {
 namespace {
 
-// `cropcloud-cli plants MAP` with its defaults: outliers 6,1.5, auto ground on the kept points, Euclidean 0.075.
+// `cropcloud-cli plants MAP` with its defaults: outliers defaultPlantOutliers() (k 3, 4 x the median spacing),
+// auto ground on the kept points, Euclidean 0.075.
 PlantDetection plantsWithDefaults(const Map& m, const StatisticalOutlierParams& outliers = defaultPlantOutliers()) {
   const Indices kept = removePlantOutliers(m, allIndices(m), outliers);
   const GroundModel g = fitGroundByName(m, kept, "auto");
   return detectPlants(m, kept, g, PlantDetectionParams{});
+}
+
+struct KeptShares {
+  double floor = 0, plant = 0, stray = 0;  // share of each kind of point the outlier step keeps
+};
+KeptShares keptShares(const test::NoisyPot& pot, const Indices& kept) {
+  double n[3] = {0, 0, 0}, k[3] = {0, 0, 0};
+  for (uint8_t c : pot.kind) ++n[c];
+  for (uint32_t i : kept) ++k[pot.kind[i]];
+  return {k[test::kFloor] / n[test::kFloor], k[test::kPlant] / n[test::kPlant],
+          n[test::kStray] > 0 ? k[test::kStray] / n[test::kStray] : 0.0};
 }
 
 // One plant, as high as its highest generated point within 1 cm (no outlier left above it, its top kept), and
@@ -31,10 +46,33 @@ TEST(Plants, NoisyPottedPlantsGiveOnePlantWithinOneCentimetre) {
     for (uint64_t seed = 41; seed <= 46; ++seed) {
       const test::NoisyPot pot = test::noisyPot(seed, jitter);
       const PlantDetection d = plantsWithDefaults(pot.map);
+      // The strays go, the floor the ground is fitted on stays.
+      const KeptShares kept = keptShares(pot, removePlantOutliers(pot.map, allIndices(pot.map), defaultPlantOutliers()));
+      EXPECT_GT(kept.floor, 0.99) << "seed " << seed << " jitter " << pot.jitterM;
+      EXPECT_GT(kept.plant, 0.99) << "seed " << seed << " jitter " << pot.jitterM;
+      EXPECT_LT(kept.stray, 0.15) << "seed " << seed << " jitter " << pot.jitterM;
       ASSERT_EQ(d.traits.size(), 1u) << "seed " << seed << " jitter " << pot.jitterM;
       EXPECT_NEAR(d.traits[0].heightM, pot.pointsHeightM, 0.01) << "seed " << seed << " jitter " << pot.jitterM;
       EXPECT_NEAR(d.traits[0].heightM, pot.heightM, 0.01 + 3 * pot.jitterM) << "seed " << seed;
       EXPECT_NEAR(d.traits[0].crownWidthM, pot.crownWidthM, 0.02) << "seed " << seed << " jitter " << pot.jitterM;
+    }
+}
+
+// Clean scans (jitter only, no strays; seeds not swept for the default): the step keeps the soil the ground is
+// fitted on and the plant's top. Seed 001's rule, mean + 1.5 sd of 6 neighbours, drops the tail of the floor's
+// distances even there (sd is small on clean data): about a tenth of the floor.
+TEST(Plants, CleanPottedPlantsKeepTheirSoil) {
+  for (double jitter : {0.004, 0.001})
+    for (uint64_t seed = 61; seed <= 63; ++seed) {
+      const test::NoisyPot pot = test::noisyPot(seed, jitter, 0);
+      const KeptShares kept = keptShares(pot, removePlantOutliers(pot.map, allIndices(pot.map), defaultPlantOutliers()));
+      EXPECT_GT(kept.floor, 0.98) << "seed " << seed << " jitter " << jitter;
+      EXPECT_GT(kept.plant, 0.98) << "seed " << seed << " jitter " << jitter;
+      const KeptShares seed001 = keptShares(pot, removePlantOutliers(pot.map, allIndices(pot.map), {6, 1.5}));
+      EXPECT_LT(seed001.floor, 0.95) << "seed " << seed << " jitter " << jitter;
+      const PlantDetection d = plantsWithDefaults(pot.map);
+      ASSERT_EQ(d.traits.size(), 1u) << "seed " << seed << " jitter " << jitter;
+      EXPECT_NEAR(d.traits[0].heightM, pot.pointsHeightM, 0.005) << "seed " << seed << " jitter " << jitter;
     }
 }
 
@@ -136,6 +174,43 @@ TEST(Plants, Validation) {
   p.kmeansSeedings = 0;
   EXPECT_EQ(test::errorKindOf([&] { detectPlants(pot.map, allIndices(pot.map), g, p); }), ErrorKind::Usage);
   EXPECT_EQ(test::errorKindOf([&] { removePlantOutliers(pot.map, {1, 2, 3}, {20, 2.0}); }), ErrorKind::Usage);
+}
+
+// The real cos lettuce (lettuce-cos: one field plant, segmented, no soil) above a level z-ref at its lowest
+// point: its height is that of its highest point that is not a stray, within 1 %. A stray here: fewer than 3 other
+// points within 5 mm (the scan's median spacing is about 1 mm), counted by brute force. Seed 001's rule (k 6,
+// 1.5 sd) reads it 4.6 % short: the sparsely sampled leaf tips of its upper centimetre go.
+TEST(PlantsReal, CosLettuceKeepsItsLeafTips) {
+  CC_REQUIRE_SHARED(dir, "real/lettuce-cos");
+  const Map m = readMap(dir + "/pc-plant.pcd");
+  Indices byZ = allIndices(m);
+  std::sort(byZ.begin(), byZ.end(), [&](uint32_t a, uint32_t b) { return m.points[a].z() > m.points[b].z(); });
+  const double zLow = m.points[byZ.back()].z();
+  double zTop = NAN;
+  for (uint32_t i : byZ) {
+    int near = 0;
+    for (const Eigen::Vector3f& q : m.points) near += (q - m.points[i]).squaredNorm() <= 0.005f * 0.005f;
+    if (near - 1 >= 3) {
+      zTop = m.points[i].z();
+      break;
+    }
+  }
+  ASSERT_TRUE(std::isfinite(zTop));
+  const double truth = zTop - zLow;
+  ASSERT_GT(truth, 0.15);  // the file's README: z 0.039..0.239 m
+  const GroundModel g = groundFromLevel(m, allIndices(m), zLow);
+  auto largestHeight = [&](const StatisticalOutlierParams& outliers) {
+    const Indices kept = removePlantOutliers(m, allIndices(m), outliers);
+    const PlantDetection d = detectPlants(m, kept, g, PlantDetectionParams{});
+    size_t big = 0;
+    for (size_t k = 1; k < d.traits.size(); ++k)
+      if (d.traits[k].points > d.traits[big].points) big = k;
+    EXPECT_GT(double(d.traits.at(big).points), 0.9 * double(d.canopyPoints));
+    return d.traits[big].heightM;
+  };
+  EXPECT_GT(removePlantOutliers(m, allIndices(m), defaultPlantOutliers()).size(), 0.99 * double(m.size()));
+  EXPECT_NEAR(largestHeight(defaultPlantOutliers()), truth, 0.01 * truth);
+  EXPECT_LT(largestHeight({6, 1.5}), 0.97 * truth);
 }
 
 }  // namespace

@@ -133,8 +133,8 @@ void RealDataTest::feetMapsAreLabelledInFeet() {
     // The length boxes of the other docks too (selection tolerance and pot height, plot sizes, band width).
     int lengths = 0;
     for (const QDoubleSpinBox* b : w->window->findChildren<QDoubleSpinBox*>()) {
-      // Not lengths: angles, and the outlier step's standard deviations.
-      if (b->suffix().isEmpty() || b->suffix().contains("°") || b->suffix() == " sd") continue;
+      // Not lengths: angles (the outlier step's multiplier has no suffix: its rule box says what it multiplies).
+      if (b->suffix().isEmpty() || b->suffix().contains("°")) continue;
       QVERIFY2(b->suffix() == " " + c.unit, qPrintable(c.file + ": a box says '" + b->suffix() + "'"));
       ++lengths;
     }

@@ -226,7 +226,8 @@ void SelectionTest::percentilesMatchHandComputation() {
   // The hand computation takes every point of the box: the outlier step (on by default) off first.
   QVERIFY(panel->removeOutliers()->isChecked());
   QCOMPARE(panel->outlierK()->value(), defaultPlantOutliers().k);
-  QCOMPARE(panel->outlierSigma()->value(), defaultPlantOutliers().stdMultiplier);
+  QCOMPARE(panel->outlierSigma()->value(), defaultPlantOutliers().spacingMultiple);
+  QVERIFY(panel->outlierRule()->currentData().toBool());  // the median-spacing rule, as the core's default
   panel->removeOutliers()->setChecked(false);
   QTest::mouseClick(panel->heightsButton(), Qt::LeftButton);
   ui::SelectionResults* results = w.selection()->results();
@@ -249,7 +250,7 @@ void SelectionTest::percentilesMatchHandComputation() {
              qPrintable(QString("p%1: %2 vs %3").arg(p).arg(t->value(0, c)).arg(percentileBySort(h, p))));
   }
   // On again (as `cropcloud-cli plants` runs it): the box's points less exactly those the core's statistical
-  // outlier removal (pinned against all-pairs k nearest distances elsewhere) drops with k 6 and 1.5 sd.
+  // outlier removal (pinned against all-pairs k nearest distances elsewhere) drops with its default rule.
   panel->removeOutliers()->setChecked(true);
   QTest::mouseClick(panel->heightsButton(), Qt::LeftButton);
   QVERIFY2(waitUntil(*w_, [&] { return results->result(0) && results->result(0)->outliersRemoved > 0; }),
@@ -267,6 +268,8 @@ void SelectionTest::percentilesMatchHandComputation() {
   }
   QCOMPARE(r->points, statisticalOutlierRemoval(m, inBox, defaultPlantOutliers()));
   QCOMPARE(w.model()->project().selections[0].routine.outliers.k, defaultPlantOutliers().k);
+  QCOMPARE(w.model()->project().selections[0].routine.outliers.spacingMultiple,
+           defaultPlantOutliers().spacingMultiple);
   QCOMPARE(t->value(0, t->column("Points")), double(r->points.size()));
 }
 

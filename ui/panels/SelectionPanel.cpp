@@ -48,9 +48,11 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   const StatisticalOutlierParams od = defaultPlantOutliers();
   outliers_ = new QCheckBox(tr("Remove first"), this);
   outliers_->setChecked(true);
-  outliers_->setToolTip(tr("Statistical outlier removal before every other step (seed 001): drops points whose mean "
-                           "distance to their k nearest neighbours is above the mean + sigma standard deviations; "
-                           "scattered noise otherwise chains the floor to the plants"));
+  outliers_->setToolTip(tr("Outlier removal before every other step (seed 001): drops points whose mean distance to "
+                           "their k nearest neighbours is above a multiple of the scan's median of it (isolated "
+                           "strays; the default, as cropcloud-cli plants) or above the mean + sigma standard "
+                           "deviations (seed 001's rule, which also thins clean soil and leaf tips); scattered noise "
+                           "otherwise chains the floor to the plants"));
   outlierK_ = new QSpinBox(this);
   outlierK_->setRange(1, 1000);
   outlierK_->setValue(od.k);
@@ -59,8 +61,10 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   outlierSigma_->setRange(0, 100);
   outlierSigma_->setDecimals(2);
   outlierSigma_->setSingleStep(0.5);
-  outlierSigma_->setValue(od.stdMultiplier);
-  outlierSigma_->setSuffix(tr(" sd"));
+  outlierRule_ = new QComboBox(this);
+  outlierRule_->addItem(tr("x median spacing"), true);
+  outlierRule_->addItem(tr("sd above mean"), false);
+  setOutlierRule(od);
   ground_ = new QComboBox(this);
   ground_->addItem(tr("z-ref of the project"), QString());
   for (const std::string& m : groundMethodNames()) ground_->addItem(QString::fromStdString(m), QString::fromStdString(m));
@@ -107,6 +111,7 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   ob->addWidget(outliers_);
   ob->addWidget(outlierK_);
   ob->addWidget(outlierSigma_);
+  ob->addWidget(outlierRule_);
   f->addRow(tr("Outliers"), ob);
   f->addRow(tr("Ground"), ground_);
   f->addRow(tr("Pot height"), potHeight_);
@@ -138,6 +143,7 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   connect(outliers_, &QCheckBox::toggled, this, [this](bool on) {
     outlierK_->setEnabled(on);
     outlierSigma_->setEnabled(on);
+    outlierRule_->setEnabled(on);
   });
   connect(fit_, &QPushButton::clicked, this, [this] { runStep("ground"); });
   connect(heights_, &QPushButton::clicked, this, [this] { runStep("heights"); });
@@ -177,13 +183,20 @@ void SelectionPanel::refreshList() {
   refreshSummary();
 }
 
+void SelectionPanel::setOutlierRule(const StatisticalOutlierParams& p) {
+  outlierK_->setValue(p.k);
+  const bool spacing = p.spacingMultiple > 0;
+  outlierRule_->setCurrentIndex(outlierRule_->findData(spacing));
+  outlierSigma_->setValue(spacing ? p.spacingMultiple : p.stdMultiplier);
+}
+
 void SelectionPanel::showRoutine() {
   const int i = model_->selectedSelection();
   if (i < 0) return;
   const SelectionRoutine& r = model_->project().selections.at(i).routine;
   if (!r.any()) return;  // a fresh selection keeps the parameters last used, so a series is quick to analyse
   outliers_->setChecked(r.outliers.k > 0);
-  if (r.outliers.k > 0) outlierK_->setValue(r.outliers.k), outlierSigma_->setValue(r.outliers.stdMultiplier);
+  if (r.outliers.k > 0) setOutlierRule(r.outliers);
   ground_->setCurrentIndex(std::max(0, ground_->findData(QString::fromStdString(r.groundMethod))));
   potHeight_->setValue(r.potHeightM);
   if (r.clustering != SelectionClustering::None) method_->setCurrentIndex(method_->findData(int(r.clustering)));
@@ -223,7 +236,11 @@ void SelectionPanel::refreshSummary() {
 
 SelectionRoutine SelectionPanel::editedRoutine() const {
   SelectionRoutine r;
-  if (outliers_->isChecked()) r.outliers = {outlierK_->value(), outlierSigma_->value()};
+  if (outliers_->isChecked()) {
+    r.outliers = {outlierK_->value(), 0.0, 0.0};
+    (outlierRule_->currentData().toBool() ? r.outliers.spacingMultiple : r.outliers.stdMultiplier) =
+        outlierSigma_->value();
+  }
   r.groundMethod = ground_->currentData().toString().toStdString();
   r.potHeightM = potHeight_->value();
   r.euclidean.toleranceM = tolerance_->value();

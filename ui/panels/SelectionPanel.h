@@ -26,7 +26,8 @@ class SelectionPanel : public QWidget {
   QListWidget* list() const { return list_; }
   QCheckBox* removeOutliers() const { return outliers_; }
   QSpinBox* outlierK() const { return outlierK_; }
-  QDoubleSpinBox* outlierSigma() const { return outlierSigma_; }
+  QDoubleSpinBox* outlierSigma() const { return outlierSigma_; }  // the multiplier of either rule
+  QComboBox* outlierRule() const { return outlierRule_; }  // data true: x median spacing, false: sd above mean
   QComboBox* groundMethod() const { return ground_; }
   QComboBox* clustering() const { return method_; }
   QDoubleSpinBox* tolerance() const { return tolerance_; }
@@ -43,6 +44,7 @@ class SelectionPanel : public QWidget {
  private:
   void refreshList();
   void showRoutine();
+  void setOutlierRule(const cc::StatisticalOutlierParams& p);  // k, multiplier and rule boxes
   void refreshSummary();
   void runStep(const QString& what);
   void rename(int row, const QString& name);
@@ -50,7 +52,7 @@ class SelectionPanel : public QWidget {
   SelectionResults* results_;
   QListWidget* list_;
   QLabel* summary_;
-  QComboBox *ground_, *method_;
+  QComboBox *ground_, *method_, *outlierRule_;
   QDoubleSpinBox *tolerance_, *minHeight_, *potHeight_, *outlierSigma_;
   QSpinBox *minPoints_, *maxPoints_, *k_, *outlierK_;
   QCheckBox *volume_, *outliers_;

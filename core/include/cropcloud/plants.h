@@ -18,13 +18,25 @@
 
 namespace cc {
 
-// The outlier step's defaults, k = 6 neighbours and 1.5 sd, chosen on generated scenes: on 90 potted plants with
-// 1 % of the points scattered around them (seeds 1-40, jitter 1 mm, 4 mm or 1 % of the plant's size) `plants`
-// finds the one plant every time, as high as its highest generated point within 8 mm and as wide within 2 cm
-// (k 20 at 2 sd: 12 of 30 off, scattered points 1-2 cm above the top surviving; k 20 at 1 sd: none off, but it
-// strips the thin stems of seed 004's maize: 79 % of the plants found instead of 99 %). With 6 and 1.5 the
-// maize rows keep 95-98 % (98-99 % without the step) and the cabbage strip all of its plants.
-inline StatisticalOutlierParams defaultPlantOutliers() { return {6, 1.5}; }
+// The outlier step's default: drop a point when its mean distance to its 3 nearest neighbours is more than 4 times
+// the scan's median of the same (an isolated stray), not seed 001's mean + 1.5 sd of 6 neighbours. Measured with
+// bench_plant_outliers (issue 14; generated seeds 1-10, not the tests' seeds; "all" = at least 99.95 %):
+// - noisy potted plants (1 % of the points scattered around, jitter 4 mm, 1 mm, 1 % of the plant; 30 scenes): one
+//   plant every time, height within 1.5 mm of the highest generated point, width within 1.3 cm, 92-100 % of the
+//   strays removed, all floor points kept (6,1.5 sd did as well here: the strays inflate sd);
+// - the same pots without strays: all floor points kept (6,1.5 sd: as few as 90 %, the "tail" of a clean floor,
+//   sd being small on clean data; 20,2 sd: 98 %, but heights up to 2.1 cm high on the noisy pots);
+// - seed 004's maize rows (1 cm noise, seeds 1-3): all ground and plant points kept, 94 % of the stems found, as
+//   without the step (6,1.5 sd: as few as 94 % of the ground and 90 % of the plant points, 91.5 % of the stems);
+// - seed 003's cabbage strip (seed 7, planting distance 0.4): all 113 plants found and no point removed, as without
+//   the step (6,1.5 sd: 7.6 % of the points removed, 147 plants reported instead of 137);
+// - the real cos lettuce (lettuce-cos): 99.8 % kept and its highest point with it, 199.3 mm above its lowest point
+//   (6,1.5 sd: 94.6 % kept, 190.2 mm: the sparsely sampled leaf tips of its upper centimetre, 1.5-2 mm from 3
+//   others but 4-6 mm from 6, went; 6 neighbours at 4 x: 198.5 mm, at 3 x: 190.2 mm); the real potted maize
+//   scans and the field maize TLS keep 99.9-100 % and their tops (6,1.5 sd: 93 %).
+// Larger multiples keep more strays near the plant (k 6 at 6 x: up to 1.9 cm high, 2.9 cm wide on the noisy pots).
+// A clump of 4 or more strays within a few spacings of each other survives: scattered noise rarely forms one.
+inline StatisticalOutlierParams defaultPlantOutliers() { return {3, 0.0, 4.0}; }
 
 // The points of idx the outlier step keeps, in idx order: all of them when params.k == 0 (the step switched off).
 // Throws what statisticalOutlierRemoval throws (k not below the point count, a bad multiplier, NaN).
