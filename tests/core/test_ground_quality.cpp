@@ -133,7 +133,15 @@ TEST(GroundQuality, TheOutlineEmptyShareIsTheHoleInTheScan) {
   const GroundQuality q = assessGround(h, allIndices(h), gh);
   // The cells cut by the hole's edges hold points: the count is a little under 36 %.
   EXPECT_NEAR(q.outlineEmptyShare, 0.36, 0.04);
-  EXPECT_NE(q.problem.find("outline holds no point"), std::string::npos) << q.problem;
+  // The soil around the hole is flat (a pond, a scanner's shadows): soil, not refused.
+  EXPECT_EQ(q.problem, "");
+  // Its density falling 100-fold across the square (a terrestrial scanner at one corner): the same share.
+  std::vector<Eigen::Vector3d> falling;
+  for (const Eigen::Vector3d& p : holed)
+    if (std::uniform_real_distribution<double>(0, 1)(rng) < 1 / (1 + 0.99 * p.squaredNorm())) falling.push_back(p);
+  const Map fm = mapFromOriginal(falling);
+  const GroundModel gm = fitGroundByName(fm, allIndices(fm), "ransac-plane");
+  EXPECT_NEAR(assessGround(fm, allIndices(fm), gm).outlineEmptyShare, 0.36, 0.06);
 }
 
 TEST(GroundQuality, AZRefGivesASoilFreeScanItsHeightInAnyUnit) {
@@ -231,6 +239,60 @@ TEST(GroundQualityReal, SegmentedPlantScansAreRefusedAndAirborneTerrainAccepted)
     const Map m = readMap(real + "/" + f);
     const GroundQuality q = assessGround(m, allIndices(m), fitGroundByName(m, allIndices(m), "local"));
     EXPECT_TRUE(q.problem.empty()) << f << ": " << q.problem;
+  }
+}
+
+}  // namespace
+}  // namespace cc
+
+namespace cc {
+namespace {
+
+// A terrestrial scanner on one station 1.5 m up in a maize field (rows 0.75 m apart, a plant every 0.2 m, each an
+// opaque column of foliage 8 cm in radius up to 1.2 m): rays on an even angular grid, each ray's point where it first
+// hits soil or a plant. The soil is sampled every few mm at the tripod and every 10-20 cm at 8 m, and the plants'
+// shadows leave most of the outline without a point; the soil is flat at z = 0.
+Map singleStationMaizeScan(uint64_t seed) {
+  std::mt19937_64 e(seed);
+  std::normal_distribution<double> N(0, 1);
+  const double R = 8, H = 1.2, rad = 0.08, sz = 1.5, step = 0.004;
+  std::vector<Eigen::Vector2d> plants;
+  for (double x = -R + 0.3; x < R; x += 0.75)
+    for (double y = -R; y < R; y += 0.2) plants.emplace_back(x + 0.02 * N(e), y + 0.03 * N(e));
+  std::vector<Eigen::Vector3d> pts;
+  for (double el = -M_PI / 2 + 0.05; el < -0.05; el += step)
+    for (double az = 0; az < 2 * M_PI; az += step / std::cos(el)) {
+      const double dx = std::cos(el) * std::cos(az), dy = std::cos(el) * std::sin(az), dz = std::sin(el);
+      const double ground = -sz / dz, hn = std::hypot(dx, dy);
+      if (ground * hn > R) continue;
+      double t = ground;
+      for (const Eigen::Vector2d& p : plants) {
+        const double along = (p.x() * dx + p.y() * dy) / hn, perp = std::abs(-p.x() * dy + p.y() * dx) / hn;
+        if (along <= 0 || along > ground * hn || perp >= rad) continue;
+        const double s = (along - std::sqrt(rad * rad - perp * perp)) / hn, z = sz + s * dz;
+        if (z >= 0 && z <= H && s < t) t = s;
+      }
+      pts.emplace_back(600000 + t * dx, 4000000 + t * dy, 200 + sz + t * dz + 0.004 * N(e));
+    }
+  return mapFromOriginal(pts);
+}
+
+// Shadows are not a scan without soil: the single-station scan's soil is accepted by every model that finds it, and
+// heights over it are the plants' (the generator's 1.2 m columns) within 3 %; its ground points are soil.
+TEST(GroundQuality, ASingleStationTerrestrialScanWithShadowsIsSoil) {
+  const Map m = singleStationMaizeScan(5);
+  for (const char* method : {"local", "auto"}) {
+    SCOPED_TRACE(method);
+    const GroundModel g = fitGroundByName(m, allIndices(m), method);
+    const GroundQuality q = assessGround(m, allIndices(m), g);
+    EXPECT_EQ(q.problem, "") << "outline empty " << q.outlineEmptyShare << ", relief " << q.reliefM;
+    EXPECT_GT(q.outlineEmptyShare, 0.25) << "the shadows leave the outline empty: the case this test is for";
+    size_t offSoil = 0, ground = 0;
+    for (size_t i = 0; i < m.size(); ++i)
+      if (g.isGround[i]) ++ground, offSoil += m.points[i].z() + m.offset.z() - 200 > 0.03;
+    EXPECT_GT(ground, 1000u);
+    EXPECT_LT(double(offSoil), 0.01 * double(ground));
+    EXPECT_NEAR(q.heightP99M, 1.2, 0.036);
   }
 }
 

@@ -32,11 +32,12 @@ struct GroundQuality {
   // at any density and noise, 0 on the real ALS files); the lower surfaces of leaves and crowns of a scan without
   // soil do (9-33 %).
   double lowestSurfaceSteepShare = 0;
-  // Whether the scan has a soil surface around its plants, whatever the model: the share of the cells of its outline
-  // (the convex hull of the cells of 8 point spacings that hold points) that hold no point. Soil fills the gaps
-  // between and around the plants (at most 0.3 % empty on the synthetic fields, 12 % on the real ALS tiles, whose
-  // water and other unsampled patches hold no point); the leaves of a segmented plant leave much of their outline
-  // empty (19-76 % on generated maize plants, 36 % or more on all but one in 120).
+  // Whether the scan has a soil surface around its plants, whatever the model: the share of its outline (the convex
+  // hull of 16 x 16 blocks holding points) that holds no point, each block read on cells of 8 of its own point
+  // spacings. Soil fills the gaps between and around the plants (at most 0.3 % empty on the synthetic fields, 14 %
+  // on the real ALS tiles, whose water and other unsampled patches hold no point); the leaves of a segmented plant
+  // leave much of their outline empty (32-75 % on 120 generated maize plants), and so do the shadows of a terrestrial
+  // scan from one station (80 % on a generated maize field, whose soil is flat: see minEmptyOutlineRelief).
   double outlineEmptyShare = 0;
   // The verdict: empty when the model can be the soil under the plants, else what is wrong with it.
   std::string problem;
@@ -52,7 +53,11 @@ struct GroundSanityParams {
                                    // <= 1.7 %, real ALS 0, scans without soil 9-33 %)
   double maxBelowShare = 0.1;      // more points 3 residuals below it: not the lowest surface (soil planes <= 4 %)
   double maxOutlineEmptyShare = 0.25;  // more of the scan's outline empty: no soil between and around the plants
-                                       // (soil scans <= 12 %, segmented maize plants >= 36 % but one in 120)
+                                       // (soil scans <= 14 %, 120 segmented maize plants >= 32 %) ...
+  double minEmptyOutlineRelief = 0.02; // ... when the ground's relief about its plane is over this share of the
+                                       // scan's width: it climbs the leaves (those plants >= 0.09). A single-station
+                                       // terrestrial scan of a maize field leaves 46 % of its outline in the
+                                       // plants' shadows, and its soil is flat (0.0007)
   double maxGridTiltDeg = 60;      // a terrain model tilted more on the whole lies on a wall or an upright plant
 };
 

@@ -88,16 +88,22 @@ double gridSteepShare(const Map& map, const Indices& idx, const GroundModel& g, 
   return pairs ? double(steep) / double(pairs) : 0.0;
 }
 
-// The outline's emptiness is read on cells of this many point spacings (64 points a cell on average where the scan
-// has points): wide enough that a scan with its soil leaves few cells empty (at most 0.3 % on the synthetic fields,
-// 0-12 % on the real ALS tiles, whose empty cells are water and other unsampled patches; 23 % on Autzen at 4
-// spacings), narrow enough to see the gaps between a plant's leaves (leaves 1.5-3 cm wide, sampled every mm).
+// The outline's emptiness is read on cells of this many local point spacings (64 points a cell where the scan has
+// points): wide enough that a scan with its soil leaves few cells empty (at most 0.3 % on the synthetic fields,
+// 0-14 % on the real ALS tiles, whose empty cells are water and other unsampled patches), narrow enough to see the
+// gaps between a plant's leaves (leaves 1.5-3 cm wide, sampled every mm).
 constexpr double kOutlineCellSpacings = 8;
+// The spacing is the local one, read on a kOutlineBlocks x kOutlineBlocks grid of blocks over the scan: a
+// terrestrial scan from one station samples the soil every millimetre at its foot and every 10-30 cm at 12 m, and
+// cells of 8 of its mean spacings left 92 % of a generated single-station maize field "empty".
+constexpr int kOutlineBlocks = 16;
 
-// Share of the cells inside the convex hull of the occupied cells (the scan's outline) that hold no point. Soil is
-// a continuous surface under and between the plants: a scan that has it holds points all over its outline. A scan
-// whose soil was removed holds points only where the plants stand: the gaps between a segmented plant's leaves, or
-// between the crowns of an orchard without its soil, are empty.
+// Share of the scan's outline (the convex hull of the blocks holding points) that holds no point, by area: each
+// block inside the outline counts by the share of its cells (kOutlineCellSpacings of its own spacing wide) that are
+// empty, a block without a point counts whole. Soil is a continuous surface under and between the plants: a scan
+// that has it holds points all over its outline. A scan whose soil was removed holds points only where the plants
+// stand: the gaps between a segmented plant's leaves, or between the crowns of an orchard without its soil, are
+// empty.
 double outlineEmptyShare(const Map& map, const Indices& idx) {
   if (idx.size() < 3) return 0;
   float lox = INFINITY, loy = INFINITY, hix = -INFINITY, hiy = -INFINITY;
@@ -105,30 +111,47 @@ double outlineEmptyShare(const Map& map, const Indices& idx) {
     const auto& p = map.points[i];
     lox = std::min(lox, p.x()), hix = std::max(hix, p.x()), loy = std::min(loy, p.y()), hiy = std::max(hiy, p.y());
   }
-  const double w = std::max(double(hix - lox), 1e-9), h = std::max(double(hiy - loy), 1e-9);
-  auto occupancy = [&](double cell, int& nx, int& ny) {
-    nx = int(w / cell) + 1, ny = int(h / cell) + 1;
-    std::vector<uint8_t> occ(size_t(nx) * ny, 0);
-    for (uint32_t i : idx) {
-      const auto& p = map.points[i];
-      occ[size_t(std::min(int((p.y() - loy) / cell), ny - 1)) * nx + std::min(int((p.x() - lox) / cell), nx - 1)] = 1;
-    }
-    return occ;
+  const double side = std::max({double(hix - lox), double(hiy - loy), 1e-9}) / kOutlineBlocks;
+  const int nb = kOutlineBlocks;
+  auto blockOf = [&](const Eigen::Vector3f& p) {
+    const int bx = std::min(int((p.x() - lox) / side), nb - 1), by = std::min(int((p.y() - loy) / side), nb - 1);
+    return size_t(by) * nb + size_t(bx);
   };
-  // The mean XY point spacing where the scan has points (cells of about 8 points on the bounding box counted, as
-  // the local model measures it).
-  int nx = 0, ny = 0;
-  const double c0 = std::max({std::sqrt(w * h * 8.0 / double(idx.size())), w / 2000, h / 2000});
-  size_t n = 0;
-  for (uint8_t o : occupancy(c0, nx, ny)) n += o;
-  const double spacing = std::sqrt(double(n) * c0 * c0 / double(idx.size()));
-  const double cell = std::max({kOutlineCellSpacings * spacing, w / 1000, h / 1000});
-  const std::vector<uint8_t> occ = occupancy(cell, nx, ny);
-  // Convex hull of the occupied cells' indices (monotone chain, counter-clockwise).
+  std::vector<size_t> count(size_t(nb) * nb, 0);
+  for (uint32_t i : idx) ++count[blockOf(map.points[i])];
+  // A block's spacing: the area of its occupied sub-cells (kSub x kSub a block) over its points, so that a block half
+  // filled (a leaf's edge, the rim of a hole) reads the spacing of its filled half; its cells are
+  // kOutlineCellSpacings of them wide.
+  constexpr int kSub = 16;
+  std::vector<uint8_t> sub(count.size() * kSub * kSub, 0);
+  auto local = [&](const Eigen::Vector3f& p, size_t b, int k) {
+    const double u = (p.x() - lox) / side - double(b % nb), v = (p.y() - loy) / side - double(b / nb);
+    return size_t(std::clamp(int(v * k), 0, k - 1)) * size_t(k) + size_t(std::clamp(int(u * k), 0, k - 1));
+  };
+  for (uint32_t i : idx) {
+    const size_t b = blockOf(map.points[i]);
+    sub[b * kSub * kSub + local(map.points[i], b, kSub)] = 1;
+  }
+  std::vector<int> cells(count.size());
+  std::vector<size_t> first(count.size() + 1, 0);
+  for (size_t b = 0; b < count.size(); ++b) {
+    size_t filled = 0;
+    for (size_t c = 0; c < size_t(kSub * kSub); ++c) filled += sub[b * kSub * kSub + c];
+    const double spacing = count[b] ? side / kSub * std::sqrt(double(filled) / double(count[b])) : side;
+    cells[b] = std::clamp(int(side / (kOutlineCellSpacings * spacing)), 1, 64);
+    first[b + 1] = first[b] + size_t(cells[b]) * size_t(cells[b]);
+  }
+  std::vector<uint8_t> occ(first.back(), 0);
+  for (uint32_t i : idx) {
+    const auto& p = map.points[i];
+    const size_t b = blockOf(p);
+    occ[first[b] + local(p, b, cells[b])] = 1;
+  }
+  // Convex hull of the occupied blocks' indices (monotone chain, counter-clockwise).
   std::vector<Eigen::Vector2d> pts;
-  for (int a = 0; a < nx; ++a)  // in (x, y) order, as the chain needs them
-    for (int b = 0; b < ny; ++b)
-      if (occ[size_t(b) * nx + a]) pts.emplace_back(a, b);
+  for (int a = 0; a < nb; ++a)  // in (x, y) order, as the chain needs them
+    for (int b = 0; b < nb; ++b)
+      if (count[size_t(b) * nb + a]) pts.emplace_back(a, b);
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
   };
@@ -144,10 +167,10 @@ double outlineEmptyShare(const Map& map, const Indices& idx) {
     hull[k++] = pts[i - 1];
   }
   hull.resize(k - 1);
-  if (hull.size() < 3) return 0;  // the occupied cells lie on a line: no outline to be empty
-  // Row by row, the hull's span in x; the cells within it are inside the outline.
-  size_t inside = 0, empty = 0;
-  for (int b = 0; b < ny; ++b) {
+  if (hull.size() < 3) return 0;  // the occupied blocks lie on a line: no outline to be empty
+  // Row by row, the hull's span in x; the blocks within it are inside the outline.
+  double inside = 0, empty = 0;
+  for (int b = 0; b < nb; ++b) {
     double lo = INFINITY, hi = -INFINITY;
     for (size_t e = 0; e < hull.size(); ++e) {
       const Eigen::Vector2d &p = hull[e], &q = hull[(e + 1) % hull.size()];
@@ -156,10 +179,15 @@ double outlineEmptyShare(const Map& map, const Indices& idx) {
       lo = std::min({lo, x, p.y() == q.y() ? q.x() : x}), hi = std::max({hi, x, p.y() == q.y() ? q.x() : x});
     }
     if (!(hi >= lo)) continue;
-    for (int a = std::max(0, int(std::ceil(lo - 1e-9))); a <= std::min(nx - 1, int(std::floor(hi + 1e-9))); ++a)
-      ++inside, empty += !occ[size_t(b) * nx + a];
+    for (int a = std::max(0, int(std::ceil(lo - 1e-9))); a <= std::min(nb - 1, int(std::floor(hi + 1e-9))); ++a) {
+      const size_t blk = size_t(b) * nb + size_t(a);
+      const size_t n = size_t(cells[blk]) * size_t(cells[blk]);
+      size_t full = 0;
+      for (size_t c = first[blk]; c < first[blk] + n; ++c) full += occ[c];
+      inside += 1, empty += 1 - double(full) / double(n);
+    }
   }
-  return inside ? double(empty) / double(inside) : 0.0;
+  return inside > 0 ? empty / inside : 0.0;
 }
 
 }  // namespace
@@ -259,7 +287,7 @@ GroundQuality assessGround(const Map& map, const Indices& idx, const GroundModel
                 " of the places where they were found (leaves or crowns, not "
                 "soil: a scan without soil?), so the " +
                 g.method + " ground cannot be the soil under the plants";
-  else if (q.outlineEmptyShare > sp.maxOutlineEmptyShare)
+  else if (q.outlineEmptyShare > sp.maxOutlineEmptyShare && q.reliefM > sp.minEmptyOutlineRelief * std::max(w, h))
     q.problem = "no soil surface in the scan: " + percent(q.outlineEmptyShare) +
                 " of its outline holds no point (soil would fill the gaps between and around the plants: a "
                 "segmented plant or a scan whose soil was removed?), so the " +
