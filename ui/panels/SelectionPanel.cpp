@@ -111,8 +111,10 @@ SelectionPanel::SelectionPanel(ProjectModel* model, SelectionResults* results, Q
   ob->addWidget(outliers_);
   ob->addWidget(outlierK_);
   ob->addWidget(outlierSigma_);
-  ob->addWidget(outlierRule_);
   f->addRow(tr("Outliers"), ob);
+  // On a row of its own: beside the check box and the two numbers it widened the dock and left the 3D view of a
+  // 1500-pixel window under 640 pixels wide.
+  f->addRow(tr("Outlier rule"), outlierRule_);
   f->addRow(tr("Ground"), ground_);
   f->addRow(tr("Pot height"), potHeight_);
   auto* hb = new QHBoxLayout;
