@@ -32,3 +32,7 @@ if(CROPCLOUD_BUILD_GUI)
   include(${CMAKE_CURRENT_SOURCE_DIR}/ui/tests.cmake OPTIONAL)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake OPTIONAL)
+
+# No source file of app/ shares its base name with one of core/ (scripts/check_source_names.sh).
+add_test(NAME source_names COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_source_names.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(source_names PROPERTIES TIMEOUT 60 LABELS docs)

@@ -2,18 +2,18 @@
 list(APPEND CLI_SOURCES
   cli/common.cpp
   cli/ground_args.cpp
-  cli/info.cpp
-  cli/convert.cpp
-  cli/synth.cpp
-  cli/ground.cpp
-  cli/heights.cpp
-  cli/plants.cpp
-  cli/trees.cpp
-  cli/evaluate.cpp
-  cli/plots.cpp
-  cli/run.cpp
-  cli/align.cpp
-  cli/assemble.cpp
-  cli/growth.cpp
-  cli/filter.cpp
+  cli/cmd_info.cpp
+  cli/cmd_convert.cpp
+  cli/cmd_synth.cpp
+  cli/cmd_ground.cpp
+  cli/cmd_heights.cpp
+  cli/cmd_plants.cpp
+  cli/cmd_trees.cpp
+  cli/cmd_evaluate.cpp
+  cli/cmd_plots.cpp
+  cli/cmd_run.cpp
+  cli/cmd_align.cpp
+  cli/cmd_assemble.cpp
+  cli/cmd_growth.cpp
+  cli/cmd_filter.cpp
 )
