@@ -79,6 +79,31 @@ PlotDetectParams count(int n) {
   return dp;
 }
 
+// A trial's layout drawn by hand (from a sweep's draw): plots, alleys, angle, points and the generator's seed.
+struct Layout {
+  int rows, cols;
+  double length, width, gapLength, gapWidth, angle;
+  size_t points;
+  uint64_t seed;
+};
+
+WheatPlotsParams layoutParams(const Layout& c) {
+  WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
+  wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
+  wp.common.points = c.points;
+  return wp;
+}
+
+// Every plot of each layout, given its count and without one.
+void expectEveryLayout(const std::vector<Layout>& layouts) {
+  for (const Layout& c : layouts) {
+    const WheatPlotsParams wp = layoutParams(c);
+    const WheatPlotsScene scene = makeWheatPlots(wp);
+    expectEveryPlot(scene, wp, count(c.rows * c.cols));
+    expectEveryPlot(scene, wp, count(0));
+  }
+}
+
 // The local split by hand: a 0.3 m plot 0.5 m from a 1.2 m plot on level soil (points every 5 cm). A point is
 // canopy above 0.4 x the lowest cell top around it, never below the 0.15 m floor: 0.15 m over the short plot (the
 // whole map's rule, 0.4 x its 99th percentile, put it at 0.48 m, above the short plot's top), 0.48 m over the tall
@@ -132,23 +157,10 @@ TEST(PlotsHetero, RandomTrialsKeepEveryPlot) {
 // row of nine), and one raw bin dipping below half inside a pulse read as a second pulse (a row of five at 4000
 // points), which refused the count. Truth: the generator's plots.
 TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
-  struct Case {
-    int rows, cols;
-    double length, width, gapLength, gapWidth, angle;
-    size_t points;
-    uint64_t seed;
-  };
-  for (const Case& c : {Case{1, 4, 3.6, 1.6, 1.2, 1.5, 16, 4420, 904}, Case{1, 4, 3.4, 1.5, 0.3, 1.4, 65, 4000, 903},
-                        Case{1, 9, 4.8, 1.3, 0.3, 0.3, 56, 5974, 902}, Case{1, 5, 4.7, 1.1, 0.6, 0.6, 13, 4000, 901},
-                        Case{2, 2, 4.7, 1.5, 0.2, 0.9, -67, 9303, 903}, Case{2, 5, 4.8, 1.5, 0.7, 1.0, -31, 6134, 906},
-                        Case{5, 6, 4.2, 1.2, 1.4, 1.2, 70, 14221, 901}}) {
-    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
-    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
-    wp.common.points = c.points;
-    const WheatPlotsScene scene = makeWheatPlots(wp);
-    expectEveryPlot(scene, wp, count(c.rows * c.cols));
-    expectEveryPlot(scene, wp, count(0));
-  }
+  expectEveryLayout({Layout{1, 4, 3.6, 1.6, 1.2, 1.5, 16, 4420, 904}, Layout{1, 4, 3.4, 1.5, 0.3, 1.4, 65, 4000, 903},
+                        Layout{1, 9, 4.8, 1.3, 0.3, 0.3, 56, 5974, 902}, Layout{1, 5, 4.7, 1.1, 0.6, 0.6, 13, 4000, 901},
+                        Layout{2, 2, 4.7, 1.5, 0.2, 0.9, -67, 9303, 903}, Layout{2, 5, 4.8, 1.5, 0.7, 1.0, -31, 6134, 906},
+                        Layout{5, 6, 4.2, 1.2, 1.4, 1.2, 70, 14221, 901}});
 }
 
 // Layouts from the same draw on other seeds (engines 1, 58, 1007, 1011) whose boxes were right but one plot's p99
@@ -158,34 +170,18 @@ TEST(PlotsHetero, SparseRowsAndSmallTrialsKeepEveryPlot) {
 // Without its count the 4 x 6 trial's 0.30 m plot R03C04 holds little canopy (the local ground model stands 22 cm
 // over it): it was left out of the table; it lies between plots, so it is kept, flagged, and named in a note.
 TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
-  struct Case {
-    int rows, cols;
-    double length, width, gapLength, gapWidth, angle;
-    size_t points;
-    uint64_t seed;
-    bool alsoWithoutCount;
-  };
-  for (const Case& c : {Case{5, 9, 5.0, 1.4, 1.0, 1.4, 4, 17639, 905, true},
-                        Case{4, 6, 4.2, 1.7, 1.2, 1.3, 53, 9595, 903, true},
-                        Case{4, 6, 3.9, 1.8, 0.5, 1.5, 83, 8852, 902, false},
-                        Case{10, 12, 4.2, 0.8, 0.5, 1.4, 69, 45771, 905, true}}) {
-    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
-    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
-    wp.common.points = c.points;
-    const WheatPlotsScene scene = makeWheatPlots(wp);
-    expectEveryPlot(scene, wp, count(c.rows * c.cols));
-    expectEveryPlot(scene, wp, count(0));
-    if (!c.alsoWithoutCount) {
-      // R03C04 holds little canopy here: it is kept because plots lie on both sides of it, and named.
-      const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
-      const PlotDetection d = detectPlots(scene.map, ground, count(0));
-      bool named = d.occupiedCells == c.rows * c.cols;
-      for (const std::string& n : d.notes)
-        named = named || (n.find("with little canopy kept, as they lie between plots") != std::string::npos &&
-                          n.find("R03C04") != std::string::npos);
-      EXPECT_TRUE(named) << detectionSummaryJson(d);
-    }
-  }
+  const Layout hidden{4, 6, 3.9, 1.8, 0.5, 1.5, 83, 8852, 902};
+  expectEveryLayout({Layout{5, 9, 5.0, 1.4, 1.0, 1.4, 4, 17639, 905}, Layout{4, 6, 4.2, 1.7, 1.2, 1.3, 53, 9595, 903},
+                     hidden, Layout{10, 12, 4.2, 0.8, 0.5, 1.4, 69, 45771, 905}});
+  // R03C04 holds little canopy here: it is kept because plots lie on both sides of it, and named.
+  const WheatPlotsScene scene = makeWheatPlots(layoutParams(hidden));
+  const GroundModel ground = fitGroundByName(scene.map, allIndices(scene.map), "local");
+  const PlotDetection d = detectPlots(scene.map, ground, count(0));
+  bool named = d.occupiedCells == hidden.rows * hidden.cols;
+  for (const std::string& n : d.notes)
+    named = named || (n.find("with little canopy kept, as they lie between plots") != std::string::npos &&
+                      n.find("R03C04") != std::string::npos);
+  EXPECT_TRUE(named) << detectionSummaryJson(d);
 }
 
 // Layouts from the same draw (engines 59, 1025) where a fold over a pitch that does not divide the canopy's range
@@ -213,23 +209,10 @@ TEST(PlotsHetero, APitchNeedsTwoPlotsInsideTheCanopy) {
 // 1025, 1069; they read as one 9-10 m plot per row), three columns with 0.2 m alleys (engine 35), and a 1 x 2 trial
 // whose count of 2 was refused (engine 60). Truth: the generator's plots.
 TEST(PlotsHetero, PlotsBetweenFewAlleysAreFound) {
-  struct Case {
-    int rows, cols;
-    double length, width, gapLength, gapWidth, angle;
-    size_t points;
-    uint64_t seed;
-  };
-  for (const Case& c : {Case{8, 2, 4.9, 1.5, 0.2, 0.6, -27, 24391, 907}, Case{2, 2, 4.1, 1.7, 0.2, 1.3, -24, 4000, 901},
-                        Case{10, 2, 3.4, 1.1, 0.2, 0.5, -72, 30288, 901}, Case{10, 3, 4.6, 1.5, 0.2, 0.6, 55, 41225, 902},
-                        Case{1, 2, 4.4, 2.0, 1.4, 0.6, 76, 4000, 905}, Case{1, 3, 3.1, 1.2, 0.3, 1.0, 12, 4000, 911},
-                        Case{2, 1, 2.6, 1.4, 0.8, 0.4, -48, 4000, 912}}) {
-    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
-    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
-    wp.common.points = c.points;
-    const WheatPlotsScene scene = makeWheatPlots(wp);
-    expectEveryPlot(scene, wp, count(c.rows * c.cols));
-    expectEveryPlot(scene, wp, count(0));
-  }
+  expectEveryLayout({Layout{8, 2, 4.9, 1.5, 0.2, 0.6, -27, 24391, 907}, Layout{2, 2, 4.1, 1.7, 0.2, 1.3, -24, 4000, 901},
+                        Layout{10, 2, 3.4, 1.1, 0.2, 0.5, -72, 30288, 901}, Layout{10, 3, 4.6, 1.5, 0.2, 0.6, 55, 41225, 902},
+                        Layout{1, 2, 4.4, 2.0, 1.4, 0.6, 76, 4000, 905}, Layout{1, 3, 3.1, 1.2, 0.3, 1.0, 12, 4000, 911},
+                        Layout{2, 1, 2.6, 1.4, 0.8, 0.4, -48, 4000, 912}});
 }
 
 // Pitches the autocorrelation misread, from the same draw on engines never used before (1028, 2070, 5047, 7039):
@@ -239,21 +222,8 @@ TEST(PlotsHetero, PlotsBetweenFewAlleysAreFound) {
 // whose canopy range strays stretch 1 m past the last row (kept periodic: the boxes are checked against the
 // canopy's half-plateau ends, not its extreme points).
 TEST(PlotsHetero, PitchesOfLongSparseAndTwoPlotAxes) {
-  struct Case {
-    int rows, cols;
-    double length, width, gapLength, gapWidth, angle;
-    size_t points;
-    uint64_t seed;
-  };
-  for (const Case& c : {Case{2, 12, 4.9, 1.6, 1.2, 0.5, 86, 12469, 904}, Case{1, 11, 4.5, 0.9, 0.3, 0.4, -13, 4079, 906},
-                        Case{2, 8, 4.5, 1.5, 1.0, 0.2, 88, 7525, 901}, Case{9, 11, 2.5, 1.0, 1.1, 0.2, 37, 77551, 901}}) {
-    WheatPlotsParams wp = heterogeneous(c.seed, c.rows, c.cols, c.angle, 0);
-    wp.plotLengthM = c.length, wp.plotWidthM = c.width, wp.gapLengthM = c.gapLength, wp.gapWidthM = c.gapWidth;
-    wp.common.points = c.points;
-    const WheatPlotsScene scene = makeWheatPlots(wp);
-    expectEveryPlot(scene, wp, count(c.rows * c.cols));
-    expectEveryPlot(scene, wp, count(0));
-  }
+  expectEveryLayout({Layout{2, 12, 4.9, 1.6, 1.2, 0.5, 86, 12469, 904}, Layout{1, 11, 4.5, 0.9, 0.3, 0.4, -13, 4079, 906},
+                        Layout{2, 8, 4.5, 1.5, 1.0, 0.2, 88, 7525, 901}, Layout{9, 11, 2.5, 1.0, 1.1, 0.2, 37, 77551, 901}});
 }
 
 // The trial: 10 x 12 plots of 0.40-1.20 m, where 20 of the 120 (always the shortest) were missing and
