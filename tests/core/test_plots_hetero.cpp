@@ -190,19 +190,7 @@ TEST(PlotsHetero, SparsePlotPlanesStandOnTheRingsSoil) {
 // now needs two pulses inside the range. Without a count the pair's single alley gives no pitch; it read as one
 // plot per row (a note said so) until the pieces between clear breaks were read as the plots.
 TEST(PlotsHetero, APitchNeedsTwoPlotsInsideTheCanopy) {
-  WheatPlotsParams column = heterogeneous(901, 3, 1, -65, 0);
-  column.plotLengthM = 2.9, column.plotWidthM = 1.1, column.gapLengthM = 0.9, column.gapWidthM = 1.4;
-  column.common.points = 6595;
-  const WheatPlotsScene a = makeWheatPlots(column);
-  expectEveryPlot(a, column, count(3));
-  expectEveryPlot(a, column, count(0));
-
-  WheatPlotsParams pairs = heterogeneous(900, 7, 2, -30, 0);
-  pairs.plotLengthM = 4.8, pairs.plotWidthM = 1.2, pairs.gapLengthM = 0.2, pairs.gapWidthM = 0.8;
-  pairs.common.points = 23469;
-  const WheatPlotsScene b = makeWheatPlots(pairs);
-  expectEveryPlot(b, pairs, count(14));
-  expectEveryPlot(b, pairs, count(0));
+  expectEveryLayout({Layout{3, 1, 2.9, 1.1, 0.9, 1.4, -65, 6595, 901}, Layout{7, 2, 4.8, 1.2, 0.2, 0.8, -30, 23469, 900}});
 }
 
 // Axes with one to three alleys, where no gap repeats: rows of two plots with 0.2 m alleys (sweep engines 77, 1003,
