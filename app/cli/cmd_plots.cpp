@@ -9,6 +9,8 @@
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plots.h"
+#include "cropcloud/project.h"
+#include "cropcloud/project_tables.h"
 
 namespace cc::cli {
 
@@ -43,6 +45,16 @@ PlotMeasureParams measureParams(const PlotTableOptions& o) {
   return p;
 }
 
+PlotMeasureParams measureParams(const PlotTableOptions& o, const ProjectGround& ground, const PlotGrid& grid) {
+  // A project's plots table (project_tables.h) unless a flag says otherwise.
+  PlotMeasureParams p = plotMeasureParams(ground, grid);
+  p.percentiles = o.percentiles;
+  p.groundRingM = o.groundRing;
+  if (!o.plotGround.empty())
+    p.groundMode = o.plotGround == "field" ? PlotGroundMode::FieldModel : PlotGroundMode::PlotPlane;
+  return p;
+}
+
 void writePlotTables(PlotTable& table, const PlotTableOptions& o) {
   for (const std::string& n : table.notes) std::cerr << "note: " << n << "\n";
   if (!o.design.empty()) {
@@ -58,21 +70,27 @@ void writePlotTables(PlotTable& table, const PlotTableOptions& o) {
     }
     std::cerr << '\n';
   }
-  writeTextFile(o.table, plotTableWideCsv(table));
+  // With the annotation columns of a project's table (empty here): this table and `run`'s have one schema.
+  writeTextFile(o.table, plotsCsv(table, Project{}));
   if (!o.longTable.empty()) writeTextFile(o.longTable, plotTableLongCsv(table));
   if (!o.geojson.empty()) writeTextFile(o.geojson, plotTableGeoJson(table));
 }
 
-GroundModel plotFieldGround(const Map& map, const PlotTableOptions& o, const std::string& context, Progress& progress) {
-  return groundForHeights(map, o.ground, context, progress);
+ProjectGround plotFieldGround(const Map& map, const PlotTableOptions& o, const std::string& context,
+                              Progress& progress) {
+  ProjectGround g;
+  g.model = groundForHeights(map, o.ground, context, progress);
+  g.userLevel = o.ground.zrefGiven();
+  g.name = o.ground.level() ? "z-ref level" : o.ground.picks() ? "z-ref points" : o.ground.method;
+  return g;
 }
 
 int runHeightsFromGrid(const std::string& mapPath, const std::string& gridPath, const PlotTableOptions& o) {
   StderrProgress progress;
   const PlotGrid grid = readPlotGrid(gridPath);
   const Map map = readMapIn(mapPath, o.units, progress);
-  const GroundModel ground = plotFieldGround(map, o, "plot heights", progress);
-  PlotTable table = measurePlots(map, grid, ground, measureParams(o), progress);
+  const ProjectGround ground = plotFieldGround(map, o, "plot heights", progress);
+  PlotTable table = plotsTable(map, grid, ground, measureParams(o, ground, grid), progress);
   writePlotTables(table, o);
   std::cerr << "wrote " << table.plots.size() << " plots to " << o.table << "\n";
   return kOk;
@@ -124,14 +142,15 @@ void addPlots(CLI::App& app, Runner& run) {
       dp.kmeansSeed = o->seed;
       StderrProgress progress;
       const Map map = readMapIn(o->map, o->table.units, progress);
-      const GroundModel ground = plotFieldGround(map, o->table, "plot detection", progress);
-      const PlotDetection det = detectPlots(map, ground, dp, progress);
+      const ProjectGround ground = plotFieldGround(map, o->table, "plot detection", progress);
+      const PlotDetection det = detectPlots(map, ground.model, dp, progress);
       writePlotGrid(det.grid, o->gridOut);
       if (!o->corners.empty()) writeTextFile(o->corners, plotCornersCsv(det.grid));
-      PlotMeasureParams mp = measureParams(o->table);
-      mp.canopyThresholdM = det.canopyThresholdM;
+      // The grid carries the detection's threshold and confidence: `heights --grid` on the saved grid and a
+      // project holding it measure this same table.
+      PlotMeasureParams mp = measureParams(o->table, ground, det.grid);
       mp.canopySplit = &det.canopySplit;
-      PlotTable table = measurePlots(map, det.grid, ground, mp, progress, det.cellConfidence);
+      PlotTable table = plotsTable(map, det.grid, ground, mp, progress);
       writePlotTables(table, o->table);
       for (const auto& n : det.notes) std::cerr << "note: " << n << "\n";
       if (o->json) {

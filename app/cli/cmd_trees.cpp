@@ -3,15 +3,18 @@
 // Seed 002's orchard measurements from tree centres and canopy radii the user placed (columns furrow,tree,x,y,
 // radius in the original frame). z_ref is a level (--zref, original z), a plane through picked ground points
 // (--zref-points x,y,z: least squares through 3 or more, horizontal through the mean of 1 or 2), or a ground
-// model fitted on the map (default: auto).
+// model fitted on the map (default: auto). The table is the one `run` and the desktop app write for a project
+// (project_tables.h), its annotation columns empty.
 #include <iostream>
 
 #include "cli/common.h"
-#include "cli/csv_out.h"
 #include "cli/ground_args.h"
+#include "cropcloud/error.h"
 #include "cropcloud/eval.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
+#include "cropcloud/plots.h"
+#include "cropcloud/project_tables.h"
 #include "cropcloud/trees.h"
 
 namespace cc::cli {
@@ -33,7 +36,7 @@ void addTrees(CLI::App& app, Runner& run) {
   struct Opts {
     std::string map, centres, table, furrows, units;
     GroundArgs ground{"auto"};
-    double canopyMin = 0.3;
+    double canopyMin = TreeParams{}.canopyMinHeightM;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("MAP", o->map, "Point-cloud file")->required();
@@ -64,33 +67,15 @@ void addTrees(CLI::App& app, Runner& run) {
         in.push_back(t);
       }
       const GroundModel zref = groundForHeights(m, o->ground, "tree canopy heights", progress);
-      const XYGridIndex index(m);
-      const TableDigits d = tableDigitsOf(m);
       TreeParams tp;
       tp.canopyMinHeightM = o->canopyMin;
-      const OrchardResult res = measureOrchard(m, index, in, zref, tp, progress);
-      std::vector<std::vector<std::string>> rows;
-      for (const TreeResult& t : res.trees)
-        rows.push_back({std::to_string(t.furrow), std::to_string(t.tree), num(t.centre.x(), d.coordinate),
-                        num(t.centre.y(), d.coordinate), num(t.radiusM, d.length), num(t.canopyHeightM, d.length),
-                        num(t.crownDiameterM, d.length), num(t.crownDiameterPointsM, d.length),
-                        num(t.treeToTreeM, d.length)});
-      writeCsvRows(o->table,
-                   {"furrow", "tree", "x", "y", "radius", "canopy_height", "crown_diameter", "crown_diameter_points",
-                    "tree_to_tree"},
-                   rows);
-      if (!o->furrows.empty()) {
-        std::vector<std::vector<std::string>> frows;
-        for (const FurrowResult& f : res.furrows)
-          frows.push_back({std::to_string(f.furrow), std::to_string(f.trees), num(f.meanCanopyHeightM, d.length),
-                           num(f.meanCrownDiameterM, d.length), num(f.meanTreeToTreeM, d.length),
-                           num(f.furrowToNextM, d.length)});
-        writeCsvRows(o->furrows,
-                     {"furrow", "n_trees", "mean_canopy_height", "mean_crown_diameter", "mean_tree_to_tree",
-                      "furrow_to_next"},
-                     frows);
-      }
-      std::cerr << "wrote " << rows.size() << " trees to " << o->table;
+      // The project's trees table (project_tables.h): run and the desktop app write these same columns.
+      const TreesTable table = treesTable(m, XYGridIndex(m), in, zref, tp, progress);
+      const OrchardResult& res = table.result;
+      const TableDigits d = mapTableDigits(m);
+      writeTextFile(o->table, treesCsv(table, d));
+      if (!o->furrows.empty()) writeTextFile(o->furrows, furrowsCsv(table, d));
+      std::cerr << "wrote " << res.trees.size() << " trees to " << o->table;
       if (res.treesWithoutPoints)
         std::cerr << " (" << res.treesWithoutPoints << " cylinders hold no point above z_ref: heights empty)";
       std::cerr << "\n";

@@ -6,6 +6,7 @@
 
 #include "cli/ground_args.h"
 #include "cropcloud/plots.h"
+#include "cropcloud/project_tables.h"
 
 namespace cc::cli {
 
@@ -23,10 +24,14 @@ struct PlotTableOptions {
 void addPlotTableOptions(CLI::App& cmd, PlotTableOptions& o);
 // Adds only --plot-ground and --ground-ring (heights --regions: polygons get the plots' own ground).
 void addPlotGroundOptions(CLI::App& cmd, PlotTableOptions& o);
+// Polygons (heights --regions): plot planes, or straight above a z-ref, as the flags say.
 PlotMeasureParams measureParams(const PlotTableOptions& o);
-// The field ground of the table (groundForHeights of ground_args.h).
-GroundModel plotFieldGround(const Map& map, const PlotTableOptions& o, const std::string& context, Progress& progress);
-// Joins the design (if any; unmatched keys to stderr) and writes the table, long table and GeoJSON requested.
+// A grid: the project's plots table (plotMeasureParams of project_tables.h), overridden by the flags given.
+PlotMeasureParams measureParams(const PlotTableOptions& o, const ProjectGround& ground, const PlotGrid& grid);
+// The field ground of the table (groundForHeights of ground_args.h), as a project's ground.
+ProjectGround plotFieldGround(const Map& map, const PlotTableOptions& o, const std::string& context,
+                              Progress& progress);
+// Joins the design (if any; unmatched keys to stderr) and the (empty) annotation columns, and writes the table, long table and GeoJSON requested.
 void writePlotTables(PlotTable& table, const PlotTableOptions& o);
 // heights MAP --grid GRID.json --table PLOTS.csv: the plots table recomputed from a grid file.
 int runHeightsFromGrid(const std::string& mapPath, const std::string& gridPath, const PlotTableOptions& o);

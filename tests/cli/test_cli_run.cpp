@@ -128,12 +128,14 @@ TEST(CliRun, PlotsTableEqualsHeightsGrid) {
   wp.common.points = 20000;
   cc::writeMap(cc::makeWheatPlots(wp).map, dir + "/field.las");
   std::string out;
-  ASSERT_EQ(runCli(dir, "plots " + dir + "/field.las --count 6 --grid-out " + dir + "/grid.json --table " + dir +
-                            "/detected.csv",
+  // The project's field ground is auto; the subcommands are given the same.
+  ASSERT_EQ(runCli(dir, "plots " + dir + "/field.las --count 6 --ground auto --grid-out " + dir +
+                            "/grid.json --table " + dir + "/detected.csv",
                    out),
             0)
       << slurpFile(dir + "/err.txt");
-  ASSERT_EQ(runCli(dir, "heights " + dir + "/field.las --grid " + dir + "/grid.json --table " + dir + "/heights.csv",
+  ASSERT_EQ(runCli(dir, "heights " + dir + "/field.las --grid " + dir + "/grid.json --ground auto --table " + dir +
+                            "/heights.csv",
                    out),
             0)
       << slurpFile(dir + "/err.txt");
@@ -147,16 +149,11 @@ TEST(CliRun, PlotsTableEqualsHeightsGrid) {
   const std::string plots = slurpFile(dir + "/tables/plots.csv");
   EXPECT_EQ(size_t(std::count(plots.begin(), plots.end(), '\n')),
             cc::enabledPlots(cc::readPlotGrid(dir + "/grid.json")).size() + 1);
-  // The project's table is heights' table plus the (here empty) annotation columns.
-  std::istringstream runLines(plots), heightLines(slurpFile(dir + "/heights.csv"));
-  std::string a, b;
-  bool header = true;
-  while (std::getline(heightLines, b)) {
-    ASSERT_TRUE(std::getline(runLines, a));
-    EXPECT_EQ(a, b + (header ? ",annotations,note,flag" : ",,,0"));
-    header = false;
-  }
-  EXPECT_FALSE(std::getline(runLines, a));
+  // One table, one schema: the detection's table, the saved grid's and the project's are the same bytes (the grid
+  // carries the detection's confidence; the annotation columns are empty).
+  EXPECT_NE(plots.find(",confidence,annotations,note,flag\n"), std::string::npos) << plots.substr(0, 400);
+  EXPECT_EQ(slurpFile(dir + "/heights.csv"), plots);
+  EXPECT_EQ(slurpFile(dir + "/detected.csv"), plots);
 }
 
 TEST(CliRun, CorruptedProjectIsExitTwoAndOneLine) {

@@ -33,7 +33,7 @@ TEST(ProjectUnits, MalformedUnitsAreRefused) {
   test::expectProjectRejected("{\"schema_version\": 2, \"maps\": [\"a\"], \"map_units\": [\"inch\"]}");
   test::expectProjectRejected("{\"schema_version\": 2, \"maps\": [\"a\"], \"map_units\": [\"mm\", \"mm\"]}");
   test::expectProjectRejected("{\"schema_version\": 2, \"maps\": [\"a\"], \"map_units\": [3]}");
-  test::expectProjectRejected("{\"schema_version\": 3, \"maps\": [\"a\"]}");
+  test::expectProjectRejected("{\"schema_version\": 4, \"maps\": [\"a\"]}");
 }
 
 TEST(ProjectUnits, NumbersThatOverflowAreBadInput) {

@@ -224,7 +224,7 @@ void RealDataTest::planViewLeavesTheScaleBarFree() {
   grid.rows = 9, grid.cols = 2;
   grid.rowPitchM = (b.max.y() - b.min.y()) / 9, grid.colPitchM = (b.max.x() - b.min.x()) / 2;
   grid.plotLengthM = 0.9 * grid.colPitchM, grid.plotWidthM = 0.9 * grid.rowPitchM;
-  grid.enabled.clear(), grid.nudges.clear();
+  grid.enabled.clear(), grid.nudges.clear(), grid.confidence.clear();
   model->undoStack()->push(new ui::SetPlotGridCommand(model, plotGridToJson(grid), {}, "grid"));
   QVERIFY(model->plotGrid()->rows * model->plotGrid()->cols > 16);
   colourBy(*w->window, ui::ColourBy::Plot);

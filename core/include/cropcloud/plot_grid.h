@@ -31,6 +31,11 @@ struct PlotGrid {
   std::vector<uint8_t> enabled;          // rows*cols, row-major (index r*cols+c); empty = every cell enabled
   std::vector<Eigen::Vector2d> nudges;   // rows*cols offsets in metres (original frame x, y); empty = none
   std::string crs;                       // the map's CRS (WKT/EPSG text) when known, for GeoJSON
+  // What the detection that laid the grid found (seed 000 3.3), kept with it so the table measured from a saved grid
+  // is the detection's own: its fixed canopy threshold (0 = the local rule decided) and each cell's confidence
+  // (rows*cols, NaN = unknown; empty = none). A grid edited by hand has neither.
+  double canopyThresholdM = 0;
+  std::vector<double> confidence;
 
   size_t cellCount() const { return size_t(rows) * size_t(cols); }
   bool isEnabled(int row, int col) const;  // 0-based
@@ -60,8 +65,9 @@ std::vector<PlotCell> plotCells(const PlotGrid& grid);
 // Only the enabled cells, in plot-number order.
 std::vector<PlotCell> enabledPlots(const PlotGrid& grid);
 
-// JSON (a self-describing object, "type": "cropcloud.plot_grid", version 1) for the CLI's GRID.json and for the
-// project file to embed verbatim. fromJson throws Input (naming source) on malformed or inconsistent documents.
+// JSON (a self-describing object, "type": "cropcloud.plot_grid"; version 1, or 2 when it holds the detection's
+// threshold or confidence, which a version-1 reader would drop) for the CLI's GRID.json and for the project file
+// to embed verbatim. fromJson throws Input (naming source) on malformed or inconsistent documents.
 std::string plotGridToJson(const PlotGrid& grid, int indent = 2);
 PlotGrid plotGridFromJson(const std::string& text, const std::string& source = "plot grid");
 PlotGrid readPlotGrid(const std::string& path);

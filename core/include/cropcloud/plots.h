@@ -186,7 +186,8 @@ RegionHeights measureRegions(const Map& map, const std::vector<Region>& regions,
                              const PlotMeasureParams& params = {}, Progress& progress = noProgress());
 
 // Every enabled box of the grid measured by measureRegions, then the grid's QA. confidence (optional, rows*cols)
-// comes from PlotDetection::cellConfidence.
+// comes from PlotDetection::cellConfidence; without it, the grid's own (PlotGrid::confidence). A params threshold of
+// 0 takes the grid's canopy threshold (that of the detection that laid it; 0 = the local rule).
 PlotTable measurePlots(const Map& map, const PlotGrid& grid, const GroundModel& field,
                        const PlotMeasureParams& params = {}, Progress& progress = noProgress(),
                        const std::vector<double>& confidence = {});

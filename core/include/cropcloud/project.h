@@ -54,9 +54,10 @@ struct ItemNote {
 };
 
 struct Project {
-  // 2 added map_units; a file is written with the lowest version that holds what it says (1 without units), since a
-  // reader of version 1 would take a millimetre map for metres.
-  static constexpr int kSchemaVersion = 2;
+  // 2 added map_units, 3 field_ground; a file is written with the lowest version that holds what it says (1 without
+  // units), since a reader of version 1 would take a millimetre map for metres, one of version 2 would measure above
+  // another ground.
+  static constexpr int kSchemaVersion = 3;
   std::vector<std::string> mapPaths;  // absolute paths of the maps; the first one is shown
   // The unit each map was declared in (units.h: "mm", "cm", "m", "ft", "us-ft"; "" = none; parallel to mapPaths,
   // empty = none declared): the GUI's answer to "which unit is this file in?", read the same way by `run`.
@@ -73,6 +74,9 @@ struct Project {
   std::vector<Eigen::Matrix4d> mapTransforms;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // the map's offset when the project was saved (informative)
   ZRef zref;
+  // The ground heights are measured above when no z-ref is set (a name accepted by fitGroundByName): the field's
+  // model for plots, trees and selections (project_tables.h).
+  std::string fieldGround = "auto";
   std::vector<TreeMark> trees;  // in creation order; numbering within a furrow follows this order
   int activeFurrow = 1;         // furrow that new trees join
   std::string plotGridJson;     // the PlotGrid as JSON text ("" = none), owned by core/plots

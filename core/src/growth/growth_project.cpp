@@ -4,6 +4,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/growth.h"
+#include "cropcloud/project_tables.h"
 
 namespace cc {
 
@@ -32,7 +33,11 @@ GrowthRequest projectGrowthRequest(const Project& p, GrowthSubject subject, cons
     if (p.mapUnits.size() != p.mapPaths.size()) throwUsage("growth", "one declared unit per map is needed");
     r.mapUnits = p.mapUnits;
   }
-  r.groundMethod = p.zref.mode == ZRef::Mode::Ground && !p.zref.groundMethod.empty() ? p.zref.groundMethod : "auto";
+  // The project's one ground policy (project_tables.h): its level or picks on every map for every subject, else the
+  // z-ref's model or the field ground fitted on each map.
+  r.zref = p.zref;
+  const std::string method = projectGroundMethod(p);
+  r.groundMethod = method.empty() ? p.fieldGround : method;
   switch (subject) {
     case GrowthSubject::Region: {
       Region region;
@@ -48,7 +53,6 @@ GrowthRequest projectGrowthRequest(const Project& p, GrowthSubject subject, cons
       break;
     case GrowthSubject::Trees:
       r.trees = p.trees;
-      r.zref = p.zref;
       break;
   }
   return r;

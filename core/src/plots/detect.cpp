@@ -301,6 +301,9 @@ PlotDetection detectPlots(const Map& map, const GroundModel& ground, const PlotD
   if (votedOff && plots_detail::boxSizeDoubtful(f, pts))
     d.notes.push_back("the voted box size differs from the grid's by more than 25 % and over 15 % of the canopy "
                       "lies outside the boxes: check k and the grid");
+  // The grid carries what it was found by, so a table measured from the saved grid is this detection's.
+  d.grid.canopyThresholdM = d.canopyThresholdM;
+  d.grid.confidence = d.cellConfidence;
   progress.check(1.0, "plot detection");
   return d;
 }

@@ -34,11 +34,15 @@ void neighbourQa(const PlotGrid& g, double tol, std::vector<PlotMeasurement>& pl
 
 }  // namespace
 
-PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel& field, const PlotMeasureParams& p,
-                       Progress& progress, const std::vector<double>& confidence) {
+PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel& field,
+                       const PlotMeasureParams& params, Progress& progress, const std::vector<double>& confidenceIn) {
   PlotGrid grid = gridIn;
   validatePlotGrid(grid);
   grid.normalise();
+  // The detection's own canopy threshold and confidence when the grid carries them and the caller gives none.
+  PlotMeasureParams p = params;
+  if (!(p.canopyThresholdM > 0)) p.canopyThresholdM = grid.canopyThresholdM;
+  const std::vector<double>& confidence = confidenceIn.empty() ? grid.confidence : confidenceIn;
   if (!confidence.empty() && confidence.size() != grid.cellCount())
     throwUsage("plot heights", "confidence must have rows*cols entries");
   PlotTable t;

@@ -44,6 +44,11 @@ void validatePlotGrid(const PlotGrid& g) {
                                 std::to_string(g.cellCount()));
   for (const auto& n : g.nudges)
     if (!finite(n.x()) || !finite(n.y())) throwUsage("plot grid", "nudges must be finite");
+  if (!finite(g.canopyThresholdM) || g.canopyThresholdM < 0)
+    throwUsage("plot grid", "the canopy threshold must be a finite number >= 0");
+  if (!g.confidence.empty() && g.confidence.size() != g.cellCount())
+    throwUsage("plot grid", "confidence has " + std::to_string(g.confidence.size()) + " entries, rows*cols is " +
+                                std::to_string(g.cellCount()));
 }
 
 std::string plotId(int row, int col, int rows, int cols) {

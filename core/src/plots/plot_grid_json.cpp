@@ -1,6 +1,7 @@
 // PlotGrid <-> JSON. Doubles are written by nlohmann with full round-trip precision, so origins of UTM size come back
 // bit for bit.
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <sstream>
 
 #include "cropcloud/error.h"
@@ -14,7 +15,8 @@ std::string plotGridToJson(const PlotGrid& g, int indent) {
   validatePlotGrid(g);
   json j;
   j["type"] = "cropcloud.plot_grid";
-  j["version"] = 1;
+  const bool detected = g.canopyThresholdM > 0 || !g.confidence.empty();
+  j["version"] = detected ? 2 : 1;
   j["origin"] = {g.origin.x(), g.origin.y()};
   j["angle_rad"] = g.angleRad;
   j["plot_length_m"] = g.plotLengthM;
@@ -37,6 +39,12 @@ std::string plotGridToJson(const PlotGrid& g, int indent) {
   j["disabled"] = disabled;
   j["nudges"] = nudges;
   j["crs"] = g.crs.empty() ? json(nullptr) : json(g.crs);
+  if (g.canopyThresholdM > 0) j["canopy_threshold_m"] = g.canopyThresholdM;
+  if (!g.confidence.empty()) {
+    json c = json::array();  // row-major, null where unknown (JSON has no NaN)
+    for (double v : g.confidence) c.push_back(std::isfinite(v) ? json(v) : json(nullptr));
+    j["confidence"] = c;
+  }
   return j.dump(indent);
 }
 
@@ -65,7 +73,10 @@ PlotGrid plotGridFromJson(const std::string& text, const std::string& source) {
     throwInput(source, "not a plot grid (\"type\" must be \"cropcloud.plot_grid\")");
   PlotGrid g;
   try {
-    if (j.at("version").get<int>() != 1) throwInput(source, "unsupported plot grid version");
+    const int version = j.at("version").get<int>();
+    if (version != 1 && version != 2)
+      throwInput(source, "plot grid version " + std::to_string(version) + " is not supported",
+                 "this cropcloud reads versions 1 and 2");
     const auto& o = j.at("origin");
     if (!o.is_array() || o.size() != 2) throwInput(source, "origin must be [x, y]");
     g.origin = {o[0].get<double>(), o[1].get<double>()};
@@ -79,6 +90,9 @@ PlotGrid plotGridFromJson(const std::string& text, const std::string& source) {
     g.numbering = parseNumbering(j.value("numbering", "serpentine"));
     g.startCorner = parseStartCorner(j.value("start_corner", "first-row-first-col"));
     if (j.contains("crs") && j["crs"].is_string()) g.crs = j["crs"].get<std::string>();
+    if (j.contains("canopy_threshold_m")) g.canopyThresholdM = j["canopy_threshold_m"].get<double>();
+    if (j.contains("confidence"))
+      for (const auto& v : j["confidence"]) g.confidence.push_back(v.is_null() ? NAN : v.get<double>());
   } catch (const json::exception& e) {
     throwInput(source, std::string("plot grid field missing or of the wrong type: ") + e.what());
   } catch (const Error& e) {

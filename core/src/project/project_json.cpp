@@ -10,6 +10,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/growth.h"
 #include "cropcloud/io.h"
+#include "cropcloud/ground.h"
 #include "cropcloud/project.h"
 #include "cropcloud/units.h"
 
@@ -153,7 +154,8 @@ void readGrowth(const Reader& r, const json& j, Project& p) {
 std::string projectToJson(const Project& p) {
   json j;
   const bool units = std::any_of(p.mapUnits.begin(), p.mapUnits.end(), [](const std::string& u) { return !u.empty(); });
-  j["schema_version"] = units ? 2 : 1;
+  const bool fieldGround = p.fieldGround != Project{}.fieldGround;
+  j["schema_version"] = fieldGround ? 3 : units ? 2 : 1;
   j["maps"] = p.mapPaths;
   if (units) j["map_units"] = p.mapUnits;
   j["offset"] = vec3(p.offset);
@@ -190,6 +192,7 @@ std::string projectToJson(const Project& p) {
   for (const auto& [id, n] : p.plotNotes)
     if (!n.empty()) j["plot_notes"][id] = {{"note", n.note}, {"flagged", n.flagged}};
   j["parameters"] = p.parameters;
+  if (fieldGround) j["field_ground"] = p.fieldGround;
   if (!p.mapDates.empty()) j["map_dates"] = p.mapDates;
   if (!p.growthRegion.empty()) j["growth_region"] = vec2List(p.growthRegion);
   if (std::any_of(p.mapHandHeightsM.begin(), p.mapHandHeightsM.end(), [](double h) { return std::isfinite(h); })) {
@@ -291,6 +294,13 @@ Project projectFromJson(const std::string& text, const std::string& source) {
       ItemNote note{r.str(n, "note"), r.flag(n, "flagged")};
       if (!note.empty()) p.plotNotes[id] = note;
     }
+  }
+  if (j.contains("field_ground")) {
+    const std::vector<std::string> names = groundMethodNames();
+    if (!j["field_ground"].is_string() ||
+        std::find(names.begin(), names.end(), j["field_ground"].get<std::string>()) == names.end())
+      r.fail("'field_ground' is not a ground method name");
+    p.fieldGround = j["field_ground"].get<std::string>();
   }
   if (j.contains("parameters")) {
     if (!j["parameters"].is_object()) r.fail("'parameters' is not an object");
