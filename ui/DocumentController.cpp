@@ -1,5 +1,7 @@
 #include "DocumentController.h"
 
+#include "cropcloud/project_tables.h"
+
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -85,8 +87,11 @@ void DocumentController::openProject(const QString& path, bool keepCurrentMap, s
     return;
   }
   const QString abs = QFileInfo(path).absoluteFilePath();
+  // A map path relative to the project file is read from the project file's folder, as `run` reads it.
+  const QString first =
+      p.mapPaths.empty() ? QString() : QString::fromStdString(resolveProjectPath(p.mapPaths.front(), abs.toStdString()));
   const bool sameMap = model_->hasMap() && !p.mapPaths.empty() &&
-                       QFileInfo(QString::fromStdString(p.mapPaths.front())).absoluteFilePath() ==
+                       QFileInfo(first).absoluteFilePath() ==
                            QString::fromStdString(model_->project().mapPaths.empty() ? "" : model_->project().mapPaths.front());
   const QString unit = p.mapUnits.empty() ? QString() : QString::fromStdString(p.mapUnits.front());
   auto apply = [this, p, abs, done](bool ok) {
@@ -98,13 +103,13 @@ void DocumentController::openProject(const QString& path, bool keepCurrentMap, s
   };
   if (keepCurrentMap || sameMap || p.mapPaths.empty()) {
     if (!model_->hasMap() && !p.mapPaths.empty())
-      return openMap(QString::fromStdString(p.mapPaths.front()), unit, apply);
+      return openMap(first, unit, apply);
     // The project declares another unit than the map on show was read in: read it again as the project says.
     if (model_->hasMap() && !unit.isEmpty() && model_->map()->declaredUnit != unit.toStdString())
       return openMap(QString::fromStdString(model_->map()->sourcePath), unit, apply);
     return apply(true);
   }
-  openMap(QString::fromStdString(p.mapPaths.front()), unit, apply);
+  openMap(first, unit, apply);
 }
 
 void DocumentController::chooseMapUnit() {

@@ -84,16 +84,25 @@ MainWindow::MainWindow(QWidget* parent)
                    tableDigits(model_->loaded().spacing).coordinate - TableDigits{}.coordinate);
     viewActions_->chooseColourFor(*model_->map());
   });
-  // A project saved with a fitted ground stores the method, not the model: refit it when the project opens.
-  connect(model_, &ProjectModel::projectReset, this, [this] {
-    const ZRef z = model_->project().zref;
-    if (z.mode != ZRef::Mode::Ground || model_->ground() || !model_->hasMap()) return;
+  // The project's ground (core's projectGround) when it needs a fitted model: a project saved with a fitted z-ref
+  // stores the method, not the model; trees without a z-ref stand on the field ground.
+  connect(model_, &ProjectModel::groundFitNeeded, this, [this](const QString& method) {
+    if (!model_->hasMap()) return;
     auto map = model_->map();
+    const Project project = model_->project();
+    const std::string m = method.toStdString();
     jobs_->run<GroundModel>(
-        tr("Refitting ground (%1)").arg(QString::fromStdString(z.groundMethod)),
-        [map, z](Progress& p) { return fitSoilGround(*map, allIndices(*map), z.groundMethod, "the z-ref", p); },
-        [this, z](GroundModel& g) { model_->setZRef(z, g); },
-        [this](const QString& msg) { dialogs_.error(tr("Ground fitting failed"), msg); });
+        tr("Fitting ground (%1)").arg(method),
+        [map, project](Progress& p) { return cc::projectGround(project, *map, p).model; },
+        [this, map, m](GroundModel& g) {
+          if (model_->map() == map) model_->setFittedGround(m, g);
+        },
+        [this, map, m](const QString& msg) {
+          if (model_->map() != map) return;
+          model_->setGroundFailed(m, msg);
+          // A z-ref the user chose deserves a dialog; the field ground's refusal shows in the Z-ref and Trees docks.
+          if (model_->project().zref.mode == ZRef::Mode::Ground) dialogs_.error(tr("Ground fitting failed"), msg);
+        });
   });
   updateTitle();
   resize(1500, 950);
@@ -262,7 +271,7 @@ void MainWindow::fitGround(const QString& method) {
   const std::string m = method.toStdString();
   jobs_->run<GroundModel>(
       tr("Fitting ground (%1)").arg(method),
-      [map, m](Progress& p) { return fitSoilGround(*map, allIndices(*map), m, "the z-ref", p); },
+      [map, m](Progress& p) { return groundFromZRef(ZRef{ZRef::Mode::Ground, 0, {}, m}, m, *map, "the z-ref", p).model; },
       [this, m](GroundModel& g) {
         model_->undoStack()->push(new SetZRefCommand(model_, ZRef{ZRef::Mode::Ground, 0, {}, m}, g,
                                                      tr("Fit ground (%1)").arg(QString::fromStdString(m))));

@@ -37,11 +37,6 @@ ProjectModel::ProjectModel(QObject* parent) : QObject(parent) {
   connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
-double ProjectModel::canopyMinHeightM() const {
-  auto it = project_.parameters.find("canopy_min_height_m");
-  return it == project_.parameters.end() ? 0.3 : it->second;
-}
-
 void ProjectModel::setMap(LoadedMap m) {
   const std::string path = QFileInfo(QString::fromStdString(m.map->sourcePath)).absoluteFilePath().toStdString();
   const std::string shown = path.empty() ? m.map->sourcePath : path;
@@ -52,6 +47,10 @@ void ProjectModel::setMap(LoadedMap m) {
   // every view redraws against the map it was built for.
   if (loaded_.map && !same) resetProject(Project{}, QString());
   loaded_ = std::move(m);
+  // Models fitted on the map shown before are not this map's.
+  fitted_.clear();
+  fitFailed_.clear();
+  fitRequested_.clear();
   const std::string date = same && !project_.mapDates.empty() ? project_.mapDates.front() : std::string();
   const double hand = same && !project_.mapHandHeightsM.empty() ? project_.mapHandHeightsM.front()
                                                                : std::numeric_limits<double>::quiet_NaN();
@@ -84,7 +83,6 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   project_ = p;
   syncShownMapUnit();
   if (loaded_.map) project_.offset = loaded_.map->offset;
-  fitted_.reset();
   selectedTree_ = -1;
   undo_.clear();
   setPath(path);
@@ -151,14 +149,6 @@ void ProjectModel::setMapTransform(int index, const Eigen::Matrix4d& transform) 
   emit mapsChanged();
 }
 
-std::vector<std::string> ProjectModel::readableMapPaths() const {
-  const QDir base = path_.isEmpty() ? QDir::current() : QFileInfo(path_).absoluteDir();
-  std::vector<std::string> out;
-  for (const std::string& p : project_.mapPaths)
-    out.push_back(QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(p))).toStdString());
-  return out;
-}
-
 void ProjectModel::setMapHandHeight(int index, double heightM) {
   if (index < 0 || index >= int(project_.mapPaths.size())) return;
   project_.mapHandHeightsM.resize(project_.mapPaths.size(), std::numeric_limits<double>::quiet_NaN());
@@ -185,9 +175,35 @@ void ProjectModel::setPath(const QString& path) {
 
 void ProjectModel::setZRef(const ZRef& z, std::optional<GroundModel> fitted) {
   project_.zref = z;
-  fitted_ = std::move(fitted);
+  if (fitted && z.mode == ZRef::Mode::Ground) fitted_[z.groundMethod] = *fitted;
   recomputeGround();
   recomputeTrees();
+}
+
+void ProjectModel::setFieldGround(const std::string& method) {
+  project_.fieldGround = method;
+  recomputeGround();
+  recomputeTrees();
+}
+
+std::string ProjectModel::pendingGroundMethod() const {
+  if (ground_ || !loaded_.map) return "";
+  const std::string method = projectGroundMethod(project_);
+  return fitFailed_.count(method) ? "" : method;
+}
+
+void ProjectModel::setFittedGround(const std::string& method, const GroundModel& g) {
+  fitRequested_.erase(method);
+  fitted_[method] = g;
+  if (ground_ || projectGroundMethod(project_) != method) return;
+  recomputeGround();
+  recomputeTrees();
+}
+
+void ProjectModel::setGroundFailed(const std::string& method, const QString& message) {
+  fitRequested_.erase(method);
+  fitFailed_[method] = message;
+  if (projectGroundMethod(project_) == method) recomputeGround();
 }
 
 void ProjectModel::recomputeGround() {
@@ -195,28 +211,44 @@ void ProjectModel::recomputeGround() {
   groundProblem_.clear();
   heights_.clear();
   if (loaded_.map) {
+    const std::string method = projectGroundMethod(project_);
     try {
-      if (project_.zref.mode == ZRef::Mode::Ground) {
-        if (fitted_) ground_ = *fitted_;
-        else groundProblem_ = "the ground model has not been fitted yet";
-      } else if (project_.zref.mode != ZRef::Mode::None) {
-        ground_ = zrefPlane(project_.zref, *loaded_.map);
+      if (method.empty()) {
+        ground_ = cc::projectGround(project_, *loaded_.map);
+      } else if (auto it = fitted_.find(method); it != fitted_.end()) {
+        ground_ = ProjectGround{it->second, method, false, {}};
+      } else if (auto f = fitFailed_.find(method); f != fitFailed_.end()) {
+        groundProblem_ = f->second;
+      } else if (project_.zref.mode == ZRef::Mode::Ground) {
+        groundProblem_ = tr("The ground model (%1) is being fitted.").arg(QString::fromStdString(method));
       }
     } catch (const Error& e) {
       groundProblem_ = QString::fromStdString(e.what());
     }
-    if (ground_) heights_ = heightsAboveGround(*loaded_.map, allIndices(*loaded_.map), *ground_);
+    if (ground_) heights_ = heightsAboveGround(*loaded_.map, allIndices(*loaded_.map), ground_->model);
   }
+  requestGroundIfNeeded();
   emit zrefChanged();
+}
+
+void ProjectModel::requestGroundIfNeeded() {
+  // A z-ref model is fitted at once, the field ground when the trees need it (fitting every map on opening would
+  // cost a plant scan a refusal it never asked for); the plot and selection jobs fit it themselves when they run.
+  const std::string method = pendingGroundMethod();
+  if (method.empty() || fitRequested_.count(method)) return;
+  const bool needed = project_.zref.mode == ZRef::Mode::Ground || !project_.trees.empty();
+  if (!needed) return;
+  fitRequested_.insert(method);
+  emit groundFitNeeded(QString::fromStdString(method));
 }
 
 void ProjectModel::recomputeTrees() {
   metrics_ = {};
   if (loaded_.map && ground_)
-    metrics_ = computeTreeMetrics(*loaded_.map, *loaded_.index, *ground_, project_.trees, canopyMinHeightM());
+    metrics_ = computeTreeMetrics(*loaded_.map, *loaded_.index, ground_->model, project_);
   else
     for (size_t k = 0; k < project_.trees.size(); ++k) {
-      // Without a z-ref the positions and radii are still shown; heights wait for it.
+      // Without a ground the positions and radii are still shown; heights wait for it.
       TreeRow r;
       r.furrow = project_.trees[k].furrow;
       r.tree = treeNumbers(project_.trees)[k];
@@ -227,6 +259,7 @@ void ProjectModel::recomputeTrees() {
       metrics_.trees.push_back(r);
     }
   if (selectedTree_ >= static_cast<int>(project_.trees.size())) selectTree(-1);
+  requestGroundIfNeeded();
   emit treesChanged();
 }
 

@@ -7,11 +7,14 @@
 #include <QUndoStack>
 #include <limits>
 #include <memory>
+#include <map>
 #include <optional>
+#include <set>
 
 #include "cropcloud/ground.h"
 #include "cropcloud/plots.h"
 #include "cropcloud/project.h"
+#include "cropcloud/project_tables.h"
 #include "jobs/TreeMetrics.h"
 #include "view/PickIndex.h"
 #include "view/PointLayer.h"
@@ -42,12 +45,19 @@ class ProjectModel : public QObject {
   const QString& path() const { return path_; }
   bool modified() const { return !undo_.isClean(); }
 
-  // The z-ref as a ground model (local frame), when one is set and valid; heights above it per point.
-  const GroundModel* ground() const { return ground_ ? &*ground_ : nullptr; }
+  // The ground heights are measured above (core's projectGround: the z-ref, else the project's field ground), local
+  // frame, once it is there; heights above it per point. A fitted model arrives from a job (groundFitNeeded).
+  const GroundModel* ground() const { return ground_ ? &ground_->model : nullptr; }
+  const ProjectGround* projectGround() const { return ground_ ? &*ground_ : nullptr; }
+  // The method still to be fitted for the project's ground ("" when it is there or is a level or picks).
+  std::string pendingGroundMethod() const;
+  // A fit of method finished (by MainWindow's job or by a panel's job that needed the ground first).
+  void setFittedGround(const std::string& method, const GroundModel& g);
+  void setGroundFailed(const std::string& method, const QString& message);
   const std::vector<float>& heights() const { return heights_; }
   QString groundProblem() const { return groundProblem_; }
   const TreeMetrics& treeMetrics() const { return metrics_; }
-  double canopyMinHeightM() const;
+  double canopyMinHeightM() const { return projectTreeParams(project_).canopyMinHeightM; }
   // The plot grid (parsed from the project's plotGridJson) and its measured table; empty when there is none.
   const std::optional<PlotGrid>& plotGrid() const { return grid_; }
   const PlotTable& plotTable() const { return plotTable_; }
@@ -64,6 +74,7 @@ class ProjectModel : public QObject {
 
   // Mutators for commands/ only.
   void setZRef(const ZRef& z, std::optional<GroundModel> fitted = std::nullopt);
+  void setFieldGround(const std::string& method);
   void insertTree(int index, const TreeMark& t);
   void removeTree(int index);
   void setTree(int index, const TreeMark& t);
@@ -93,7 +104,7 @@ class ProjectModel : public QObject {
   void setMapHandHeight(int index, double heightM);
   void setMapTransform(int index, const Eigen::Matrix4d& transform);  // index >= 1; identity = as flown
   // The project's maps as readable paths: those relative to the project file are taken from its folder, as run does.
-  std::vector<std::string> readableMapPaths() const;
+  std::vector<std::string> readableMapPaths() const { return projectMapPaths(project_, path_.toStdString()); }
 
   // View state shared by the table and the tree tool (not part of the document).
   int selectedTree() const { return selectedTree_; }
@@ -106,7 +117,9 @@ class ProjectModel : public QObject {
 
  signals:
   void mapChanged();
-  void zrefChanged();
+  void zrefChanged();  // the z-ref, the field ground, or the ground they give
+  // The project's ground needs a model fitted (method); MainWindow runs the job.
+  void groundFitNeeded(const QString& method);
   void treesChanged();
   void activeFurrowChanged(int furrow);
   void projectReset();
@@ -129,11 +142,15 @@ class ProjectModel : public QObject {
  private:
   void syncShownMapUnit();
   void recomputeGround();
+  void requestGroundIfNeeded();
   void recomputeTrees();
   void recomputePlotLabels();
   Project project_;
   LoadedMap loaded_;
-  std::optional<GroundModel> ground_, fitted_;
+  std::optional<ProjectGround> ground_;
+  std::map<std::string, GroundModel> fitted_;  // fitted models of this map, by method (undo and redo are instant)
+  std::map<std::string, QString> fitFailed_;   // methods whose fit was refused on this map, and why
+  std::set<std::string> fitRequested_;
   QString groundProblem_;
   std::vector<float> heights_;
   TreeMetrics metrics_;

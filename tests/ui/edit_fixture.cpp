@@ -42,9 +42,13 @@ const EditWheat& editWheat() {
 bool waitForJobs(Window& w) {
   QElapsedTimer t;
   t.start();
-  QTest::qWait(30);
-  while (w.window->jobs()->busy() && t.elapsed() < 60000 && w.errors.isEmpty()) QTest::qWait(30);
-  QApplication::processEvents();
+  // Jobs can chain (a result queues the next one from a timer): idle means idle on two looks 60 ms apart.
+  int idleLooks = 0;
+  while (idleLooks < 2 && t.elapsed() < 60000 && w.errors.isEmpty()) {
+    QTest::qWait(30);
+    QApplication::processEvents();
+    idleLooks = w.window->jobs()->busy() ? 0 : idleLooks + 1;
+  }
   return !w.window->jobs()->busy() && w.errors.isEmpty();
 }
 

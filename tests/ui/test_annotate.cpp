@@ -229,7 +229,7 @@ void AnnotateTest::placeLabelEditSaveAndRun() {
   QVERIFY(mw.documents()->saveAs(project));
   const QString guiPlots = scratchPath("annotate_gui_plots.csv"), guiTrees = scratchPath("annotate_gui_trees.csv");
   mw.plotsPanel()->writeCsv(guiPlots);
-  ui::writeTableCsv(mw.treesPanel()->treesTable(), guiTrees);
+  mw.treesPanel()->writeTreesCsv(guiTrees);
   const QString out = scratchPath("annotate_run");
   QProcess cli;
   cli.start(QString(CC_BIN_DIR) + "/cropcloud-cli", {"run", project, "--out", out});

@@ -18,8 +18,9 @@
 
 namespace cc::test {
 namespace {
-// Trees-table columns (TreesPanel): furrow, tree, x, y, radius, canopy height, crown diameter, tree-to-tree.
-enum Col { Furrow, Tree, X, Y, Radius, Height, Diameter, TreeToTree };
+// Trees-table columns (TreesPanel): furrow, tree, x, y, radius, canopy height, crown diameter, crown diameter from
+// the points, tree-to-tree.
+enum Col { Furrow, Tree, X, Y, Radius, Height, Diameter, DiameterPoints, TreeToTree };
 }  // namespace
 
 OrchardWorkflowTest::OrchardWorkflowTest() = default;

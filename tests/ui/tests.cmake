@@ -14,6 +14,7 @@ target_sources(ui_tests PRIVATE ui/test_help.cpp ui/test_help.h)
 target_sources(ui_tests PRIVATE ui/test_real_data.cpp ui/test_real_data.h)
 target_sources(ui_tests PRIVATE ui/test_soil_free.cpp ui/test_soil_free.h)
 target_sources(ui_tests PRIVATE ui/test_units.cpp ui/test_units.h)
+target_sources(ui_tests PRIVATE ui/test_one_set.cpp ui/test_one_set.h)
 set_source_files_properties(ui/test_help.cpp PROPERTIES COMPILE_DEFINITIONS
     "CROPCLOUD_TEST_PROJECT_VERSION=\"${PROJECT_VERSION}\";CROPCLOUD_TEST_PCL_VERSION=\"${PCL_VERSION}\"")
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)

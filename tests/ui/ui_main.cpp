@@ -25,6 +25,7 @@
 #include "test_real_data.h"
 #include "test_selection.h"
 #include "test_soil_free.h"
+#include "test_one_set.h"
 #include "test_units.h"
 #include "test_viewer_detail.h"
 
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
   run(cc::test::RealDataTest());
   run(cc::test::SoilFreeTest());
   run(cc::test::UnitsTest());
+  run(cc::test::OneSetOfNumbersTest());
   if (ran == 0) {
     std::fprintf(stderr, "ui_tests: no test class of that name\n");
     return 1;

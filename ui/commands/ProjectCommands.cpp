@@ -15,6 +15,14 @@ SetZRefCommand::SetZRefCommand(ProjectModel* m, ZRef next, std::optional<GroundM
 void SetZRefCommand::redo() { model_->setZRef(after_, fittedAfter_); }
 void SetZRefCommand::undo() { model_->setZRef(before_, fittedBefore_); }
 
+SetFieldGroundCommand::SetFieldGroundCommand(ProjectModel* m, std::string method)
+    : QUndoCommand(QObject::tr("Field ground %1").arg(QString::fromStdString(method))),
+      model_(m),
+      before_(m->project().fieldGround),
+      after_(std::move(method)) {}
+void SetFieldGroundCommand::redo() { model_->setFieldGround(after_); }
+void SetFieldGroundCommand::undo() { model_->setFieldGround(before_); }
+
 AddTreeCommand::AddTreeCommand(ProjectModel* m, TreeMark t)
     : QUndoCommand(QObject::tr("Add tree")), model_(m), tree_(t),
       index_(static_cast<int>(m->project().trees.size())) {}

@@ -22,6 +22,18 @@ class SetZRefCommand : public QUndoCommand {
   std::optional<GroundModel> fittedBefore_, fittedAfter_;
 };
 
+// The ground heights stand on when no z-ref is set (Project::fieldGround).
+class SetFieldGroundCommand : public QUndoCommand {
+ public:
+  SetFieldGroundCommand(ProjectModel* m, std::string method);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* model_;
+  std::string before_, after_;
+};
+
 class AddTreeCommand : public QUndoCommand {
  public:
   AddTreeCommand(ProjectModel* m, TreeMark t);

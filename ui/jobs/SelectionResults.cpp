@@ -2,9 +2,11 @@
 
 #include <QTimer>
 #include <cstdio>
+#include <optional>
 
 #include "ProjectModel.h"
 #include "commands/SelectionCommands.h"
+#include "cropcloud/project_tables.h"
 #include "jobs/JobRunner.h"
 
 namespace cc::ui {
@@ -55,18 +57,46 @@ std::vector<NamedSelectionResult> SelectionResults::named() const {
   return out;
 }
 
-bool SelectionResults::groundPending(const SelectionRoutine& r) const {
-  // A project saved with a fitted z-ref refits it after opening: wait for it instead of failing.
-  return r.groundMethod.empty() && !model_->ground() && model_->project().zref.mode == ZRef::Mode::Ground;
+namespace {
+// The project's ground for a selection job (core's projectGround, the policy `run` applies): the model's when it is
+// there, else fitted in the job when the routine needs it (no ground of its own) and handed back to the model.
+struct SelectionJob {
+  std::shared_ptr<const Map> map;
+  std::optional<GroundModel> ready;
+  Project project;
+};
+struct SelectionOutcome {
+  std::shared_ptr<const SelectionResult> result;
+  std::optional<GroundModel> fitted;
+};
+
+SelectionJob selectionJob(const ProjectModel& model) {
+  SelectionJob j{model.map(), std::nullopt, model.project()};
+  if (model.ground()) j.ready = *model.ground();
+  return j;
 }
+
+SelectionOutcome analyse(const SelectionJob& j, const SelectionShape& s, Progress& p) {
+  SelectionOutcome out;
+  const GroundModel* ground = j.ready ? &*j.ready : nullptr;
+  if (!ground && s.routine.groundMethod.empty()) {
+    out.fitted = cc::projectGround(j.project, *j.map, p).model;
+    ground = &*out.fitted;
+  }
+  out.result = std::make_shared<const SelectionResult>(analyseSelection(*j.map, s.polygon, s.routine, ground, p));
+  return out;
+}
+
+void handBack(ProjectModel* model, const SelectionJob& j, const SelectionOutcome& o) {
+  if (o.fitted && model->map() == j.map) model->setFittedGround(projectGroundMethod(j.project), *o.fitted);
+}
+}  // namespace
 
 void SelectionResults::run(int index, const SelectionRoutine& routine, const QString& undoText) {
   if (!model_->hasMap()) return emit failed(tr("Selection"), tr("Open a map first."));
   const auto& sel = model_->project().selections;
   if (index < 0 || index >= static_cast<int>(sel.size()))
     return emit failed(tr("Selection"), tr("Select a selection first (draw one with the Select tool)."));
-  if (groundPending(routine))
-    return emit failed(tr("Selection"), tr("The ground of the z-ref is still being fitted; try again in a moment."));
   SelectionShape after = sel[index];
   after.routine = routine;
   const std::string k = key(after);
@@ -74,19 +104,14 @@ void SelectionResults::run(int index, const SelectionRoutine& routine, const QSt
     model_->undoStack()->push(new EditSelectionCommand(model_, index, after, undoText));
     return;
   }
-  std::shared_ptr<const Map> map = model_->map();
-  std::optional<GroundModel> zref;
-  if (model_->ground()) zref = *model_->ground();
+  const SelectionJob job = selectionJob(*model_);
   const int generation = generation_;
   running_ = true;
-  jobs_->run<std::shared_ptr<const SelectionResult>>(
-      undoText,
-      [map, after, zref](Progress& p) {
-        return std::make_shared<const SelectionResult>(
-            analyseSelection(*map, after.polygon, after.routine, zref ? &*zref : nullptr, p));
-      },
-      [this, index, after, k, generation, undoText](std::shared_ptr<const SelectionResult>& r) {
+  jobs_->run<SelectionOutcome>(
+      undoText, [job, after](Progress& p) { return analyse(job, after, p); },
+      [this, index, after, k, generation, undoText, job](SelectionOutcome& o) {
         running_ = false;
+        const std::shared_ptr<const SelectionResult> r = o.result;
         const auto& now = model_->project().selections;
         // The user may have deleted or redrawn the selection, or changed the z-ref, while the job ran.
         if (generation == generation_ && index < static_cast<int>(now.size()) && now[index].polygon == after.polygon) {
@@ -94,6 +119,7 @@ void SelectionResults::run(int index, const SelectionRoutine& routine, const QSt
           model_->undoStack()->push(new EditSelectionCommand(model_, index, after, undoText));
           emit routineDone(after.routine);
         }
+        handBack(model_, job, o);
         scheduleRefresh();
       },
       [this, undoText](const QString& message) {
@@ -117,28 +143,23 @@ void SelectionResults::refreshStale() {
   const auto& sel = model_->project().selections;
   for (size_t i = 0; i < sel.size(); ++i) {
     const SelectionShape& s = sel[i];
-    if (!s.routine.any() || groundPending(s.routine)) continue;
+    if (!s.routine.any()) continue;
     const std::string k = key(s);
     if (cache_.count(k) || attempted_.count(k)) continue;
     attempted_.insert(k);
-    std::shared_ptr<const Map> map = model_->map();
-    std::optional<GroundModel> zref;
-    if (model_->ground()) zref = *model_->ground();
+    const SelectionJob job = selectionJob(*model_);
     const int generation = generation_;
     running_ = true;
     const QString title = tr("Analysing %1").arg(QString::fromStdString(s.name));
-    jobs_->run<std::shared_ptr<const SelectionResult>>(
-        title,
-        [map, s, zref](Progress& p) {
-          return std::make_shared<const SelectionResult>(
-              analyseSelection(*map, s.polygon, s.routine, zref ? &*zref : nullptr, p));
-        },
-        [this, k, generation](std::shared_ptr<const SelectionResult>& r) {
+    jobs_->run<SelectionOutcome>(
+        title, [job, s](Progress& p) { return analyse(job, s, p); },
+        [this, k, generation, job](SelectionOutcome& o) {
           running_ = false;
           if (generation == generation_) {
-            cache_[k] = r;
+            cache_[k] = o.result;
             emit resultsChanged();
           }
+          handBack(model_, job, o);
           scheduleRefresh();
         },
         [this, title](const QString& message) {

@@ -35,7 +35,6 @@ class SelectionResults : public QObject {
 
  private:
   static std::string key(const SelectionShape& s);
-  bool groundPending(const SelectionRoutine& r) const;
   void refreshStale();
   void scheduleRefresh();
   ProjectModel* model_;

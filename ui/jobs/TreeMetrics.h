@@ -4,10 +4,12 @@
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "cropcloud/ground.h"
 #include "cropcloud/project.h"
+#include "cropcloud/project_tables.h"
 
 namespace cc::ui {
 class PickIndex;
@@ -16,6 +18,7 @@ struct TreeRow {
   int furrow = 0, tree = 0;
   Eigen::Vector2d centre{0, 0};
   double radiusM = 0, canopyHeightM = 0, crownDiameterM = 0;
+  double crownDiameterPointsM = std::numeric_limits<double>::quiet_NaN();
   double treeToTreeM = 0;  // NaN for the first tree of a furrow
   size_t canopyPoints = 0;
 };
@@ -27,13 +30,15 @@ struct FurrowRow {
   Eigen::Vector2d lineStart{0, 0}, lineEnd{0, 0};  // the furrow's LSQ line over its trees' range
 };
 struct TreeMetrics {
+  TreesTable table;              // core's table (project_tables.h), what the export writes; empty without a ground
   std::vector<TreeRow> trees;    // same order as the project's trees
   std::vector<FurrowRow> furrows;
   std::vector<uint32_t> canopyPointIds;  // points inside a cylinder and above canopyMinHeightM (drawn green)
 };
 
-// canopyMinHeightM: points this far above z_ref count as canopy (seed 002 colours them green).
-TreeMetrics computeTreeMetrics(const Map& map, const PickIndex& index, const GroundModel& zref,
-                               const std::vector<TreeMark>& trees, double canopyMinHeightM);
+// The project's trees table (core's projectTrees) above ground, with what the view draws: points at least the
+// project's canopy_min_height_m above it count as canopy (seed 002 colours them green).
+TreeMetrics computeTreeMetrics(const Map& map, const PickIndex& index, const GroundModel& ground,
+                               const Project& project);
 
 }  // namespace cc::ui

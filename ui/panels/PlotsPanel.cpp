@@ -18,14 +18,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "ProjectModel.h"
 #include "commands/AnnotationCommands.h"
 #include "commands/ProjectCommands.h"
 #include "cropcloud/annotations.h"
+#include "cropcloud/error.h"
 #include "cropcloud/map.h"
-#include "cropcloud/ground_quality.h"
 #include "cropcloud/plots.h"
+#include "cropcloud/project_tables.h"
 #include "jobs/JobRunner.h"
 #include "panels/ResultTableModel.h"
 #include "panels/TableExport.h"
@@ -44,7 +46,11 @@ double percentileOf(const PlotTable& t, const PlotMeasurement& m, double p) {
 struct DetectResult {
   PlotDetection detection;
   PlotTable table;
-  std::shared_ptr<const GroundModel> ground;
+  std::shared_ptr<const ProjectGround> fitted;  // the ground fitted by the job, when the model had none
+};
+struct Measured {
+  PlotTable table;
+  std::shared_ptr<const ProjectGround> fitted;
 };
 QDoubleSpinBox* metres(QWidget* parent, double lo, double hi, const QString& suffix = " m") {
   auto* s = new QDoubleSpinBox(parent);
@@ -166,6 +172,7 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
     model_->selectPlot(cur.isValid() ? sorted_->mapToSource(cur).row() : -1);
   });
   connect(model_, &ProjectModel::annotationsChanged, this, &PlotsPanel::refresh);
+  connect(model_, &ProjectModel::zrefChanged, this, &PlotsPanel::remeasure, Qt::QueuedConnection);
   connect(model_, &ProjectModel::selectedPlotChanged, this, &PlotsPanel::showSelectedPlot);
   connect(jobs_, &JobRunner::busyChanged, detect_, [this](bool busy) {
     detect_->setEnabled(!busy);
@@ -174,30 +181,56 @@ PlotsPanel::PlotsPanel(ProjectModel* model, JobRunner* jobs, QWidget* parent)
   refresh();
 }
 
+namespace {
+// The project's ground for a plots job: the model's when it is there, else fitted in the job (core's projectGround,
+// the policy `run` applies) and handed back to the model.
+struct JobGround {
+  std::shared_ptr<const ProjectGround> ready;
+  Project project;
+  const ProjectGround& get(const Map& map, Progress& progress, std::shared_ptr<const ProjectGround>& fitted) const {
+    if (ready) return *ready;
+    fitted = std::make_shared<const ProjectGround>(cc::projectGround(project, map, progress));
+    return *fitted;
+  }
+};
+
+JobGround jobGround(const ProjectModel& model) {
+  JobGround g;
+  if (model.projectGround()) g.ready = std::make_shared<const ProjectGround>(*model.projectGround());
+  g.project = model.project();
+  return g;
+}
+
+void handBack(ProjectModel* model, const std::shared_ptr<const Map>& map,
+              const std::shared_ptr<const ProjectGround>& fitted) {
+  if (fitted && model->map() == map && !fitted->userLevel) model->setFittedGround(fitted->name, fitted->model);
+}
+}  // namespace
+
 void PlotsPanel::detect() {
   if (!model_->hasMap()) return emit failed(tr("Detect plots"), tr("Open a map first."));
   std::shared_ptr<const Map> map = model_->map();
-  std::optional<GroundModel> ground;
-  if (model_->ground()) ground = *model_->ground();
+  const JobGround ground = jobGround(*model_);
   PlotDetectParams params;
   params.expectedCount = count_->value();
   params.minHeightM = minHeight_->value();
+  const std::string key = groundKey();
   jobs_->run<DetectResult>(
       tr("Detecting plots"),
       [map, ground, params](Progress& progress) {
-        const GroundModel g = ground ? *ground : fitSoilGround(*map, allIndices(*map), "local", "plot heights", progress);
         DetectResult r;
-        r.detection = detectPlots(*map, g, params, progress);
-        PlotMeasureParams mp;
-        mp.canopyThresholdM = r.detection.canopyThresholdM;
-        r.table = measurePlots(*map, r.detection.grid, g, mp, progress, r.detection.cellConfidence);
-        r.ground = std::make_shared<const GroundModel>(g);
+        const ProjectGround& g = ground.get(*map, progress, r.fitted);
+        r.detection = detectPlots(*map, g.model, params, progress);
+        // The grid carries the detection's threshold and confidence: the table is the project's, as `run` gives.
+        r.table = projectPlots(r.detection.grid, *map, g, progress);
         return r;
       },
-      [this](DetectResult& r) {
-        fieldGround_ = r.ground;
+      [this, map, key](DetectResult& r) {
+        handBack(model_, map, r.fitted);
+        measuredOn_ = key;
         model_->undoStack()->push(new SetPlotGridCommand(model_, plotGridToJson(r.detection.grid),
                                                          std::move(r.table), tr("Detect plots")));
+        remeasure();
         QStringList notes;
         for (const std::string& n : r.detection.notes) notes << QString::fromStdString(n);
         if (!notes.isEmpty()) summary_->setText(summary_->text() + "\n" + notes.join("\n"));
@@ -268,27 +301,48 @@ void PlotsPanel::measureIfUnmeasured() {
   const auto& g = model_->plotGrid();
   if (measuring_ || !g || !model_->hasMap() || !model_->plotTable().plots.empty()) return;
   std::shared_ptr<const Map> map = model_->map();
-  std::shared_ptr<const GroundModel> ground;
-  if (model_->ground()) ground = std::make_shared<const GroundModel>(*model_->ground());
+  const JobGround ground = jobGround(*model_);
   const PlotGrid grid = *g;
   const std::string json = model_->project().plotGridJson;
   if (json == unmeasurable_) return;
   measuring_ = true;
-  jobs_->run<PlotTable>(
+  const std::string key = measuredOn_ = groundKey();
+  jobs_->run<Measured>(
       tr("Measuring plots"),
       [map, ground, grid](Progress& progress) {
-        const GroundModel field = ground ? *ground : fitSoilGround(*map, allIndices(*map), "local", "plot heights", progress);
-        return measurePlots(*map, grid, field, PlotMeasureParams{}, progress);
+        Measured m;
+        m.table = projectPlots(grid, *map, ground.get(*map, progress, m.fitted), progress);
+        return m;
       },
-      [this, json](PlotTable& t) {
+      [this, json, map, key](Measured& m) {
         measuring_ = false;
-        if (t.plots.empty()) unmeasurable_ = json;
-        model_->setPlotTableFor(json, t);
+        handBack(model_, map, m.fitted);
+        if (key != groundKey()) return remeasure();  // the ground changed while the job ran
+        if (m.table.plots.empty()) unmeasurable_ = json;
+        model_->setPlotTableFor(json, m.table);
       },
       [this](const QString& message) {
         measuring_ = false;
         emit failed(tr("Measure plots"), message);
       });
+}
+
+std::string PlotsPanel::groundKey() const {
+  // What the table's ground follows from: the z-ref and the field ground (a fitted model is a function of them).
+  const Project& p = model_->project();
+  std::ostringstream k;
+  k.precision(17);
+  k << int(p.zref.mode) << ' ' << p.zref.levelZ << ' ' << p.zref.groundMethod << ' ' << p.fieldGround;
+  for (const Eigen::Vector3d& q : p.zref.points) k << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+  return k.str();
+}
+
+void PlotsPanel::remeasure() {
+  // The ground changed (another z-ref or field ground): the table follows, as `run` computes it.
+  if (!model_->plotGrid() || !model_->hasMap() || groundKey() == measuredOn_) return;
+  model_->setPlotTableFor(model_->project().plotGridJson, PlotTable{});
+  unmeasurable_.clear();
+  measureIfUnmeasured();
 }
 
 void PlotsPanel::applyEdits() {
@@ -300,6 +354,7 @@ void PlotsPanel::applyEdits() {
     g.cols = cols_->value();
     g.enabled.clear();
     g.nudges.clear();
+    g.confidence.clear();
   }
   g.colPitchM = colPitch_->value();
   g.rowPitchM = rowPitch_->value();
@@ -309,33 +364,34 @@ void PlotsPanel::applyEdits() {
   commitGrid(g, tr("Edit plot grid"));
 }
 
-void PlotsPanel::commitGrid(const PlotGrid& g, const QString& text) {
+void PlotsPanel::commitGrid(const PlotGrid& edited, const QString& text) {
   if (!model_->hasMap()) return;
-  const std::string json = plotGridToJson(g);
-  if (json == model_->project().plotGridJson) return;
+  // The detection's confidence describes the cells it found, not hand-edited ones; its canopy threshold stays.
+  PlotGrid g = edited;
+  std::string json;
+  try {
+    if (plotGridToJson(edited) == model_->project().plotGridJson) return;
+    g.confidence.clear();
+    json = plotGridToJson(g);
+  } catch (const Error& e) {
+    emit failed(text, QString::fromStdString(e.what()));
+    return refresh();
+  }
   std::shared_ptr<const Map> map = model_->map();
-  std::shared_ptr<const GroundModel> ground = fieldGround_;
-  if (!ground && model_->ground()) ground = std::make_shared<const GroundModel>(*model_->ground());
-  const double threshold = model_->plotTable().canopyThresholdM;
-  struct Edit {
-    PlotTable table;
-    std::shared_ptr<const GroundModel> ground;
-  };
-  jobs_->run<Edit>(
+  const JobGround ground = jobGround(*model_);
+  const std::string key = groundKey();
+  jobs_->run<Measured>(
       tr("Measuring plots"),
-      [map, ground, g, threshold](Progress& progress) {
-        Edit e;
-        e.ground = ground ? ground
-                          : std::make_shared<const GroundModel>(
-                                fitSoilGround(*map, allIndices(*map), "local", "plot heights", progress));
-        PlotMeasureParams mp;
-        mp.canopyThresholdM = threshold;
-        e.table = measurePlots(*map, g, *e.ground, mp, progress);
-        return e;
+      [map, ground, g](Progress& progress) {
+        Measured m;
+        m.table = projectPlots(g, *map, ground.get(*map, progress, m.fitted), progress);
+        return m;
       },
-      [this, json, text](Edit& e) {
-        fieldGround_ = e.ground;
-        model_->undoStack()->push(new SetPlotGridCommand(model_, json, std::move(e.table), text));
+      [this, json, text, map, key](Measured& m) {
+        handBack(model_, map, m.fitted);
+        measuredOn_ = key;
+        model_->undoStack()->push(new SetPlotGridCommand(model_, json, std::move(m.table), text));
+        remeasure();
       },
       [this, text](const QString& message) {
         emit failed(text, message);
@@ -391,9 +447,7 @@ void PlotsPanel::exportCsv() {
 namespace cc::ui {
 
 void PlotsPanel::writeCsv(const QString& path) const {
-  PlotTable t = model_->plotTable();
-  joinAnnotations(t, model_->project());
-  writeTextFile(path.toStdString(), plotTableWideCsv(t));
+  writeTextFile(path.toStdString(), plotsCsv(model_->plotTable(), model_->project()));
 }
 
 void PlotsPanel::writeGeoJson(const QString& path) const {

@@ -1,6 +1,6 @@
-// PlotsPanel: the plot grid of a row-crop trial (seed 000, issue 5 tool 3). "Detect plots" runs detectPlots +
-// measurePlots as a job on the z-ref ground (or a "local" ground fit when there is none) and stores the grid through
-// one undo command; the table lists every enabled plot's heights (sortable, Ctrl+C, CSV) and selecting a row
+// PlotsPanel: the plot grid of a row-crop trial (seed 000, issue 5 tool 3). "Detect plots" runs detectPlots and the
+// project's plots table (core's projectPlots, as `run` computes it) as a job on the project's ground (the z-ref, else
+// the field ground) and stores the grid through one undo command; a change of ground remeasures the table; the table lists every enabled plot's heights (sortable, Ctrl+C, CSV) and selecting a row
 // highlights that plot's outline in the view.
 #pragma once
 #include <QTimer>
@@ -59,6 +59,8 @@ class PlotsPanel : public QWidget {
   void exportGeoJson();
   void applyEdits();
   void measureIfUnmeasured();
+  void remeasure();
+  std::string groundKey() const;
   void editCell(int row, int col, const QString& value);
   void showSelectedPlot();
   ProjectModel* model_;
@@ -75,7 +77,7 @@ class PlotsPanel : public QWidget {
   QTimer editTimer_;
   bool measuring_ = false;
   std::string unmeasurable_;  // grid JSON whose measurement came back empty: not retried
-  std::shared_ptr<const GroundModel> fieldGround_;  // the ground of the last detection, reused by edits
+  std::string measuredOn_;    // groundKey() of the table shown
 };
 
 }  // namespace cc::ui

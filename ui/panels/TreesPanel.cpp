@@ -17,6 +17,10 @@
 #include "ProjectModel.h"
 #include "commands/ProjectCommands.h"
 #include "cropcloud/annotations.h"
+#include "cropcloud/error.h"
+#include "cropcloud/plots.h"
+#include "cropcloud/project_tables.h"
+#include "cropcloud/units.h"
 #include "panels/ResultTableModel.h"
 #include "panels/TableExport.h"
 
@@ -36,6 +40,7 @@ TreesPanel::TreesPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), 
                                  {tr("Y"), "y", 3}, {tr("Radius (m)"), "radius", 2},
                                  {tr("Canopy height (m)"), "canopy_height", 2},
                                  {tr("Crown diameter (m)"), "crown_diameter", 2},
+                                 {tr("Crown, points (m)"), "crown_diameter_points", 2},
                                  {tr("Tree-to-tree (m)"), "tree_to_tree", 2},
                                  {tr("Annotations"), kAnnotationColumnNames[0], 0, ResultColumn::Kind::Text},
                                  {tr("Note"), kAnnotationColumnNames[1], 0, ResultColumn::Kind::Text, true},
@@ -60,8 +65,8 @@ TreesPanel::TreesPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), 
   auto* exportTrees = new QPushButton(tr("Export trees CSV..."), this);
   auto* exportFurrows = new QPushButton(tr("Export furrows CSV..."), this);
   connect(newFurrow, &QPushButton::clicked, this, &TreesPanel::newFurrowRequested);
-  connect(exportTrees, &QPushButton::clicked, this, [this] { exportCsv(trees_, "trees.csv"); });
-  connect(exportFurrows, &QPushButton::clicked, this, [this] { exportCsv(furrows_, "furrows.csv"); });
+  connect(exportTrees, &QPushButton::clicked, this, [this] { exportCsv(false); });
+  connect(exportFurrows, &QPushButton::clicked, this, [this] { exportCsv(true); });
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(newFurrow);
   buttons->addStretch();
@@ -96,8 +101,8 @@ void TreesPanel::refresh() {
   for (size_t k = 0; k < m.trees.size(); ++k) {
     const TreeRow& t = m.trees[k];
     rows.push_back({double(t.furrow), double(t.tree), t.centre.x(), t.centre.y(), t.radiusM, t.canopyHeightM,
-                    t.crownDiameterM, t.treeToTreeM, none, none, none});
-    std::vector<QString> s(8);
+                    t.crownDiameterM, t.crownDiameterPointsM, t.treeToTreeM, none, none, none});
+    std::vector<QString> s(9);
     if (k < notes.size())
       s.insert(s.end(), {QString::fromStdString(notes[k].labels), QString::fromStdString(notes[k].note),
                          QString::fromStdString(notes[k].flag)});
@@ -110,7 +115,11 @@ void TreesPanel::refresh() {
                      f.furrowToNextM});
   furrows_->setRows(std::move(frows));
   QString s = tr("Active furrow: %1. %2 trees.").arg(model_->project().activeFurrow).arg(m.trees.size());
-  if (!model_->ground()) s += tr(" Set a z-ref to measure canopy heights.");
+  if (!model_->ground() && !m.trees.empty())
+    s += model_->groundProblem().isEmpty()
+             ? tr(" Fitting the ground (%1) the heights stand on...")
+                   .arg(QString::fromStdString(projectGroundMethod(model_->project())))
+             : " " + model_->groundProblem();
   summary_->setText(s);
   const int sel = model_->selectedTree();
   if (sel >= 0 && sel < trees_->rowCount()) treesView_->selectRow(treesSorted_->mapFromSource(trees_->index(sel, 0)).row());
@@ -134,14 +143,34 @@ void TreesPanel::editCell(int row, int col, const QString& value) {
   model_->undoStack()->push(new EditTreeCommand(model_, row, t, --noteEdits, tr("Tree note")));
 }
 
-void TreesPanel::exportCsv(ResultTableModel* table, const QString& name) {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export CSV"), name, tr("CSV (*.csv)"));
+void TreesPanel::exportCsv(bool furrows) {
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export CSV"), furrows ? "furrows.csv" : "trees.csv", tr("CSV (*.csv)"));
   if (path.isEmpty()) return;
   try {
-    writeTableCsv(table, path);
+    furrows ? writeFurrowsCsv(path) : writeTreesCsv(path);
   } catch (const std::exception& e) {
     emit exportFailed(QString::fromStdString(e.what()));
   }
+}
+
+namespace {
+const TreesTable& measuredTrees(const ProjectModel& model) {
+  if (!model.ground())
+    throwProcessing("trees table", model.groundProblem().isEmpty()
+                                       ? "the ground the heights stand on is still being fitted"
+                                       : model.groundProblem().toStdString(),
+                    "set a z-ref (Z-ref panel) or wait for the fit");
+  return model.treeMetrics().table;
+}
+}  // namespace
+
+void TreesPanel::writeTreesCsv(const QString& path) const {
+  writeTextFile(path.toStdString(), treesCsv(measuredTrees(*model_), tableDigits(model_->loaded().spacing)));
+}
+
+void TreesPanel::writeFurrowsCsv(const QString& path) const {
+  writeTextFile(path.toStdString(), furrowsCsv(measuredTrees(*model_), tableDigits(model_->loaded().spacing)));
 }
 
 }  // namespace cc::ui

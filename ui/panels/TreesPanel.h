@@ -1,6 +1,7 @@
 // TreesPanel: seed 002's results, live — one row per tree (furrow, tree, x, y, radius, canopy height, crown
 // diameter, tree-to-tree distance) and one per furrow (averages, furrow-to-furrow distance). Sortable, copyable
-// (Ctrl+C), CSV export; selecting a tree row selects the tree in the view and back.
+// (Ctrl+C), CSV export (core's treesCsv / furrowsCsv: the bytes `run` writes); selecting a tree row selects the tree
+// in the view and back.
 #pragma once
 #include <QWidget>
 
@@ -19,6 +20,10 @@ class TreesPanel : public QWidget {
   ResultTableModel* treesTable() const { return trees_; }
   ResultTableModel* furrowsTable() const { return furrows_; }
   QTableView* treesView() const { return treesView_; }
+  // What Export trees / furrows CSV writes: the project's tables as `run` writes them; throws cc::Error while the
+  // heights have no ground.
+  void writeTreesCsv(const QString& path) const;
+  void writeFurrowsCsv(const QString& path) const;
 
  signals:
   void newFurrowRequested();
@@ -27,7 +32,7 @@ class TreesPanel : public QWidget {
  private:
   void refresh();
   void editCell(int row, int col, const QString& value);
-  void exportCsv(ResultTableModel* table, const QString& name);
+  void exportCsv(bool furrows);
   ProjectModel* model_;
   ResultTableModel *trees_, *furrows_;
   QSortFilterProxyModel* treesSorted_;

@@ -26,6 +26,10 @@ ZRefPanel::ZRefPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), mo
   for (const auto& n : groundMethodNames()) method_->addItem(QString::fromStdString(n));
   auto* fit = new QPushButton(tr("Fit ground"), this);
   auto* clear = new QPushButton(tr("Clear z-ref"), this);
+  field_ = new QComboBox(this);
+  for (const auto& n : groundMethodNames()) field_->addItem(QString::fromStdString(n));
+  field_->setToolTip(tr("Without a z-ref, plots, trees and selections are measured above this ground model, fitted "
+                        "on the whole map (saved with the project; cropcloud-cli run uses it too)"));
   hide_ = new QCheckBox(tr("Hide points below z-ref +"), this);
   margin_ = new QDoubleSpinBox(this);
   margin_->setRange(-5, 50);
@@ -50,6 +54,7 @@ ZRefPanel::ZRefPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), mo
   fitRow->addWidget(fit);
   form->addRow(tr("Ground"), fitRow);
   form->addRow(clear);
+  form->addRow(tr("No z-ref"), field_);
   auto* hideRow = new QHBoxLayout;
   hideRow->addWidget(hide_);
   hideRow->addWidget(margin_);
@@ -63,6 +68,10 @@ ZRefPanel::ZRefPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), mo
   connect(fit, &QPushButton::clicked, this, [this] { emit fitRequested(method_->currentText()); });
   connect(clear, &QPushButton::clicked, this, [this] {
     model_->undoStack()->push(new SetZRefCommand(model_, ZRef{}, std::nullopt, tr("Clear z-ref")));
+  });
+  connect(field_, &QComboBox::currentTextChanged, this, [this](const QString& method) {
+    if (method.toStdString() != model_->project().fieldGround)
+      model_->undoStack()->push(new SetFieldGroundCommand(model_, method.toStdString()));
   });
   connect(hide_, &QCheckBox::toggled, this, &ZRefPanel::hideBelowChanged);
   connect(margin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
@@ -81,9 +90,17 @@ ZRefPanel::ZRefPanel(ProjectModel* model, QWidget* parent) : QWidget(parent), mo
 
 void ZRefPanel::refresh() {
   const ZRef& z = model_->project().zref;
+  {
+    const QSignalBlocker block(field_);
+    field_->setCurrentText(QString::fromStdString(model_->project().fieldGround));
+  }
   QString s;
   switch (z.mode) {
-    case ZRef::Mode::None: s = tr("No z-ref. Use the Z-ref tool to click ground points, type a level or fit the ground."); break;
+    case ZRef::Mode::None:
+      s = tr("No z-ref: heights stand on the field ground (%1). Use the Z-ref tool to click ground points, type a "
+             "level or fit the ground.")
+              .arg(QString::fromStdString(model_->project().fieldGround));
+      break;
     case ZRef::Mode::Level: s = tr("Level z-ref."); break;
     case ZRef::Mode::Points: s = tr("%n picked point(s).", nullptr, static_cast<int>(z.points.size())); break;
     case ZRef::Mode::Ground: s = tr("Fitted ground: %1.").arg(QString::fromStdString(z.groundMethod)); break;

@@ -29,7 +29,7 @@ class ZRefPanel : public QWidget {
   ProjectModel* model_;
   QLabel* status_;
   QDoubleSpinBox *level_, *margin_, *canopyMin_;
-  QComboBox* method_;
+  QComboBox *method_, *field_;
   QCheckBox* hide_;
 };
 
