@@ -7,6 +7,7 @@
 
 #include "cli/common.h"
 #include "cropcloud/error.h"
+#include "cropcloud/geo.h"
 #include "cropcloud/ground.h"
 #include "cropcloud/ground_quality.h"
 #include "cropcloud/io.h"
@@ -14,40 +15,14 @@
 namespace cc::cli {
 namespace {
 
-// The outer ring of the first Polygon (or MultiPolygon part) in a GeoJSON file, original frame.
+// The outer ring of the first polygon in a GeoJSON file (core's reader), original frame, without the closing vertex.
 std::vector<Eigen::Vector2d> readPolygon(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throwInput(path, "cannot open the polygon file");
-  nlohmann::json j;
-  try {
-    f >> j;
-  } catch (const std::exception& e) {
-    throwInput(path, std::string("not valid JSON: ") + e.what());
-  }
-  std::vector<const nlohmann::json*> geoms;
-  if (j.value("type", "") == "FeatureCollection" && j.contains("features"))
-    for (const auto& ft : j["features"]) geoms.push_back(&ft["geometry"]);
-  else if (j.value("type", "") == "Feature")
-    geoms.push_back(&j["geometry"]);
-  else
-    geoms.push_back(&j);
-  for (const auto* g : geoms) {
-    if (!g->is_object()) continue;
-    const std::string type = g->value("type", "");
-    const nlohmann::json* ring = nullptr;
-    if (type == "Polygon" && !(*g)["coordinates"].empty()) ring = &(*g)["coordinates"][0];
-    if (type == "MultiPolygon" && !(*g)["coordinates"].empty()) ring = &(*g)["coordinates"][0][0];
-    if (!ring) continue;
-    std::vector<Eigen::Vector2d> poly;
-    for (const auto& c : *ring) {
-      if (!c.is_array() || c.size() < 2 || !c[0].is_number() || !c[1].is_number())
-        throwInput(path, "a polygon coordinate is not a number pair");
-      poly.emplace_back(c[0].get<double>(), c[1].get<double>());
-    }
-    if (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
-    return poly;
-  }
-  throwInput(path, "no Polygon geometry found", "give a GeoJSON Polygon (or a FeatureCollection holding one)");
+  const std::vector<Region> regions = readGeoJsonRegions(path);
+  if (regions.empty() || regions.front().polygons.empty())
+    throwInput(path, "no Polygon geometry found", "give a GeoJSON Polygon (or a FeatureCollection holding one)");
+  std::vector<Eigen::Vector2d> poly = regions.front().polygons.front().outer;
+  if (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
+  return poly;
 }
 
 }  // namespace

@@ -7,40 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "cropcloud/csv_format.h"
 #include "cropcloud/error.h"
 #include "cropcloud/io.h"
+#include "cropcloud/plots.h"
 
 namespace cc::cli {
 
-// decimals: 3 for coordinates (mm), more for small quantities. NaN/Inf -> "" (no measurement).
-inline std::string num(double v, int decimals = 4) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-inline std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
+// decimals: 3 for coordinates (mm), more for small quantities. NaN/Inf -> "" (no measurement): csv_format.h.
+inline std::string num(double v, int decimals = 4) { return csvNumber(v, decimals); }
 
 inline void writeCsvRows(const std::string& path, const std::vector<std::string>& header,
                          const std::vector<std::vector<std::string>>& rows) {
-  writeAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throwInput(path, "cannot create the table file");
-    for (size_t c = 0; c < header.size(); ++c) out << (c ? "," : "") << csvField(header[c]);
-    out << "\n";
-    for (const auto& r : rows) {
-      for (size_t c = 0; c < r.size(); ++c) out << (c ? "," : "") << csvField(r[c]);
-      out << "\n";
-    }
-    out.flush();
-    if (!out) throwInput(path, "writing the table failed (disk full?)");
-  });
+  writeTextFile(path, csvTable(header, rows));
 }
 
 // "50,90,99.5" -> {50, 90, 99.5}; throws Usage naming the option on anything else.

@@ -116,14 +116,14 @@ TEST(CliGrowth, HandMeasurementsGiveTheSeedsPercentDifferences) {
             0)
       << slurpFile(p.dir + "/err.txt");
   const auto rows = csvRows(slurpFile(p.dir + "/cmp.csv"));
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"region_id", "statistic", "from_date", "to_date", "hand_growth",
-                                               "growth", "percent_difference"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"region_id", "statistic", "row", "from_date", "to_date",
+                                               "hand_growth", "growth", "percent_difference"}));
   ASSERT_EQ(rows.size(), 1u + 9 * 4);
   bool seen = false;
   for (const auto& r : rows)
-    if (r[1] == "p99" && r[3] == "mean_abs") {
+    if (r[1] == "p99" && r[2] == "mean_abs") {
       seen = true;
-      EXPECT_LT(std::stod(r[6]), 8.0);  // 1 cm on weekly growths of ~13 cm
+      EXPECT_LT(std::stod(r[7]), 8.0);  // 1 cm on weekly growths of ~13 cm
     }
   EXPECT_TRUE(seen);
   EXPECT_NE(out.find("sward: p99 growth differs from the hand measurements by"), std::string::npos) << out;

@@ -94,8 +94,8 @@ TEST(CliRunGrowth, HandComparisonEqualsGrowthCommandAndTruth) {
 
   const auto rows = readCsvFile(w.dir + "/tables/growth_comparison.csv");
   ASSERT_EQ(rows.size(), 1u + 9 * 3);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"region_id", "statistic", "from_date", "to_date", "hand_growth",
-                                               "growth", "percent_difference"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"region_id", "statistic", "row", "from_date", "to_date",
+                                               "hand_growth", "growth", "percent_difference"}));
   std::vector<std::vector<std::string>> p99;
   for (const auto& r : rows)
     if (r.at(1) == "p99") p99.push_back(r);
@@ -104,16 +104,17 @@ TEST(CliRunGrowth, HandComparisonEqualsGrowthCommandAndTruth) {
   for (size_t d = 0; d < 2; ++d) {
     const auto& r = p99[d];
     EXPECT_EQ(r[0], "region");
-    EXPECT_EQ(r[2], kDates[d]);
-    EXPECT_EQ(r[3], kDates[d + 1]);
+    EXPECT_EQ(r[2], "interval");
+    EXPECT_EQ(r[3], kDates[d]);
+    EXPECT_EQ(r[4], kDates[d + 1]);
     char hand[32];
     std::snprintf(hand, sizeof hand, "%.4f", kHand[d + 1] - kHand[d]);
-    EXPECT_EQ(r[4], hand);
+    EXPECT_EQ(r[5], hand);
     const double truth = w.scenes[d + 1].p99HeightM - w.scenes[d].p99HeightM;
-    const double growth = std::stod(r[5]);
+    const double growth = std::stod(r[6]);
     EXPECT_NEAR(growth, truth, 0.01) << "weeks " << d + 1 << "-" << d + 2;
     // Against the truth: the difference of a growth anywhere within 1 cm of the truth's.
-    const double h = kHand[d + 1] - kHand[d], got = std::stod(r[6]);
+    const double h = kHand[d + 1] - kHand[d], got = std::stod(r[7]);
     const double a = pd(truth - 0.01, h), b = pd(truth + 0.01, h);
     EXPECT_GE(got, std::min(a, b) - 0.01);
     EXPECT_LE(got, std::max(a, b) + 0.01);
@@ -121,8 +122,11 @@ TEST(CliRunGrowth, HandComparisonEqualsGrowthCommandAndTruth) {
     EXPECT_NEAR(got, pd(growth, h), 0.05);
     sumAbs += std::abs(got);
   }
-  EXPECT_EQ(p99[2][3], "mean_abs");
-  EXPECT_NEAR(std::stod(p99[2][6]), sumAbs / 2, 0.011);
+  EXPECT_EQ(p99[2][2], "mean_abs");
+  EXPECT_EQ(p99[2][3], kDates[0]);
+  EXPECT_EQ(p99[2][4], kDates[2]);
+  EXPECT_EQ(p99[2][5], "");
+  EXPECT_NEAR(std::stod(p99[2][7]), sumAbs / 2, 0.011);
 }
 
 TEST(CliRunGrowth, AMapWithoutHandHeightGivesNoComparison) {

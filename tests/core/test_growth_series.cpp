@@ -112,6 +112,8 @@ TEST(GrowthSeries, HandComparisonReproducesSeedTable45) {
   EXPECT_NEAR(c[1].handGrowthM[0], 0.2017, 1e-9);
   EXPECT_THROW(compareWithHand(t, 0, {0.48, 0.68}), Error);
   const std::string csv = handComparisonCsv(t, c);
-  EXPECT_NE(csv.find("turf,p99,2024-05-15,2024-05-29,0.2017,0.2081,3.12\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("turf,p99,,mean_abs,,,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "region_id,statistic,row,from_date,to_date,hand_growth,growth,percent_difference");
+  EXPECT_NE(csv.find("turf,p99,interval,2024-05-15,2024-05-29,0.2017,0.2081,3.12\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("turf,p99,mean_abs,2024-05-15,2024-06-12,,,"), std::string::npos) << csv;
 }

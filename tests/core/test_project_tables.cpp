@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "cropcloud/csv_format.h"
 #include "cropcloud/plot_grid.h"
 #include "cropcloud/project.h"
 #include "cropcloud/project_tables.h"
@@ -187,6 +188,19 @@ TEST(ProjectTables, TreeNotesFollowTheirTreeIntoCoresOrder) {
             "furrow,tree,x,y,radius,canopy_height,crown_diameter,crown_diameter_points,tree_to_tree,annotations,note,"
             "flag");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+}
+
+TEST(CsvFormat, FieldsAreQuotedOnlyWhenTheyMustBe) {
+  EXPECT_EQ(cc::csvField("lodging"), "lodging");
+  EXPECT_EQ(cc::csvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(cc::csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(cc::csvField("line\rbreak"), "\"line\rbreak\"");  // a lone CR ends a line for many readers
+  EXPECT_EQ(cc::csvField("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(cc::csvNumber(1.23456, 3), "1.235");
+  EXPECT_EQ(cc::csvNumber(-0.5, 0), "-0");  // printf's rounding, as every table always wrote it
+  EXPECT_EQ(cc::csvNumber(NAN, 4), "");
+  EXPECT_EQ(cc::csvNumber(INFINITY, 4), "");
+  EXPECT_EQ(cc::csvTable({"a", "b,c"}, {{"1", ""}, {"x\"y", "2"}}), "a,\"b,c\"\n1,\n\"x\"\"y\",2\n");
 }
 
 TEST(ProjectTables, MapPathsAreReadFromTheProjectFolder) {

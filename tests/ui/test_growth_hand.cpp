@@ -140,12 +140,15 @@ void GrowthHandTest::handComparisonMatchesRunAndTruth() {
   double sumAbs = 0;
   for (int r = 0; r < rows->rowCount(); ++r) {
     if (rows->row(r).text.at(1) != "p99") continue;
-    if (rows->row(r).text.at(3) == "mean_abs") {
+    if (rows->row(r).text.at(2) == "mean_abs") {
+      QCOMPARE(rows->row(r).text.at(3), QString(kDates[0]));
+      QCOMPARE(rows->row(r).text.at(4), QString(kDates[2]));
       QVERIFY(std::abs(rows->value(r, colPd) - sumAbs / 2) < 1e-9);
       continue;
     }
     const int d = seen++;
-    QCOMPARE(rows->row(r).text.at(2), QString(kDates[d]));
+    QCOMPARE(rows->row(r).text.at(2), QString("interval"));
+    QCOMPARE(rows->row(r).text.at(3), QString(kDates[d]));
     const double h = kHand[d + 1] - kHand[d];
     QVERIFY(std::abs(rows->value(r, colHand) - h) < 1e-12);
     const double truth = scenes[size_t(d) + 1].p99HeightM - scenes[size_t(d)].p99HeightM;
@@ -171,7 +174,7 @@ void GrowthHandTest::handComparisonMatchesRunAndTruth() {
   QVERIFY(cli.waitForFinished(120000));
   QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
   const QByteArray gui = slurp(exported), run = slurp(out + "/growth_comparison.csv");
-  QVERIFY(gui.startsWith("region_id,statistic,from_date,to_date,hand_growth,growth,percent_difference\n"));
+  QVERIFY(gui.startsWith("region_id,statistic,row,from_date,to_date,hand_growth,growth,percent_difference\n"));
   QCOMPARE(run, gui);
 
   // A fresh window reopens the hand heights.

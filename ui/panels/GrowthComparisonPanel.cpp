@@ -23,6 +23,7 @@ GrowthComparisonPanel::GrowthComparisonPanel(ProjectModel* model, GrowthChartPan
     : QWidget(parent), model_(model), growth_(growth) {
   table_ = new LabelledTableModel({{tr("Region"), -1},
                                    {tr("Statistic"), -1},
+                                   {tr("Row"), -1},
                                    {tr("From"), -1},
                                    {tr("To"), -1},
                                    {tr("Hand growth (m)"), 4},
@@ -72,11 +73,11 @@ void GrowthComparisonPanel::refresh() {
       const HandComparison* headline = nullptr;
       for (const HandComparison& c : cmp) {
         for (size_t i = 0; i < c.growthM.size(); ++i)
-          rows.push_back({{QString::fromStdString(c.regionId), QString::fromStdString(c.statistic),
+          rows.push_back({{QString::fromStdString(c.regionId), QString::fromStdString(c.statistic), "interval",
                            QString::fromStdString(t.dates[i]), QString::fromStdString(t.dates[i + 1])},
                           {c.handGrowthM[i], c.growthM[i], c.percentDifference[i]}});
-        rows.push_back({{QString::fromStdString(c.regionId), QString::fromStdString(c.statistic), QString(),
-                         tr("mean_abs")},
+        rows.push_back({{QString::fromStdString(c.regionId), QString::fromStdString(c.statistic), "mean_abs",
+                         QString::fromStdString(t.dates.front()), QString::fromStdString(t.dates.back())},
                         {NAN, NAN, c.meanAbsPercentDifference}});
         if (!headline && (c.statistic == "p99" || t.statistics.size() == 1)) headline = &c;
       }

@@ -8,20 +8,10 @@
 #include <QItemSelectionModel>
 #include <QSortFilterProxyModel>
 #include <QTableView>
-#include <fstream>
 #include <set>
 
-#include "cropcloud/error.h"
-#include "cropcloud/io.h"
 
 namespace cc::ui {
-namespace {
-QString csvField(QString s) {
-  if (s.contains(',') || s.contains('"') || s.contains('\n')) s = '"' + s.replace('"', "\"\"") + '"';
-  return s;
-}
-}  // namespace
-
 void setUpResultTable(QTableView* view, QAbstractItemView::SelectionMode mode) {
   view->setSelectionBehavior(QAbstractItemView::SelectRows);
   view->setSelectionMode(mode);
@@ -70,24 +60,6 @@ QString tableAsTsv(const QTableView* view) {
     lines << f.join('\t');
   }
   return lines.join('\n') + '\n';
-}
-
-void writeTableCsv(const QAbstractItemModel* m, const QString& path) {
-  QStringList lines, header;
-  for (int c = 0; c < m->columnCount(); ++c) header << csvField(m->headerData(c, Qt::Horizontal, Qt::UserRole).toString());
-  lines << header.join(',');
-  for (int r = 0; r < m->rowCount(); ++r) {
-    QStringList f;
-    for (int c = 0; c < m->columnCount(); ++c) f << csvField(m->index(r, c).data(Qt::EditRole).toString());
-    lines << f.join(',');
-  }
-  const std::string text = (lines.join('\n') + '\n').toStdString();
-  writeAtomically(path.toStdString(), [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throwProcessing(path.toStdString(), "could not write the table");
-  });
 }
 
 }  // namespace cc::ui

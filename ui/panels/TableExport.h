@@ -19,7 +19,5 @@ QTableView* makeSortedResultTable(QAbstractItemModel* source, QAbstractItemView:
                                   QSortFilterProxyModel** proxy);
 // Tab-separated text of the selected cells (whole table when nothing is selected), with the header row.
 QString tableAsTsv(const QTableView* view);
-// Writes the table as CSV (header row, full precision values from Qt::EditRole); throws cc::Error on failure.
-void writeTableCsv(const QAbstractItemModel* model, const QString& path);
 
 }  // namespace cc::ui

@@ -103,8 +103,9 @@ struct HandComparison {
 // the region. Throws Usage when the count differs from the dates or a value is not finite.
 std::vector<HandComparison> compareWithHand(const GrowthTable& table, size_t region,
                                             const std::vector<double>& handHeightsM);
-// CSV: region_id,statistic,from_date,to_date,hand_growth,growth,percent_difference, then one row per statistic with
-// to_date "mean_abs" and the mean absolute percent difference.
+// CSV: region_id,statistic,row,from_date,to_date,hand_growth,growth,percent_difference; row "interval" for each
+// pair of consecutive dates, then "mean_abs" per statistic over the whole series (first to last date) with the mean
+// absolute percent difference and empty growths.
 std::string handComparisonCsv(const GrowthTable& table, const std::vector<HandComparison>& rows);
 
 // ---- the whole computation over files -----------------------------------------------------------------------------

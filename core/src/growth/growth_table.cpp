@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cropcloud/csv_format.h"
 #include "cropcloud/error.h"
 #include "cropcloud/growth.h"
 
@@ -12,19 +13,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string cell(double v, int decimals = 4) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string csvText(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
+std::string cell(double v, int decimals = 4) { return csvNumber(v, decimals); }
 
 }  // namespace
 
@@ -82,7 +71,7 @@ std::string growthTableCsv(const GrowthTable& t) {
   for (size_t r = 0; r < t.regionIds.size(); ++r)
     for (size_t d = 0; d < t.maps.size(); ++d)
       for (size_t k = 0; k < t.statistics.size(); ++k)
-        s << csvText(t.regionIds[r]) << ',' << csvText(t.maps[d]) << ',' << t.dates[d] << ',' << t.statistics[k]
+        s << csvField(t.regionIds[r]) << ',' << csvField(t.maps[d]) << ',' << t.dates[d] << ',' << t.statistics[k]
           << ',' << cell(t.height(d, r, k)) << ',' << cell(t.growth(d, r, k)) << '\n';
   return s.str();
 }
@@ -125,13 +114,14 @@ std::vector<HandComparison> compareWithHand(const GrowthTable& t, size_t region,
 
 std::string handComparisonCsv(const GrowthTable& t, const std::vector<HandComparison>& rows) {
   std::ostringstream s;
-  s << "region_id,statistic,from_date,to_date,hand_growth,growth,percent_difference\n";
+  // Every column means one thing: the summary row says so in "row" and spans the whole series.
+  s << "region_id,statistic,row,from_date,to_date,hand_growth,growth,percent_difference\n";
   for (const HandComparison& c : rows) {
     for (size_t i = 0; i < c.growthM.size(); ++i)
-      s << csvText(c.regionId) << ',' << c.statistic << ',' << t.dates[i] << ',' << t.dates[i + 1] << ','
+      s << csvField(c.regionId) << ',' << c.statistic << ",interval," << t.dates[i] << ',' << t.dates[i + 1] << ','
         << cell(c.handGrowthM[i]) << ',' << cell(c.growthM[i]) << ',' << cell(c.percentDifference[i], 2) << '\n';
-    s << csvText(c.regionId) << ',' << c.statistic << ",," << "mean_abs,,," << cell(c.meanAbsPercentDifference, 2)
-      << '\n';
+    s << csvField(c.regionId) << ',' << c.statistic << ",mean_abs," << t.dates.front() << ',' << t.dates.back()
+      << ",,," << cell(c.meanAbsPercentDifference, 2) << '\n';
   }
   return s.str();
 }

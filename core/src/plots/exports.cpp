@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cropcloud/csv_format.h"
 #include "cropcloud/heights.h"
 #include "cropcloud/plots.h"
 
@@ -13,18 +14,14 @@ namespace {
 
 using nlohmann::json;
 
-std::string num(double v, const char* fmt = "%.4f") {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
+// Fixed decimals, as every table writes them (csv_format.h): 4 for heights, 3 for coordinates.
+std::string num(double v, int decimals = 4) { return csvNumber(v, decimals); }
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
+// A percentile as its shortest text ("97.5", "99").
+std::string percentText(double p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", p);
+  return buf;
 }
 
 // The numeric traits of a plot: name, value, unit, how it was measured.
@@ -44,7 +41,7 @@ std::vector<Trait> traitsOf(const PlotTable& t, const PlotMeasurement& m) {
                          {"h_mean", m.hMean, "m", "mean height above " + g}};
   for (size_t i = 0; i < t.percentiles.size(); ++i)
     out.push_back({percentileColumnName(t.percentiles[i]), m.hPercentiles[i], "m",
-                   num(t.percentiles[i], "%g") + "th percentile (linear interpolation) above " + g});
+                   percentText(t.percentiles[i]) + "th percentile (linear interpolation) above " + g});
   out.push_back({"canopy_cover", m.canopyCover, "fraction", "share of the box's points above the canopy threshold"});
   out.push_back({"density_per_m2", m.densityPerM2, "1/m2", "points per square metre of the box"});
   return out;
@@ -73,12 +70,12 @@ std::string plotTableWideCsv(const PlotTable& t) {
   os << '\n';
   for (const PlotMeasurement& m : t.plots) {
     os << m.cell.id << ',' << m.cell.row << ',' << m.cell.col << ',' << m.cell.plotNumber << ','
-       << num(m.cell.centre.x(), "%.3f") << ',' << num(m.cell.centre.y(), "%.3f") << ',' << m.nPoints << ','
-       << m.nCanopyPoints << ',' << num(m.groundZ, "%.3f") << ',' << num(m.hMax) << ',' << num(m.hMean);
+       << num(m.cell.centre.x(), 3) << ',' << num(m.cell.centre.y(), 3) << ',' << m.nPoints << ','
+       << m.nCanopyPoints << ',' << num(m.groundZ, 3) << ',' << num(m.hMax) << ',' << num(m.hMean);
     for (double v : m.hPercentiles) os << ',' << num(v);
-    os << ',' << int(m.empty) << ',' << int(m.lowDensity) << ',' << num(m.densityPerM2, "%.2f") << ','
+    os << ',' << int(m.empty) << ',' << int(m.lowDensity) << ',' << num(m.densityPerM2, 2) << ','
        << num(m.canopyCover) << ',' << num(m.groundResidualM) << ',' << int(m.touching) << ',' << int(m.overlapping)
-       << ',' << num(m.confidence, "%.3f");
+       << ',' << num(m.confidence, 3);
     for (size_t i = 0; i < t.designColumns.size(); ++i) os << ',' << csvField(i < m.design.size() ? m.design[i] : "");
     os << '\n';
   }
@@ -91,7 +88,7 @@ std::string plotTableLongCsv(const PlotTable& t) {
   for (const PlotMeasurement& m : t.plots)
     for (const Trait& tr : traitsOf(t, m)) {
       if (!std::isfinite(tr.value)) continue;  // a missing observation is left out, not written as 0
-      os << m.cell.id << ',' << tr.name << ',' << num(tr.value, tr.value == std::floor(tr.value) ? "%.0f" : "%.4f")
+      os << m.cell.id << ',' << tr.name << ',' << num(tr.value, tr.value == std::floor(tr.value) ? 0 : 4)
          << ',' << tr.unit << ',' << csvField(tr.method) << '\n';
     }
   return os.str();

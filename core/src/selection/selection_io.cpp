@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cropcloud/error.h"
+#include "cropcloud/csv_format.h"
 #include "cropcloud/selection.h"
 
 namespace cc {
@@ -22,20 +23,8 @@ const char* clusteringName(SelectionClustering c) {
   return "none";
 }
 
-// Formatted as `cropcloud-cli plants` and `run` print numbers: fixed decimals, NaN as an empty cell.
-std::string num(double v, int decimals = 4) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
+// Formatted as every table (csv_format.h): fixed decimals, NaN as an empty cell.
+std::string num(double v, int decimals = 4) { return csvNumber(v, decimals); }
 
 struct Reader {
   const std::string& source;
