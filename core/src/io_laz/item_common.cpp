@@ -1,4 +1,4 @@
-#include "io_laz/item_codecs.h"
+#include "io_laz/item_models.h"
 
 namespace cc::laz {
 
@@ -95,7 +95,7 @@ namespace {
 inline uint32_t clampByte(int32_t v) { return v <= 0 ? 0u : v >= 255 ? 255u : uint32_t(v); }
 }  // namespace
 
-void decodeRgb(ArithDecoder& dec, RgbModels& m, const uint16_t last[3], uint16_t out[3]) {
+void decodeRgb(ArithDecoder& dec, RgbModels<ArithDecoder>& m, const uint16_t last[3], uint16_t out[3]) {
   // Bits of `used` say which of the six colour bytes differ from the last point; bit 6 says the colour is
   // not grey. Green and blue are predicted from red's change.
   const uint32_t used = dec.decodeSymbol(m.used);
@@ -125,106 +125,82 @@ void decodeRgb(ArithDecoder& dec, RgbModels& m, const uint16_t last[3], uint16_t
   out[2] = uint16_t(lo2 | (hi2 << 8));
 }
 
-namespace {
-constexpr int32_t kMultiMax = 500;   // largest multiple of the last difference with its own symbol
-constexpr int32_t kMultiMin = -10;   // most negative multiple with its own symbol
-}  // namespace
-
-GpsTimeDecoder::GpsTimeDecoder(bool layered)
-    : layered_(layered),
-      multi_(uint32_t(kMultiMax - kMultiMin + (layered ? 5 : 6)), true),
-      zeroDiff_(layered ? 5 : 6, true),
-      ic_(32, 9) {}
-
-void GpsTimeDecoder::start(uint64_t firstTimeBits) {
-  multi_.reset();
-  zeroDiff_.reset();
-  ic_.reset();
-  last_ = next_ = 0;
-  for (int i = 0; i < 4; ++i) {
-    time_[i] = 0;
-    diff_[i] = 0;
-    extremes_[i] = 0;
-  }
-  time_[0] = firstTimeBits;
-}
-
-uint64_t GpsTimeDecoder::next(ArithDecoder& dec) {
+uint64_t decodeGpsTime(ArithDecoder& dec, GpsTimeModels<ArithDecoder>& m) {
   // Symbol layout: v2 reserves 0 (zero-diff model) and 511 (multi model) for "unchanged"; v3 knows from the
   // point layer that the time changed, so its codes sit one lower.
-  const int32_t shift = layered_ ? 1 : 0;
-  const int32_t fullCode = kMultiMax - kMultiMin + 2 - shift;  // 512 (v2) or 511 (v3)
+  const int32_t shift = m.layered ? 1 : 0;
+  const int32_t fullCode = kGpsMultiMax - kGpsMultiMin + 2 - shift;  // 512 (v2) or 511 (v3)
   for (int hops = 0; hops < 8; ++hops) {
-    uint64_t& t = time_[last_];
-    if (diff_[last_] == 0) {
-      const int32_t sym = int32_t(dec.decodeSymbol(zeroDiff_)) + shift;
+    uint64_t& t = m.time[m.last];
+    if (m.diff[m.last] == 0) {
+      const int32_t sym = int32_t(dec.decodeSymbol(m.zeroDiff)) + shift;
       if (sym == 0) return t;
       if (sym == 1) {
-        diff_[last_] = ic_.decode(dec, 0, 0);
-        t += uint64_t(int64_t(diff_[last_]));
-        extremes_[last_] = 0;
+        m.diff[m.last] = m.ic.decode(dec, 0, 0);
+        t += uint64_t(int64_t(m.diff[m.last]));
+        m.extremes[m.last] = 0;
         return t;
       }
       if (sym == 2) {
-        next_ = (next_ + 1) & 3;
-        const uint32_t high = uint32_t(ic_.decode(dec, int32_t(uint32_t(t >> 32)), 8));
-        time_[next_] = (uint64_t(high) << 32) | dec.readInt();
-        last_ = next_;
-        diff_[last_] = 0;
-        extremes_[last_] = 0;
-        return time_[last_];
+        m.next = (m.next + 1) & 3;
+        const uint32_t high = uint32_t(m.ic.decode(dec, int32_t(uint32_t(t >> 32)), 8));
+        m.time[m.next] = (uint64_t(high) << 32) | dec.readInt();
+        m.last = m.next;
+        m.diff[m.last] = 0;
+        m.extremes[m.last] = 0;
+        return m.time[m.last];
       }
-      last_ = (last_ + unsigned(sym - 2)) & 3;
+      m.last = (m.last + unsigned(sym - 2)) & 3;
       continue;
     }
-    int32_t multi = int32_t(dec.decodeSymbol(multi_));
+    int32_t multi = int32_t(dec.decodeSymbol(m.multi));
     if (multi == 1) {
-      t += uint64_t(int64_t(ic_.decode(dec, diff_[last_], 1)));
-      extremes_[last_] = 0;
+      t += uint64_t(int64_t(m.ic.decode(dec, m.diff[m.last], 1)));
+      m.extremes[m.last] = 0;
       return t;
     }
     if (multi < fullCode - 1 + shift) {
       int32_t d;
       if (multi == 0) {
-        d = ic_.decode(dec, 0, 7);
-        if (++extremes_[last_] > 3) {
-          diff_[last_] = d;
-          extremes_[last_] = 0;
+        d = m.ic.decode(dec, 0, 7);
+        if (++m.extremes[m.last] > 3) {
+          m.diff[m.last] = d;
+          m.extremes[m.last] = 0;
         }
-      } else if (multi < kMultiMax) {
-        d = ic_.decode(dec, int32_t(uint32_t(multi) * uint32_t(diff_[last_])), multi < 10 ? 2 : 3);
-      } else if (multi == kMultiMax) {
-        d = ic_.decode(dec, int32_t(uint32_t(kMultiMax) * uint32_t(diff_[last_])), 4);
-        if (++extremes_[last_] > 3) {
-          diff_[last_] = d;
-          extremes_[last_] = 0;
+      } else if (multi < kGpsMultiMax) {
+        d = m.ic.decode(dec, int32_t(uint32_t(multi) * uint32_t(m.diff[m.last])), multi < 10 ? 2 : 3);
+      } else if (multi == kGpsMultiMax) {
+        d = m.ic.decode(dec, int32_t(uint32_t(kGpsMultiMax) * uint32_t(m.diff[m.last])), 4);
+        if (++m.extremes[m.last] > 3) {
+          m.diff[m.last] = d;
+          m.extremes[m.last] = 0;
         }
       } else {
-        multi = kMultiMax - multi;
-        if (multi > kMultiMin) {
-          d = ic_.decode(dec, int32_t(uint32_t(multi) * uint32_t(diff_[last_])), 5);
+        multi = kGpsMultiMax - multi;
+        if (multi > kGpsMultiMin) {
+          d = m.ic.decode(dec, int32_t(uint32_t(multi) * uint32_t(m.diff[m.last])), 5);
         } else {
-          d = ic_.decode(dec, int32_t(uint32_t(kMultiMin) * uint32_t(diff_[last_])), 6);
-          if (++extremes_[last_] > 3) {
-            diff_[last_] = d;
-            extremes_[last_] = 0;
+          d = m.ic.decode(dec, int32_t(uint32_t(kGpsMultiMin) * uint32_t(m.diff[m.last])), 6);
+          if (++m.extremes[m.last] > 3) {
+            m.diff[m.last] = d;
+            m.extremes[m.last] = 0;
           }
         }
       }
       t += uint64_t(int64_t(d));
       return t;
     }
-    if (!layered_ && multi == fullCode - 1) return t;  // v2 "unchanged"
+    if (!m.layered && multi == fullCode - 1) return t;  // v2 "unchanged"
     if (multi == fullCode) {
-      next_ = (next_ + 1) & 3;
-      const uint32_t high = uint32_t(ic_.decode(dec, int32_t(uint32_t(t >> 32)), 8));
-      time_[next_] = (uint64_t(high) << 32) | dec.readInt();
-      last_ = next_;
-      diff_[last_] = 0;
-      extremes_[last_] = 0;
-      return time_[last_];
+      m.next = (m.next + 1) & 3;
+      const uint32_t high = uint32_t(m.ic.decode(dec, int32_t(uint32_t(t >> 32)), 8));
+      m.time[m.next] = (uint64_t(high) << 32) | dec.readInt();
+      m.last = m.next;
+      m.diff[m.last] = 0;
+      m.extremes[m.last] = 0;
+      return m.time[m.last];
     }
-    last_ = (last_ + unsigned(multi - fullCode)) & 3;
+    m.last = (m.last + unsigned(multi - fullCode)) & 3;
   }
   throw CorruptStream("GPS time stream switches sequences without end");
 }

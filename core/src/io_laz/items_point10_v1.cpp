@@ -7,6 +7,7 @@
 
 #include "io_laz/byte_order.h"
 #include "io_laz/item_codecs.h"
+#include "io_laz/item_models.h"
 
 namespace cc::laz {
 
@@ -51,7 +52,7 @@ class Point10V1Reader : public ItemReader {
   IntDecoder dx_{32, 1}, dy_{32, 20}, z_{32, 20};
   IntDecoder intensity_{16, 1}, scanAngle_{8, 2}, pointSource_{16, 1};
   SymbolModel changed_{64, true};
-  LazySymbolModels bitByte_{256}, classification_{256}, userData_{256};
+  LazyModels<ArithDecoder> bitByte_{256, 256}, classification_{256, 256}, userData_{256, 256};
 };
 
 // GPS time v1: one sequence, the difference predicted as a multiple (0..509) of the last one.

@@ -4,92 +4,11 @@
 
 #include "io_laz/byte_order.h"
 #include "io_laz/item_codecs.h"
+#include "io_laz/item_models.h"
 
 namespace cc::laz {
 
 namespace {
-
-struct Point14 {
-  int32_t x = 0, y = 0, z = 0;
-  uint16_t intensity = 0;
-  uint8_t returnNumber = 0, returns = 0;
-  uint8_t classFlags = 0, channel = 0, scanDirection = 0, edge = 0;
-  uint8_t classification = 0, userData = 0;
-  int16_t scanAngle = 0;
-  uint16_t pointSource = 0;
-  uint64_t gpsBits = 0;
-  bool gpsChanged = false;  // whether this point's time differed from its predecessor's
-
-  void parse(const uint8_t* p) {
-    x = int32_t(loadU32(p));
-    y = int32_t(loadU32(p + 4));
-    z = int32_t(loadU32(p + 8));
-    intensity = loadU16(p + 12);
-    returnNumber = p[14] & 15;
-    returns = p[14] >> 4;
-    classFlags = p[15] & 15;
-    channel = (p[15] >> 4) & 3;
-    scanDirection = (p[15] >> 6) & 1;
-    edge = p[15] >> 7;
-    classification = p[16];
-    userData = p[17];
-    scanAngle = int16_t(loadU16(p + 18));
-    pointSource = loadU16(p + 20);
-    gpsBits = loadU64(p + 22);
-  }
-  void store(uint8_t* p) const {
-    storeU32(p, uint32_t(x));
-    storeU32(p + 4, uint32_t(y));
-    storeU32(p + 8, uint32_t(z));
-    storeU16(p + 12, intensity);
-    p[14] = uint8_t(returnNumber | (returns << 4));
-    p[15] = uint8_t(classFlags | (channel << 4) | (scanDirection << 6) | (edge << 7));
-    p[16] = classification;
-    p[17] = userData;
-    storeU16(p + 18, uint16_t(scanAngle));
-    storeU16(p + 20, pointSource);
-    storeU64(p + 22, gpsBits);
-  }
-};
-
-// Per-symbol-count models created on first use within a chunk (a fresh model equals a reset one).
-class LazyModels {
- public:
-  LazyModels(size_t count, uint32_t symbols) : symbols_(symbols), models_(count) {}
-  SymbolModel& at(size_t i) {
-    SymbolModel& m = models_[i];
-    if (!m.created()) m.create(symbols_, true);
-    return m;
-  }
-
- private:
-  uint32_t symbols_;
-  std::vector<SymbolModel> models_;
-};
-
-enum Layer14 { kXY, kZ, kClass, kFlags, kIntensity, kAngle, kUser, kSource, kGps, kLayers14 };
-
-struct Context14 {
-  Point14 last;
-  std::vector<SymbolModel> changed = std::vector<SymbolModel>(8, SymbolModel(128, true));
-  SymbolModel channelDelta{3, true};
-  LazyModels returnsModels{16, 16}, returnNumber{16, 16};
-  SymbolModel returnNumberSameTime{13, true};
-  IntDecoder dx{32, 2}, dy{32, 22}, z{32, 20};
-  LazyModels classification{64, 256}, flags{64, 64}, user{64, 256};
-  IntDecoder intensity{16, 4}, scanAngle{16, 2}, pointSource{16, 1};
-  GpsTimeDecoder gps{true};
-  Median5 medX[12], medY[12];
-  int32_t lastZ[8];
-  uint16_t lastIntensity[8];
-
-  explicit Context14(const Point14& from) : last(from) {
-    for (auto& v : lastZ) v = from.z;
-    for (auto& v : lastIntensity) v = from.intensity;
-    gps.start(from.gpsBits);
-    last.gpsChanged = false;
-  }
-};
 
 class Point14Reader : public ItemReader {
  public:
@@ -104,13 +23,14 @@ class Point14Reader : public ItemReader {
     Point14 p;
     p.parse(raw);
     current_ = p.channel;
-    ctx_[current_] = std::make_unique<Context14>(p);
+    ctx_[current_] = std::make_unique<Ctx>(p);
     context = current_;
   }
   void next(uint8_t* out, unsigned& context) override;
 
  private:
-  std::unique_ptr<Context14> ctx_[4];
+  using Ctx = Point14Models<ArithDecoder>;
+  std::unique_ptr<Ctx> ctx_[4];
   unsigned current_ = 0;
   ArithDecoder dec_[kLayers14];
   bool present_[kLayers14] = {};
@@ -118,7 +38,7 @@ class Point14Reader : public ItemReader {
 
 void Point14Reader::next(uint8_t* out, unsigned& context) {
   ArithDecoder& xy = dec_[kXY];
-  Context14* c = ctx_[current_].get();
+  Ctx* c = ctx_[current_].get();
   uint32_t changed;
   {
     const Point14& l = c->last;
@@ -130,7 +50,7 @@ void Point14Reader::next(uint8_t* out, unsigned& context) {
     context = 0;
     if (changed & 64) {
       const unsigned channel = (current_ + xy.decodeSymbol(c->channelDelta) + 1) % 4;
-      if (!ctx_[channel]) ctx_[channel] = std::make_unique<Context14>(c->last);
+      if (!ctx_[channel]) ctx_[channel] = std::make_unique<Ctx>(c->last);
       current_ = channel;
       context = channel;
       c = ctx_[current_].get();
@@ -194,17 +114,10 @@ void Point14Reader::next(uint8_t* out, unsigned& context) {
   if (present_[kUser]) p.userData = uint8_t(dec_[kUser].decodeSymbol(c->user.at(p.userData / 4)));
   if (present_[kSource] && sourceChanged)
     p.pointSource = uint16_t(c->pointSource.decode(dec_[kSource], p.pointSource));
-  if (present_[kGps] && gpsChanged) p.gpsBits = c->gps.next(dec_[kGps]);
+  if (present_[kGps] && gpsChanged) p.gpsBits = decodeGpsTime(dec_[kGps], c->gps);
   p.store(out);
   p.gpsChanged = gpsChanged;
 }
-
-struct RgbContext {
-  RgbModels rgb;
-  SymbolModel nirUsed{4, true};
-  SymbolModel nirDiff[2] = {{256, true}, {256, true}};
-  uint16_t last[4] = {0, 0, 0, 0};
-};
 
 class RgbNir14Reader : public ItemReader {
  public:
@@ -217,17 +130,17 @@ class RgbNir14Reader : public ItemReader {
     }
   }
   void start(const uint8_t* raw, unsigned& context) override {
-    auto c = std::make_unique<RgbContext>();
+    auto c = std::make_unique<Ctx>();
     for (size_t i = 0; i < (nir_ ? 4u : 3u); ++i) c->last[i] = loadU16(raw + 2 * i);
     sw_.current = context & 3;
     sw_.ctx[sw_.current] = std::move(c);
   }
   void next(uint8_t* out, unsigned& context) override {
-    RgbContext* owner = nullptr;
-    RgbContext& c = sw_.enter(
+    Ctx* owner = nullptr;
+    Ctx& c = sw_.enter(
         context & 3,
-        [](const RgbContext& from) {
-          auto n = std::make_unique<RgbContext>();
+        [](const Ctx& from) {
+          auto n = std::make_unique<Ctx>();
           std::memcpy(n->last, from.last, sizeof n->last);
           return n;
         },
@@ -251,16 +164,11 @@ class RgbNir14Reader : public ItemReader {
   }
 
  private:
+  using Ctx = RgbNirModels<ArithDecoder>;
   bool nir_;
-  ChannelSwitch<RgbContext> sw_;
+  ChannelSwitch<Ctx> sw_;
   ArithDecoder dec_[2];
   bool present_[2] = {};
-};
-
-struct BytesContext {
-  std::vector<SymbolModel> models;
-  std::vector<uint8_t> last;
-  explicit BytesContext(size_t n) : models(n, SymbolModel(256, true)), last(n) {}
 };
 
 class Byte14Reader : public ItemReader {
@@ -274,18 +182,18 @@ class Byte14Reader : public ItemReader {
     }
   }
   void start(const uint8_t* raw, unsigned& context) override {
-    auto c = std::make_unique<BytesContext>(n_);
+    auto c = std::make_unique<Ctx>(n_);
     std::memcpy(c->last.data(), raw, n_);
     sw_.current = context & 3;
     sw_.ctx[sw_.current] = std::move(c);
   }
   void next(uint8_t* out, unsigned& context) override {
     const size_t n = n_;
-    BytesContext* owner = nullptr;
-    BytesContext& c = sw_.enter(
+    Ctx* owner = nullptr;
+    Ctx& c = sw_.enter(
         context & 3,
-        [n](const BytesContext& from) {
-          auto b = std::make_unique<BytesContext>(n);
+        [n](const Ctx& from) {
+          auto b = std::make_unique<Ctx>(n);
           b->last = from.last;
           return b;
         },
@@ -298,8 +206,9 @@ class Byte14Reader : public ItemReader {
   }
 
  private:
+  using Ctx = ByteModels<ArithDecoder>;
   size_t n_;
-  ChannelSwitch<BytesContext> sw_;
+  ChannelSwitch<Ctx> sw_;
   std::vector<ArithDecoder> dec_;
   std::vector<char> present_;
 };

@@ -3,122 +3,61 @@
 #include <cstring>
 
 #include "io_laz/byte_order.h"
-#include "io_laz/item_codecs.h"
 #include "io_laz/item_encoders.h"
+#include "io_laz/item_models.h"
 
 namespace cc::laz {
 
 namespace {
-
-struct P14 {
-  int32_t x, y, z;
-  uint16_t intensity;
-  uint8_t r, n, classFlags, channel, scanDirection, edge, classification, userData;
-  int16_t scanAngle;
-  uint16_t pointSource;
-  uint64_t gpsBits;
-  bool gpsChanged = false;
-  void parse(const uint8_t* p) {
-    x = int32_t(loadU32(p));
-    y = int32_t(loadU32(p + 4));
-    z = int32_t(loadU32(p + 8));
-    intensity = loadU16(p + 12);
-    r = p[14] & 15;
-    n = p[14] >> 4;
-    classFlags = p[15] & 15;
-    channel = (p[15] >> 4) & 3;
-    scanDirection = (p[15] >> 6) & 1;
-    edge = p[15] >> 7;
-    classification = p[16];
-    userData = p[17];
-    scanAngle = int16_t(loadU16(p + 18));
-    pointSource = loadU16(p + 20);
-    gpsBits = loadU64(p + 22);
-  }
-};
-
-class LazyEnc {
- public:
-  LazyEnc(size_t count, uint32_t symbols) : symbols_(symbols), models_(count) {}
-  SymbolModel& at(size_t i) {
-    if (!models_[i].created()) models_[i].create(symbols_, false);
-    return models_[i];
-  }
-
- private:
-  uint32_t symbols_;
-  std::vector<SymbolModel> models_;
-};
-
-enum { kXY, kZ, kClass, kFlags, kIntensity, kAngle, kUser, kSource, kGps, kLayers };
-
-struct Ctx14 {
-  P14 last;
-  std::vector<SymbolModel> changed = std::vector<SymbolModel>(8, SymbolModel(128, false));
-  SymbolModel channelDelta{3, false};
-  LazyEnc returnsModels{16, 16}, returnNumber{16, 16};
-  SymbolModel returnNumberSameTime{13, false};
-  IntEncoder dx{32, 2}, dy{32, 22}, z{32, 20};
-  LazyEnc classification{64, 256}, flags{64, 64}, user{64, 256};
-  IntEncoder intensity{16, 4}, scanAngle{16, 2}, pointSource{16, 1};
-  GpsTimeEncoder gps{true};
-  Median5 medX[12], medY[12];
-  int32_t lastZ[8];
-  uint16_t lastIntensity[8];
-  explicit Ctx14(const P14& from) : last(from) {
-    for (auto& v : lastZ) v = from.z;
-    for (auto& v : lastIntensity) v = from.intensity;
-    gps.start(from.gpsBits);
-    last.gpsChanged = false;
-  }
-};
 
 class Point14Writer : public ItemWriter {
  public:
   Point14Writer() {
     for (auto& o : out_) enc_.emplace_back(std::make_unique<ArithEncoder>(o));
   }
-  size_t layerCount() const override { return kLayers; }
+  size_t layerCount() const override { return kLayers14; }
   void finishLayers(std::vector<std::vector<uint8_t>>& layers) override {
-    for (int i = 0; i < kLayers; ++i) {
+    for (int i = 0; i < kLayers14; ++i) {
       enc_[size_t(i)]->finish();
       layers.push_back(std::move(out_[i]));
     }
   }
   void start(const uint8_t* raw, unsigned& context) override {
-    P14 p;
+    Point14 p;
     p.parse(raw);
     current_ = p.channel;
-    ctx_[current_] = std::make_unique<Ctx14>(p);
+    ctx_[current_] = std::make_unique<Ctx>(p);
     context = current_;
   }
   void next(const uint8_t* rec, unsigned& context) override;
 
  private:
-  std::unique_ptr<Ctx14> ctx_[4];
+  using Ctx = Point14Models<ArithEncoder>;
+  std::unique_ptr<Ctx> ctx_[4];
   unsigned current_ = 0;
-  std::vector<uint8_t> out_[kLayers];
+  std::vector<uint8_t> out_[kLayers14];
   std::vector<std::unique_ptr<ArithEncoder>> enc_;
 };
 
 void Point14Writer::next(const uint8_t* rec, unsigned& context) {
-  P14 p;
+  Point14 p;
   p.parse(rec);
   ArithEncoder& xy = *enc_[kXY];
-  Ctx14* old = ctx_[current_].get();
-  const P14& ol = old->last;
-  const uint32_t lpr = (ol.r == 1 ? 1u : 0u) + (ol.r >= ol.n ? 2u : 0u) + (ol.gpsChanged ? 4u : 0u);
+  Ctx* old = ctx_[current_].get();
+  const Point14& ol = old->last;
+  const uint32_t lpr = (ol.returnNumber == 1 ? 1u : 0u) + (ol.returnNumber >= ol.returns ? 2u : 0u) +
+                       (ol.gpsChanged ? 4u : 0u);
   const bool switching = p.channel != current_;
-  if (switching && !ctx_[p.channel]) ctx_[p.channel] = std::make_unique<Ctx14>(old->last);
-  Ctx14* c = ctx_[p.channel].get();
-  P14& l = c->last;
+  if (switching && !ctx_[p.channel]) ctx_[p.channel] = std::make_unique<Ctx>(old->last);
+  Ctx* c = ctx_[p.channel].get();
+  Point14& l = c->last;
   if (switching) l.channel = p.channel;
 
   const bool gpsChanged = p.gpsBits != l.gpsBits;
   const bool sourceChanged = p.pointSource != l.pointSource, angleChanged = p.scanAngle != l.scanAngle;
-  const uint32_t rdiff = (uint32_t(p.r) + 16 - l.r) & 15;
+  const uint32_t rdiff = (uint32_t(p.returnNumber) + 16 - l.returnNumber) & 15;
   uint32_t changed = (switching ? 64u : 0u) | (sourceChanged ? 32u : 0u) | (gpsChanged ? 16u : 0u) |
-                     (angleChanged ? 8u : 0u) | (p.n != l.n ? 4u : 0u);
+                     (angleChanged ? 8u : 0u) | (p.returns != l.returns ? 4u : 0u);
   changed |= rdiff == 0 ? 0u : rdiff == 1 ? 1u : rdiff == 15 ? 2u : 3u;
   xy.encodeSymbol(old->changed[lpr], changed);
   context = 0;
@@ -128,15 +67,15 @@ void Point14Writer::next(const uint8_t* rec, unsigned& context) {
     context = current_;
   }
   if (changed & 4) {
-    xy.encodeSymbol(c->returnsModels.at(l.n), p.n);
-    l.n = p.n;
+    xy.encodeSymbol(c->returnsModels.at(l.returns), p.returns);
+    l.returns = p.returns;
   }
   if ((changed & 3) == 3) {
-    if (gpsChanged) xy.encodeSymbol(c->returnNumber.at(l.r), p.r);
+    if (gpsChanged) xy.encodeSymbol(c->returnNumber.at(l.returnNumber), p.returnNumber);
     else xy.encodeSymbol(c->returnNumberSameTime, rdiff - 2);
   }
-  l.r = p.r;
-  const uint32_t n = l.n, r = l.r;
+  l.returnNumber = p.returnNumber;
+  const uint32_t n = l.returns, r = l.returnNumber;
   const uint32_t m = kReturnMap14[n][r], lv = kReturnLevel14[n][r];
   const uint32_t cpr = (r == 1 ? 2u : 0u) + (r >= n ? 1u : 0u);
   const uint32_t single = n == 1 ? 1 : 0;
@@ -177,21 +116,10 @@ void Point14Writer::next(const uint8_t* rec, unsigned& context) {
   l.userData = p.userData;
   if (sourceChanged) c->pointSource.encode(*enc_[kSource], l.pointSource, p.pointSource);
   l.pointSource = p.pointSource;
-  if (gpsChanged) c->gps.next(*enc_[kGps], p.gpsBits);
+  if (gpsChanged) encodeGpsTime(*enc_[kGps], c->gps, p.gpsBits);
   l.gpsBits = p.gpsBits;
   l.gpsChanged = gpsChanged;
 }
-
-// The reader's channel-switch rule (item_codecs.h), applied to the encoder's contexts.
-template <class Ctx>
-using ChannelSwitchEnc = ChannelSwitch<Ctx>;
-
-struct RgbEncContext {
-  RgbEncModels rgb;
-  SymbolModel nirUsed{4, false};
-  SymbolModel nirDiff[2] = {{256, false}, {256, false}};
-  uint16_t last[4] = {0, 0, 0, 0};
-};
 
 class RgbNir14Writer : public ItemWriter {
  public:
@@ -205,17 +133,17 @@ class RgbNir14Writer : public ItemWriter {
     layers.push_back(std::move(out_[1]));
   }
   void start(const uint8_t* raw, unsigned& context) override {
-    auto c = std::make_unique<RgbEncContext>();
+    auto c = std::make_unique<Ctx>();
     for (size_t i = 0; i < (nir_ ? 4u : 3u); ++i) c->last[i] = loadU16(raw + 2 * i);
     sw_.current = context & 3;
     sw_.ctx[sw_.current] = std::move(c);
   }
   void next(const uint8_t* rec, unsigned& context) override {
-    RgbEncContext* owner = nullptr;
-    RgbEncContext& c = sw_.enter(
+    Ctx* owner = nullptr;
+    Ctx& c = sw_.enter(
         context & 3,
-        [](const RgbEncContext& from) {
-          auto n = std::make_unique<RgbEncContext>();
+        [](const Ctx& from) {
+          auto n = std::make_unique<Ctx>();
           std::memcpy(n->last, from.last, sizeof n->last);
           return n;
         },
@@ -234,16 +162,11 @@ class RgbNir14Writer : public ItemWriter {
   }
 
  private:
+  using Ctx = RgbNirModels<ArithEncoder>;
   bool nir_;
   std::vector<uint8_t> out_[2];
   ArithEncoder rgbEnc_, nirEnc_;
-  ChannelSwitchEnc<RgbEncContext> sw_;
-};
-
-struct BytesEncContext {
-  std::vector<SymbolModel> models;
-  std::vector<uint8_t> last;
-  explicit BytesEncContext(size_t n) : models(n, SymbolModel(256, false)), last(n) {}
+  ChannelSwitch<Ctx> sw_;
 };
 
 class Byte14Writer : public ItemWriter {
@@ -259,18 +182,18 @@ class Byte14Writer : public ItemWriter {
     }
   }
   void start(const uint8_t* raw, unsigned& context) override {
-    auto c = std::make_unique<BytesEncContext>(n_);
+    auto c = std::make_unique<Ctx>(n_);
     std::memcpy(c->last.data(), raw, n_);
     sw_.current = context & 3;
     sw_.ctx[sw_.current] = std::move(c);
   }
   void next(const uint8_t* rec, unsigned& context) override {
     const size_t n = n_;
-    BytesEncContext* owner = nullptr;
-    BytesEncContext& c = sw_.enter(
+    Ctx* owner = nullptr;
+    Ctx& c = sw_.enter(
         context & 3,
-        [n](const BytesEncContext& from) {
-          auto b = std::make_unique<BytesEncContext>(n);
+        [n](const Ctx& from) {
+          auto b = std::make_unique<Ctx>(n);
           b->last = from.last;
           return b;
         },
@@ -283,10 +206,11 @@ class Byte14Writer : public ItemWriter {
   }
 
  private:
+  using Ctx = ByteModels<ArithEncoder>;
   size_t n_;
   std::vector<std::vector<uint8_t>> out_;
   std::vector<std::unique_ptr<ArithEncoder>> enc_;
-  ChannelSwitchEnc<BytesEncContext> sw_;
+  ChannelSwitch<Ctx> sw_;
 };
 
 }  // namespace

@@ -8,23 +8,23 @@
 #include "io_laz/byte_order.h"
 #include "io_laz/item_codecs.h"
 #include "io_laz/item_encoders.h"
+#include "io_laz/item_models.h"
 
 namespace cc::laz {
 
 namespace {
 
-template <bool Decoding, class IntCodec>
+template <class Coder>
 struct WaveModels {
-  SymbolModel index{256, Decoding};
-  SymbolModel offsetKind[4] = {{4, Decoding}, {4, Decoding}, {4, Decoding}, {4, Decoding}};
-  IntCodec offsetDiff{32, 1}, size{32, 1}, returnPoint{32, 1}, xyz{32, 3};
+  static constexpr bool kDec = kDecoding<Coder>;
+  SymbolModel index{256, kDec};
+  SymbolModel offsetKind[4] = {{4, kDec}, {4, kDec}, {4, kDec}, {4, kDec}};
+  IntCodec<Coder> offsetDiff{32, 1}, size{32, 1}, returnPoint{32, 1}, xyz{32, 3};
   uint32_t lastKind = 0;  // also selects the model for the next kind
   int32_t lastDiff = 0;
 };
-using WaveDecModels = WaveModels<true, IntDecoder>;
-using WaveEncModels = WaveModels<false, IntEncoder>;
 
-void decodeWave(ArithDecoder& dec, WaveDecModels& m, const uint8_t* last, uint8_t* out) {
+void decodeWave(ArithDecoder& dec, WaveModels<ArithDecoder>& m, const uint8_t* last, uint8_t* out) {
   out[0] = uint8_t(dec.decodeSymbol(m.index));
   m.lastKind = dec.decodeSymbol(m.offsetKind[m.lastKind]);
   const uint64_t lastOffset = loadU64(last + 1);
@@ -46,7 +46,7 @@ void decodeWave(ArithDecoder& dec, WaveDecModels& m, const uint8_t* last, uint8_
     storeU32(out + 17 + 4 * k, uint32_t(m.xyz.decode(dec, int32_t(loadU32(last + 17 + 4 * k)), k)));
 }
 
-void encodeWave(ArithEncoder& enc, WaveEncModels& m, const uint8_t* last, const uint8_t* rec) {
+void encodeWave(ArithEncoder& enc, WaveModels<ArithEncoder>& m, const uint8_t* last, const uint8_t* rec) {
   enc.encodeSymbol(m.index, rec[0]);
   const uint64_t offset = loadU64(rec + 1), lastOffset = loadU64(last + 1);
   const uint32_t lastSize = loadU32(last + 9);
@@ -80,7 +80,7 @@ class Wave13Reader : public ItemReader {
 
  private:
   ArithDecoder& dec_;
-  WaveDecModels m_;
+  WaveModels<ArithDecoder> m_;
   uint8_t last_[kWave];
 };
 
@@ -95,19 +95,19 @@ class Wave13Writer : public ItemWriter {
 
  private:
   ArithEncoder& enc_;
-  WaveEncModels m_;
+  WaveModels<ArithEncoder> m_;
   uint8_t last_[kWave];
 };
 
-template <class Models>
+template <class Coder>
 struct WaveContext {
-  Models m;
+  WaveModels<Coder> m;
   uint8_t last[kWave];
 };
 
-template <class Models>
-std::unique_ptr<WaveContext<Models>> waveContextFrom(const uint8_t* last) {
-  auto c = std::make_unique<WaveContext<Models>>();
+template <class Coder>
+std::unique_ptr<WaveContext<Coder>> waveContextFrom(const uint8_t* last) {
+  auto c = std::make_unique<WaveContext<Coder>>();
   std::memcpy(c->last, last, kWave);
   return c;
 }
@@ -121,11 +121,11 @@ class Wave14Reader : public ItemReader {
   }
   void start(const uint8_t* raw, unsigned& context) override {
     sw_.current = context & 3;
-    sw_.ctx[sw_.current] = waveContextFrom<WaveDecModels>(raw);
+    sw_.ctx[sw_.current] = waveContextFrom<ArithDecoder>(raw);
   }
   void next(uint8_t* out, unsigned& context) override {
     Ctx* owner = nullptr;
-    Ctx& c = sw_.enter(context & 3, [](const Ctx& from) { return waveContextFrom<WaveDecModels>(from.last); }, owner);
+    Ctx& c = sw_.enter(context & 3, [](const Ctx& from) { return waveContextFrom<ArithDecoder>(from.last); }, owner);
     // An empty layer means no packet changed in this chunk.
     if (present_) {
       decodeWave(dec_, c.m, owner->last, out);
@@ -136,7 +136,7 @@ class Wave14Reader : public ItemReader {
   }
 
  private:
-  using Ctx = WaveContext<WaveDecModels>;
+  using Ctx = WaveContext<ArithDecoder>;
   ChannelSwitch<Ctx> sw_;
   ArithDecoder dec_;
   bool present_ = false;
@@ -151,17 +151,17 @@ class Wave14Writer : public ItemWriter {
   }
   void start(const uint8_t* raw, unsigned& context) override {
     sw_.current = context & 3;
-    sw_.ctx[sw_.current] = waveContextFrom<WaveEncModels>(raw);
+    sw_.ctx[sw_.current] = waveContextFrom<ArithEncoder>(raw);
   }
   void next(const uint8_t* rec, unsigned& context) override {
     Ctx* owner = nullptr;
-    Ctx& c = sw_.enter(context & 3, [](const Ctx& from) { return waveContextFrom<WaveEncModels>(from.last); }, owner);
+    Ctx& c = sw_.enter(context & 3, [](const Ctx& from) { return waveContextFrom<ArithEncoder>(from.last); }, owner);
     encodeWave(enc_, c.m, owner->last, rec);
     std::memcpy(owner->last, rec, kWave);
   }
 
  private:
-  using Ctx = WaveContext<WaveEncModels>;
+  using Ctx = WaveContext<ArithEncoder>;
   ChannelSwitch<Ctx> sw_;
   std::vector<uint8_t> out_;
   ArithEncoder enc_{out_};

@@ -6,6 +6,7 @@
 #include "cropcloud/threads.h"
 #include "cropcloud/error.h"
 #include "io_laz/byte_order.h"
+#include "io_laz/int_codec.h"
 #include "io_laz/item_encoders.h"
 
 namespace cc {
