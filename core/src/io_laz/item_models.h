@@ -52,21 +52,26 @@ class LazyModels {
 
 // The reference reader switches its working copy only when it enters a channel it has not seen in this
 // chunk; entering a seen channel keeps reading from (and writing to) the previous channel's last values.
-// Files are written with the same behaviour, so both sides reproduce it.
+// Files are written with the same behaviour, so both sides reproduce it. Ctx::following(from) makes the
+// context of a channel entered for the first time: fresh models, the last values of `from`.
 template <class Ctx>
 struct ChannelSwitch {
   std::unique_ptr<Ctx> ctx[4];
   unsigned current = 0;
 
+  // The chunk's first context, in the channel the point item chose.
+  void start(unsigned channel, std::unique_ptr<Ctx> first) {
+    current = channel;
+    ctx[current] = std::move(first);
+  }
   // Returns the context whose models code this point and sets `owner` to the one whose last values it
   // predicts from.
-  template <class Make>
-  Ctx& enter(unsigned channel, Make&& make, Ctx*& owner) {
+  Ctx& enter(unsigned channel, Ctx*& owner) {
     owner = ctx[current].get();
     if (channel != current) {
       current = channel;
       if (!ctx[channel]) {
-        ctx[channel] = make(*owner);
+        ctx[channel] = Ctx::following(*owner);
         owner = ctx[channel].get();
       }
     }
@@ -149,6 +154,17 @@ void encodeGpsTime(ArithEncoder& enc, GpsTimeModels<ArithEncoder>& m, uint64_t t
 template <class Coder>
 struct ByteModels {
   explicit ByteModels(size_t n) : models(n, SymbolModel(256, kDecoding<Coder>)), last(n) {}
+  static std::unique_ptr<ByteModels> first(const uint8_t* raw, size_t n) {
+    auto c = std::make_unique<ByteModels>(n);
+    std::memcpy(c->last.data(), raw, n);
+    return c;
+  }
+  static std::unique_ptr<ByteModels> following(const ByteModels& from) {
+    auto c = std::make_unique<ByteModels>(from.last.size());
+    c->last = from.last;
+    return c;
+  }
+
   std::vector<SymbolModel> models;
   std::vector<uint8_t> last;
 };
@@ -260,6 +276,18 @@ struct Point14Models {
 template <class Coder>
 struct RgbNirModels {
   static constexpr bool kDec = kDecoding<Coder>;
+  // From the chunk's raw record: three colours, or four with NIR.
+  static std::unique_ptr<RgbNirModels> first(const uint8_t* raw, bool nir) {
+    auto c = std::make_unique<RgbNirModels>();
+    for (size_t i = 0; i < (nir ? 4u : 3u); ++i) c->last[i] = loadU16(raw + 2 * i);
+    return c;
+  }
+  static std::unique_ptr<RgbNirModels> following(const RgbNirModels& from) {
+    auto c = std::make_unique<RgbNirModels>();
+    std::memcpy(c->last, from.last, sizeof c->last);
+    return c;
+  }
+
   RgbModels<Coder> rgb;
   SymbolModel nirUsed{4, kDec};
   SymbolModel nirDiff[2] = {{256, kDec}, {256, kDec}};

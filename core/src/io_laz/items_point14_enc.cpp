@@ -132,22 +132,10 @@ class RgbNir14Writer : public ItemWriter {
     nirEnc_.finish();
     layers.push_back(std::move(out_[1]));
   }
-  void start(const uint8_t* raw, unsigned& context) override {
-    auto c = std::make_unique<Ctx>();
-    for (size_t i = 0; i < (nir_ ? 4u : 3u); ++i) c->last[i] = loadU16(raw + 2 * i);
-    sw_.current = context & 3;
-    sw_.ctx[sw_.current] = std::move(c);
-  }
+  void start(const uint8_t* raw, unsigned& context) override { sw_.start(context & 3, Ctx::first(raw, nir_)); }
   void next(const uint8_t* rec, unsigned& context) override {
     Ctx* owner = nullptr;
-    Ctx& c = sw_.enter(
-        context & 3,
-        [](const Ctx& from) {
-          auto n = std::make_unique<Ctx>();
-          std::memcpy(n->last, from.last, sizeof n->last);
-          return n;
-        },
-        owner);
+    Ctx& c = sw_.enter(context & 3, owner);
     uint16_t* last = owner->last;
     const uint16_t rgb[3] = {loadU16(rec), loadU16(rec + 2), loadU16(rec + 4)};
     encodeRgb(rgbEnc_, c.rgb, last, rgb);
@@ -181,23 +169,10 @@ class Byte14Writer : public ItemWriter {
       layers.push_back(std::move(out_[i]));
     }
   }
-  void start(const uint8_t* raw, unsigned& context) override {
-    auto c = std::make_unique<Ctx>(n_);
-    std::memcpy(c->last.data(), raw, n_);
-    sw_.current = context & 3;
-    sw_.ctx[sw_.current] = std::move(c);
-  }
+  void start(const uint8_t* raw, unsigned& context) override { sw_.start(context & 3, Ctx::first(raw, n_)); }
   void next(const uint8_t* rec, unsigned& context) override {
-    const size_t n = n_;
     Ctx* owner = nullptr;
-    Ctx& c = sw_.enter(
-        context & 3,
-        [n](const Ctx& from) {
-          auto b = std::make_unique<Ctx>(n);
-          b->last = from.last;
-          return b;
-        },
-        owner);
+    Ctx& c = sw_.enter(context & 3, owner);
     uint8_t* last = owner->last.data();
     for (size_t i = 0; i < n_; ++i) {
       enc_[i]->encodeSymbol(c.models[i], uint32_t(rec[i] - last[i]) & 0xFF);

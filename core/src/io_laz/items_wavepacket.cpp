@@ -101,16 +101,16 @@ class Wave13Writer : public ItemWriter {
 
 template <class Coder>
 struct WaveContext {
+  static std::unique_ptr<WaveContext> first(const uint8_t* raw) {
+    auto c = std::make_unique<WaveContext>();
+    std::memcpy(c->last, raw, kWave);
+    return c;
+  }
+  static std::unique_ptr<WaveContext> following(const WaveContext& from) { return first(from.last); }
+
   WaveModels<Coder> m;
   uint8_t last[kWave];
 };
-
-template <class Coder>
-std::unique_ptr<WaveContext<Coder>> waveContextFrom(const uint8_t* last) {
-  auto c = std::make_unique<WaveContext<Coder>>();
-  std::memcpy(c->last, last, kWave);
-  return c;
-}
 
 class Wave14Reader : public ItemReader {
  public:
@@ -119,13 +119,10 @@ class Wave14Reader : public ItemReader {
     present_ = layers[0].begin != layers[0].end;
     dec_.start(layers[0].begin, layers[0].end);
   }
-  void start(const uint8_t* raw, unsigned& context) override {
-    sw_.current = context & 3;
-    sw_.ctx[sw_.current] = waveContextFrom<ArithDecoder>(raw);
-  }
+  void start(const uint8_t* raw, unsigned& context) override { sw_.start(context & 3, Ctx::first(raw)); }
   void next(uint8_t* out, unsigned& context) override {
     Ctx* owner = nullptr;
-    Ctx& c = sw_.enter(context & 3, [](const Ctx& from) { return waveContextFrom<ArithDecoder>(from.last); }, owner);
+    Ctx& c = sw_.enter(context & 3, owner);
     // An empty layer means no packet changed in this chunk.
     if (present_) {
       decodeWave(dec_, c.m, owner->last, out);
@@ -149,13 +146,10 @@ class Wave14Writer : public ItemWriter {
     enc_.finish();
     layers.push_back(std::move(out_));
   }
-  void start(const uint8_t* raw, unsigned& context) override {
-    sw_.current = context & 3;
-    sw_.ctx[sw_.current] = waveContextFrom<ArithEncoder>(raw);
-  }
+  void start(const uint8_t* raw, unsigned& context) override { sw_.start(context & 3, Ctx::first(raw)); }
   void next(const uint8_t* rec, unsigned& context) override {
     Ctx* owner = nullptr;
-    Ctx& c = sw_.enter(context & 3, [](const Ctx& from) { return waveContextFrom<ArithEncoder>(from.last); }, owner);
+    Ctx& c = sw_.enter(context & 3, owner);
     encodeWave(enc_, c.m, owner->last, rec);
     std::memcpy(owner->last, rec, kWave);
   }
