@@ -130,6 +130,16 @@ uint64_t decodeGpsTime(ArithDecoder& dec, GpsTimeModels<ArithDecoder>& m) {
   // point layer that the time changed, so its codes sit one lower.
   const int32_t shift = m.layered ? 1 : 0;
   const int32_t fullCode = kGpsMultiMax - kGpsMultiMin + 2 - shift;  // 512 (v2) or 511 (v3)
+  // A full time opens the next sequence: its high half predicted from the current time's, its low half raw.
+  const auto restart = [&](uint64_t current) {
+    m.next = (m.next + 1) & 3;
+    const uint32_t high = uint32_t(m.ic.decode(dec, int32_t(uint32_t(current >> 32)), 8));
+    m.time[m.next] = (uint64_t(high) << 32) | dec.readInt();
+    m.last = m.next;
+    m.diff[m.last] = 0;
+    m.extremes[m.last] = 0;
+    return m.time[m.last];
+  };
   for (int hops = 0; hops < 8; ++hops) {
     uint64_t& t = m.time[m.last];
     if (m.diff[m.last] == 0) {
@@ -141,15 +151,7 @@ uint64_t decodeGpsTime(ArithDecoder& dec, GpsTimeModels<ArithDecoder>& m) {
         m.extremes[m.last] = 0;
         return t;
       }
-      if (sym == 2) {
-        m.next = (m.next + 1) & 3;
-        const uint32_t high = uint32_t(m.ic.decode(dec, int32_t(uint32_t(t >> 32)), 8));
-        m.time[m.next] = (uint64_t(high) << 32) | dec.readInt();
-        m.last = m.next;
-        m.diff[m.last] = 0;
-        m.extremes[m.last] = 0;
-        return m.time[m.last];
-      }
+      if (sym == 2) return restart(t);
       m.last = (m.last + unsigned(sym - 2)) & 3;
       continue;
     }
@@ -191,15 +193,7 @@ uint64_t decodeGpsTime(ArithDecoder& dec, GpsTimeModels<ArithDecoder>& m) {
       return t;
     }
     if (!m.layered && multi == fullCode - 1) return t;  // v2 "unchanged"
-    if (multi == fullCode) {
-      m.next = (m.next + 1) & 3;
-      const uint32_t high = uint32_t(m.ic.decode(dec, int32_t(uint32_t(t >> 32)), 8));
-      m.time[m.next] = (uint64_t(high) << 32) | dec.readInt();
-      m.last = m.next;
-      m.diff[m.last] = 0;
-      m.extremes[m.last] = 0;
-      return m.time[m.last];
-    }
+    if (multi == fullCode) return restart(t);
     m.last = (m.last + unsigned(multi - fullCode)) & 3;
   }
   throw CorruptStream("GPS time stream switches sequences without end");
