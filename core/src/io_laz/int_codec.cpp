@@ -18,24 +18,16 @@ IntCodecShape::IntCodecShape(uint32_t bits, uint32_t high) : bitsHigh(high) {
   }
 }
 
-namespace {
-void makeModels(const IntCodecShape& s, uint32_t contexts, bool decoding, std::vector<SymbolModel>& kModels,
-                std::vector<SymbolModel>& correctors) {
-  kModels.clear();
-  kModels.reserve(contexts);
-  for (uint32_t i = 0; i < contexts; ++i) kModels.emplace_back(s.corrBits + 1, decoding);
-  correctors.clear();
-  correctors.resize(s.corrBits + 1);
-  for (uint32_t k = 1; k <= s.corrBits; ++k)
-    correctors[k].create(k <= s.bitsHigh ? (1u << k) : (1u << s.bitsHigh), decoding);
-}
-}  // namespace
-
-IntDecoder::IntDecoder(uint32_t bits, uint32_t contexts, uint32_t bitsHigh) : shape_(bits, bitsHigh) {
-  makeModels(shape_, contexts, true, kModels_, correctors_);
+IntCodecModels::IntCodecModels(uint32_t bits, uint32_t contexts, uint32_t bitsHigh, bool decoding)
+    : shape_(bits, bitsHigh) {
+  kModels_.reserve(contexts);
+  for (uint32_t i = 0; i < contexts; ++i) kModels_.emplace_back(shape_.corrBits + 1, decoding);
+  correctors_.resize(shape_.corrBits + 1);
+  for (uint32_t k = 1; k <= shape_.corrBits; ++k)
+    correctors_[k].create(k <= shape_.bitsHigh ? (1u << k) : (1u << shape_.bitsHigh), decoding);
 }
 
-void IntDecoder::reset() {
+void IntCodecModels::reset() {
   for (auto& m : kModels_) m.reset();
   zeroCorrector_.reset();
   for (size_t k = 1; k < correctors_.size(); ++k) correctors_[k].reset();
@@ -68,16 +60,6 @@ int32_t IntDecoder::readCorrector(ArithDecoder& dec, SymbolModel& kModel) {
   if (c >= (int64_t(1) << (k_ - 1))) c += 1;
   else c -= (int64_t(1) << k_) - 1;
   return int32_t(c);
-}
-
-IntEncoder::IntEncoder(uint32_t bits, uint32_t contexts, uint32_t bitsHigh) : shape_(bits, bitsHigh) {
-  makeModels(shape_, contexts, false, kModels_, correctors_);
-}
-
-void IntEncoder::reset() {
-  for (auto& m : kModels_) m.reset();
-  zeroCorrector_.reset();
-  for (size_t k = 1; k < correctors_.size(); ++k) correctors_[k].reset();
 }
 
 void IntEncoder::encode(ArithEncoder& enc, int32_t pred, int32_t real, uint32_t context) {

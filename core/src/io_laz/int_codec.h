@@ -1,6 +1,6 @@
 // The LASzip integer compressor: a value is coded as its difference from a prediction, split into k (the
 // number of significant bits, coded with a per-context symbol model) and the k-bit corrector (coded with a
-// model per k for the high bits, raw bits below). Decoder and encoder halves share the parameter logic.
+// model per k for the high bits, raw bits below). Decoder and encoder halves share the shape and the models.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -20,15 +20,14 @@ struct IntCodecShape {
   IntCodecShape(uint32_t bits, uint32_t bitsHigh);
 };
 
-class IntDecoder {
+// What both halves hold and update alike: the shape and the models for k and for the corrector.
+class IntCodecModels {
  public:
-  IntDecoder(uint32_t bits = 16, uint32_t contexts = 1, uint32_t bitsHigh = 8);
   void reset();  // back to the initial models, as at every chunk start
-  int32_t decode(ArithDecoder& dec, int32_t pred, uint32_t context = 0);
   uint32_t lastK() const { return k_; }
 
- private:
-  int32_t readCorrector(ArithDecoder& dec, SymbolModel& kModel);
+ protected:
+  IntCodecModels(uint32_t bits, uint32_t contexts, uint32_t bitsHigh, bool decoding);
   IntCodecShape shape_;
   uint32_t k_ = 0;
   std::vector<SymbolModel> kModels_;     // per context
@@ -36,20 +35,24 @@ class IntDecoder {
   std::vector<SymbolModel> correctors_;  // index k (1..corrBits)
 };
 
-class IntEncoder {
+class IntDecoder : public IntCodecModels {
  public:
-  IntEncoder(uint32_t bits = 16, uint32_t contexts = 1, uint32_t bitsHigh = 8);
-  void reset();
+  IntDecoder(uint32_t bits = 16, uint32_t contexts = 1, uint32_t bitsHigh = 8)
+      : IntCodecModels(bits, contexts, bitsHigh, true) {}
+  int32_t decode(ArithDecoder& dec, int32_t pred, uint32_t context = 0);
+
+ private:
+  int32_t readCorrector(ArithDecoder& dec, SymbolModel& kModel);
+};
+
+class IntEncoder : public IntCodecModels {
+ public:
+  IntEncoder(uint32_t bits = 16, uint32_t contexts = 1, uint32_t bitsHigh = 8)
+      : IntCodecModels(bits, contexts, bitsHigh, false) {}
   void encode(ArithEncoder& enc, int32_t pred, int32_t real, uint32_t context = 0);
-  uint32_t lastK() const { return k_; }
 
  private:
   void writeCorrector(ArithEncoder& enc, int32_t c, SymbolModel& kModel);
-  IntCodecShape shape_;
-  uint32_t k_ = 0;
-  std::vector<SymbolModel> kModels_;
-  BitModel zeroCorrector_;
-  std::vector<SymbolModel> correctors_;
 };
 
 }  // namespace cc::laz
