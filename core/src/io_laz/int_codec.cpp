@@ -27,12 +27,6 @@ IntCodecModels::IntCodecModels(uint32_t bits, uint32_t contexts, uint32_t bitsHi
     correctors_[k].create(k <= shape_.bitsHigh ? (1u << k) : (1u << shape_.bitsHigh), decoding);
 }
 
-void IntCodecModels::reset() {
-  for (auto& m : kModels_) m.reset();
-  zeroCorrector_.reset();
-  for (size_t k = 1; k < correctors_.size(); ++k) correctors_[k].reset();
-}
-
 int32_t IntDecoder::decode(ArithDecoder& dec, int32_t pred, uint32_t context) {
   // Differences wrap around the value domain, so the sum is taken modulo 2^corrBits.
   int64_t real = int64_t(pred) + readCorrector(dec, kModels_[context]);

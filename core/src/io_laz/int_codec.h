@@ -23,7 +23,6 @@ struct IntCodecShape {
 // What both halves hold and update alike: the shape and the models for k and for the corrector.
 class IntCodecModels {
  public:
-  void reset();  // back to the initial models, as at every chunk start
   uint32_t lastK() const { return k_; }
 
  protected:

@@ -122,10 +122,9 @@ struct GpsTimeModels {
         multi(uint32_t(kGpsMultiMax - kGpsMultiMin + (layered ? 5 : 6)), kDecoding<Coder>),
         zeroDiff(layered ? 5 : 6, kDecoding<Coder>),
         ic(32, 9) {}
+  // Models are made fresh with every chunk's readers and writers (a fresh model equals a reset one), so
+  // starting a chunk only sets the sequences.
   void start(uint64_t firstTimeBits) {
-    multi.reset();
-    zeroDiff.reset();
-    ic.reset();
     last = next = 0;
     for (int i = 0; i < 4; ++i) {
       time[i] = 0;
