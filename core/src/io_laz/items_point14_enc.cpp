@@ -45,8 +45,8 @@ void Point14Writer::next(const uint8_t* rec, unsigned& context) {
   ArithEncoder& xy = *enc_[kXY];
   Ctx* old = ctx_[current_].get();
   const Point14& ol = old->last;
-  const uint32_t lpr = (ol.returnNumber == 1 ? 1u : 0u) + (ol.returnNumber >= ol.returns ? 2u : 0u) +
-                       (ol.gpsChanged ? 4u : 0u);
+  const uint32_t lpr =
+      (ol.returnNumber == 1 ? 1u : 0u) + (ol.returnNumber >= ol.returns ? 2u : 0u) + (ol.gpsChanged ? 4u : 0u);
   const bool switching = p.channel != current_;
   if (switching && !ctx_[p.channel]) ctx_[p.channel] = std::make_unique<Ctx>(old->last);
   Ctx* c = ctx_[p.channel].get();
