@@ -17,6 +17,7 @@
 #include "cropcloud/ground_quality.h"
 #include "cropcloud/heights.h"
 #include "cropcloud/io.h"
+#include "cropcloud/project_tables.h"
 
 namespace cc::cli {
 
@@ -74,7 +75,7 @@ void addHeights(CLI::App& app, Runner& run) {
       for (double p : hp.percentiles) header.push_back(percentileColumnName(p));
       std::vector<std::vector<std::string>> rows;
       size_t empty = 0;
-      const TableDigits d = tableDigitsOf(m);
+      const TableDigits d = mapTableDigits(m);
       auto row = [&](const Region& region, const HeightStats& s, const GroundModel* g) {
         std::vector<std::string> out = {region.id, std::to_string(s.count)};
         const Eigen::Vector2d c = regionCentroid(region) - m.offset.head<2>();

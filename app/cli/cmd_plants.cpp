@@ -19,6 +19,8 @@
 #include "cropcloud/ground.h"
 #include "cropcloud/io.h"
 #include "cropcloud/plants.h"
+#include "cropcloud/project_tables.h"
+#include "cropcloud/selection.h"
 
 namespace cc::cli {
 
@@ -86,18 +88,8 @@ void addPlants(CLI::App& app, Runner& run) {
       pp.canopyMinHeightM = o->minHeight;
       const PlantDetection found = detectPlants(m, kept, g, pp, progress);
       for (const std::string& note : found.notes) std::cerr << "note: " << note << "\n";
-      std::vector<std::vector<std::string>> rows;
-      const TableDigits d = tableDigitsOf(m);
-      for (size_t n = 0; n < found.traits.size(); ++n) {
-        const PlantTraits& t = found.traits[n];
-        const Eigen::Vector3d& at = found.stems.empty() ? t.position : found.stems[n];
-        rows.push_back({std::to_string(n + 1), num(at.x(), d.coordinate), num(at.y(), d.coordinate),
-                        num(t.position.z(), d.coordinate), std::to_string(t.points), num(t.heightM, d.length),
-                        num(t.crownWidthM, d.length), num(t.crownAreaM2, d.area), num(t.hullVolumeM3, d.volume)});
-      }
-      writeCsvRows(o->table,
-                   {"plant_id", "x", "y", "z", "n_points", "height", "crown_width", "crown_area", "hull_volume"}, rows);
-      std::cerr << "wrote " << rows.size() << " plants to " << o->table << "\n";
+      writeTextFile(o->table, plantsCsv(found, mapTableDigits(m)));
+      std::cerr << "wrote " << found.traits.size() << " plants to " << o->table << "\n";
       return kOk;
     };
   });

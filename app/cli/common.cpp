@@ -88,7 +88,4 @@ std::string exact(double v) {
   return std::string(buf, r.ptr);
 }
 
-// The spacing the desktop app measures on opening a map, so `run` and the GUI print the same digits.
-TableDigits tableDigitsOf(const Map& map) { return tableDigits(medianPointSpacing(map)); }
-
 }  // namespace cc::cli

@@ -37,8 +37,6 @@ Map readMapIn(const std::string& path, const std::string& units, Progress& progr
 WriteReport writeMapOut(const Map& map, const std::string& path, Progress& progress);
 // A number as the shortest text that reads back to the same double (coordinates, shifts: they must round-trip).
 std::string exact(double v);
-// The decimals a table of this map prints (tableDigits of its point spacing).
-TableDigits tableDigitsOf(const Map& map);
 
 // Every subcommand registers itself here: add options to the subcommand and set `run`.
 using Runner = std::function<int()>;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ProjectModel.h"
+#include "cropcloud/project_tables.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/trees.h"
 #include "actions/ToolActions.h"
@@ -125,22 +126,13 @@ void OrchardWorkflowTest::treesTableMatchesTruth() {
   QVERIFY(w.isWindowModified());
 }
 
-// The GUI's table is core's measureOrchard on the whole map (what `cropcloud-cli run` computes), number for number.
+// The GUI's table is core's projectTrees on the whole map (what `cropcloud-cli run` computes), number for number.
 void OrchardWorkflowTest::treesTableIsCoreMeasureOrchard() {
   ui::MainWindow& w = *w_->window;
   const Map& m = *w.model()->map();
   const Project& p = w.model()->project();
-  const std::vector<int> numbers = treeNumbers(p.trees);
-  std::vector<TreeInput> in(p.trees.size());
-  for (size_t k = 0; k < p.trees.size(); ++k) {
-    in[k].furrow = p.trees[k].furrow;
-    in[k].tree = numbers[k];
-    in[k].centreLocal = p.trees[k].centre - m.offset.head<2>();
-    in[k].radiusM = p.trees[k].radiusM;
-  }
-  TreeParams tp;
-  tp.canopyMinHeightM = w.model()->canopyMinHeightM();
-  const OrchardResult core = measureOrchard(m, XYGridIndex(m), in, *w.model()->ground(), tp);
+  // On an index of the whole map; the GUI indexes only the points near the trees.
+  const OrchardResult core = projectTrees(p, m, XYGridIndex(m), *w.model()->ground()).result;
   const ui::TreeMetrics& gui = w.model()->treeMetrics();
   QCOMPARE(gui.trees.size(), core.trees.size());
   for (const ui::TreeRow& g : gui.trees) {

@@ -83,6 +83,9 @@ struct NamedSelectionResult {
 // digits: tableDigits of the map (units.h), so a seedling scan's lengths are not rounded to a field map's.
 std::string selectionStatsCsv(const std::vector<NamedSelectionResult>& results, const TableDigits& digits = {});
 std::string selectionPlantsCsv(const std::vector<NamedSelectionResult>& results, const TableDigits& digits = {});
+// `cropcloud-cli plants`' table: the plants columns without the selection's (x, y of the stems when detected by
+// stem peaks).
+std::string plantsCsv(const PlantDetection& found, const TableDigits& digits = {});
 // Percentiles as the statistics table's columns: sorted union over the results with statistics.
 std::vector<double> selectionStatsPercentiles(const std::vector<NamedSelectionResult>& results);
 

@@ -155,19 +155,34 @@ std::string selectionStatsCsv(const std::vector<NamedSelectionResult>& results, 
   return os.str();
 }
 
+namespace {
+// One plant's columns from plant_id on, as `plants` and the selection dock write them.
+void plantColumns(std::ostream& os, size_t id, const PlantTraits& t, const Eigen::Vector3d& at, const TableDigits& d) {
+  os << id << ',' << num(at.x(), d.coordinate) << ',' << num(at.y(), d.coordinate) << ','
+     << num(t.position.z(), d.coordinate) << ',' << t.points << ',' << num(t.heightM, d.length) << ','
+     << num(t.crownWidthM, d.length) << ',' << num(t.crownAreaM2, d.area) << ',' << num(t.hullVolumeM3, d.volume)
+     << '\n';
+}
+}  // namespace
+
 std::string selectionPlantsCsv(const std::vector<NamedSelectionResult>& results, const TableDigits& d) {
   std::ostringstream os;
   os << "selection,plant_id,x,y,z,n_points,height,crown_width,crown_area,hull_volume\n";
   for (const auto& n : results) {
     if (!n.result) continue;
     for (size_t k = 0; k < n.result->traits.size(); ++k) {
-      const PlantTraits& t = n.result->traits[k];
-      os << csvField(n.name) << ',' << k + 1 << ',' << num(t.position.x(), d.coordinate) << ','
-         << num(t.position.y(), d.coordinate) << ',' << num(t.position.z(), d.coordinate) << ',' << t.points << ','
-         << num(t.heightM, d.length) << ',' << num(t.crownWidthM, d.length) << ',' << num(t.crownAreaM2, d.area)
-         << ',' << num(t.hullVolumeM3, d.volume) << '\n';
+      os << csvField(n.name) << ',';
+      plantColumns(os, k + 1, n.result->traits[k], n.result->traits[k].position, d);
     }
   }
+  return os.str();
+}
+
+std::string plantsCsv(const PlantDetection& found, const TableDigits& d) {
+  std::ostringstream os;
+  os << "plant_id,x,y,z,n_points,height,crown_width,crown_area,hull_volume\n";
+  for (size_t k = 0; k < found.traits.size(); ++k)
+    plantColumns(os, k + 1, found.traits[k], found.stems.empty() ? found.traits[k].position : found.stems[k], d);
   return os.str();
 }
 
