@@ -1,6 +1,7 @@
 #include "test_one_set.h"
 
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -237,6 +238,11 @@ void OneSetOfNumbersTest::exportsEqualRunAndSubcommands() {
   QVERIFY(mw.documents()->saveAs(project));
   QVERIFY2(w->errors.isEmpty(), qPrintable(w->errors.join("\n")));
 
+  // What the user sees: the Z-ref dock names the ground the tables stand on, the Trees dock its heights.
+  for (const char* name : {"zrefDock", "treesDock"})
+    if (auto* d = mw.findChild<QDockWidget*>(name)) d->raise();
+  renderNow(mw);
+  mw.grab().save(dir + "/window.png");
   // Tables with their rows: 3 trees in 2 furrows, 20 plots, 2 selections, 20 plots x 2 dates x 9 statistics.
   const std::pair<const char*, int> lines[] = {{"trees.csv", 4}, {"furrows.csv", 3}, {"plots.csv", 21},
                                                {"selection_stats.csv", 3}, {"growth_plots.csv", 361}};

@@ -30,6 +30,7 @@ QTableView* makeView(QAbstractItemModel* m, QWidget* parent) {
   auto* v = new QTableView(parent);
   v->setModel(m);
   v->setSortingEnabled(true);
+  v->sortByColumn(0, Qt::AscendingOrder);  // furrow 1 first (Qt's default indicator sorts descending)
   setUpResultTable(v, QAbstractItemView::ExtendedSelection);
   return v;
 }
