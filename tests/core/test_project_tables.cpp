@@ -11,6 +11,7 @@
 #include "cropcloud/project.h"
 #include "cropcloud/project_tables.h"
 #include "cropcloud/synth.h"
+#include "test_paths.h"
 #include "test_util.h"
 
 namespace {
@@ -201,6 +202,56 @@ TEST(CsvFormat, FieldsAreQuotedOnlyWhenTheyMustBe) {
   EXPECT_EQ(cc::csvNumber(NAN, 4), "");
   EXPECT_EQ(cc::csvNumber(INFINITY, 4), "");
   EXPECT_EQ(cc::csvTable({"a", "b,c"}, {{"1", ""}, {"x\"y", "2"}}), "a,\"b,c\"\n1,\n\"x\"\"y\",2\n");
+}
+
+// Files saved by earlier versions (tests/data, written by hand from the schema of the time) keep opening with every
+// field as it was, and saving them again writes the same version.
+TEST(ProjectFiles, SchemaOneAndTwoFilesStillOpen) {
+  for (int version : {1, 2}) {
+    SCOPED_TRACE(version);
+    const cc::Project p =
+        cc::loadProject(std::string(CC_TEST_DATA_DIR) + "/project_schema" + std::to_string(version) + ".cropcloud");
+    EXPECT_EQ(p.mapPaths, (std::vector<std::string>{"maps/week1.las", "/data/week3.las"}));
+    const std::vector<std::string> units = version == 2 ? std::vector<std::string>{"mm", "mm"} : std::vector<std::string>{};
+    EXPECT_EQ(p.mapUnits, units);
+    EXPECT_EQ(p.offset, Eigen::Vector3d(500000, 5000000, 100));
+    ASSERT_EQ(p.zref.mode, ZRef::Mode::Points);
+    ASSERT_EQ(p.zref.points.size(), 3u);
+    EXPECT_EQ(p.zref.points[2], Eigen::Vector3d(500004, 5000009.5, 100.0625));
+    EXPECT_EQ(p.fieldGround, "auto");
+    ASSERT_EQ(p.trees.size(), 3u);
+    EXPECT_EQ(p.trees[1].note, "dead branch");
+    EXPECT_TRUE(p.trees[1].flagged);
+    EXPECT_EQ(p.trees[2].furrow, 2);
+    EXPECT_EQ(p.trees[2].radiusM, 1.5);
+    EXPECT_EQ(p.activeFurrow, 2);
+    const cc::PlotGrid g = cc::plotGridFromJson(p.plotGridJson);
+    EXPECT_EQ(g.rows * g.cols, 6);
+    EXPECT_FALSE(g.isEnabled(1, 2));
+    EXPECT_EQ(g.nudge(0, 1), Eigen::Vector2d(0.25, -0.125));
+    EXPECT_EQ(g.numbering, cc::PlotNumbering::RowMajor);
+    EXPECT_TRUE(g.confidence.empty());
+    ASSERT_EQ(p.selections.size(), 2u);
+    EXPECT_TRUE(p.selections[0].routine.heights);
+    EXPECT_EQ(p.selections[0].routine.clustering, cc::SelectionClustering::Euclidean);
+    EXPECT_EQ(p.selections[0].routine.percentiles, (std::vector<double>{50, 99}));
+    EXPECT_FALSE(p.selections[1].routine.any());
+    ASSERT_EQ(p.annotations.size(), 1u);
+    EXPECT_EQ(p.annotations[0].label, "lodging");
+    EXPECT_TRUE(p.plotNotes.at("R02C02").flagged);
+    EXPECT_EQ(p.parameters.at("canopy_min_height_m"), 0.5);
+    EXPECT_EQ(p.mapDates, (std::vector<std::string>{"2024-05-15", "2024-05-29"}));
+    EXPECT_EQ(p.growthRegion.size(), 3u);
+    ASSERT_EQ(p.mapHandHeightsM.size(), 2u);
+    EXPECT_EQ(p.mapHandHeightsM[0], 0.48);
+    EXPECT_TRUE(std::isnan(p.mapHandHeightsM[1]));
+    ASSERT_EQ(p.mapTransforms.size(), 2u);
+    EXPECT_TRUE(p.mapTransforms[0].isIdentity());
+    EXPECT_EQ(p.mapTransforms[1](1, 3), -0.25);
+    const std::string again = cc::projectToJson(p);
+    EXPECT_EQ(nlohmann::json::parse(again)["schema_version"], version);
+    EXPECT_EQ(cc::projectToJson(cc::projectFromJson(again, "again")), again);
+  }
 }
 
 TEST(ProjectTables, MapPathsAreReadFromTheProjectFolder) {
