@@ -180,8 +180,7 @@ void DatedMapsPanel::refresh() {
     }
   }
   updateButtons();
-  const auto it = p.parameters.find("growth_perimeter_width_m");
-  width_->setValue(it != p.parameters.end() ? it->second : PastureGrowthParams{}.perimeterWidthM);
+  width_->setValue(projectPastureParams(p).perimeterWidthM);
   if (p.growthRegion.size() >= 3) {
     const double area = std::abs(ringArea(p.growthRegion));
     region_->setText(tr("%1 vertices, %2 m²").arg(p.growthRegion.size()).arg(area, 0, 'f', 1));

@@ -48,8 +48,7 @@ void drawGrowthRegion(const ProjectModel& model, Overlay& o, double z) {
   std::vector<Eigen::Vector3d> ring;
   for (const auto& v : region) ring.push_back(at(v));
   o.polyline(ring, true, colours::white);
-  const auto it = model.project().parameters.find("growth_perimeter_width_m");
-  const double w = it != model.project().parameters.end() ? it->second : PastureGrowthParams{}.perimeterWidthM;
+  const double w = projectPastureParams(model.project()).perimeterWidthM;
   const std::vector<Eigen::Vector2d> band = grown(region, w);
   for (size_t k = 0; k < band.size(); ++k)
     o.dashed(at(band[k]), at(band[(k + 1) % band.size()]), 0.25, 0.2, colours::white);

@@ -94,6 +94,8 @@ SelectionTables projectSelections(const Project& project, const Map& map, const 
                                   Progress& progress = noProgress());
 
 // ---- growth -------------------------------------------------------------------------------------------------------
+// The pasture's perimeter band width (growth_perimeter_width_m), else PastureGrowthParams' default.
+PastureGrowthParams projectPastureParams(const Project& project);
 struct GrowthTables {
   GrowthSubject subject;
   GrowthTable table;

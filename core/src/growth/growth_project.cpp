@@ -44,8 +44,7 @@ GrowthRequest projectGrowthRequest(const Project& p, GrowthSubject subject, cons
       region.id = "region";
       region.polygons.push_back({p.growthRegion, {}});
       r.regions.push_back(std::move(region));
-      const auto it = p.parameters.find("growth_perimeter_width_m");
-      if (it != p.parameters.end()) r.pasture.perimeterWidthM = it->second;
+      r.pasture = projectPastureParams(p);
       break;
     }
     case GrowthSubject::Plots:

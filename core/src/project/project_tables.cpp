@@ -139,6 +139,13 @@ SelectionTables projectSelections(const Project& project, const Map& map, const 
 
 // ---- growth -------------------------------------------------------------------------------------------------------
 
+PastureGrowthParams projectPastureParams(const Project& project) {
+  PastureGrowthParams pp;
+  const auto it = project.parameters.find("growth_perimeter_width_m");
+  if (it != project.parameters.end()) pp.perimeterWidthM = it->second;
+  return pp;
+}
+
 std::vector<GrowthTables> projectGrowth(const Project& project, const std::string& projectFile, Progress& progress) {
   std::vector<GrowthTables> out;
   const std::vector<std::string> paths = projectMapPaths(project, projectFile);
