@@ -16,6 +16,9 @@ option(CROPCLOUD_BUILD_GUI "Build the Qt/VTK desktop application" ON)
 option(CROPCLOUD_BUILD_TESTS "Build the tests" ON)
 option(CROPCLOUD_BUILD_BENCH "Build the benchmarks" ON)
 option(CROPCLOUD_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# Core's hand-vectorised loops (SSE2, AVX2) each have a scalar twin with the same numbers, used on other CPUs;
+# this forces the twins on x86 too, to check that they agree (tests pass with the same figures).
+option(CROPCLOUD_NO_SIMD "Build core with its scalar loops instead of SSE2/AVX2" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

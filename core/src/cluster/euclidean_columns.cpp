@@ -1,11 +1,10 @@
 // Euclidean clustering's sparse layout over a direct column table (see euclidean.cpp for the layouts).
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "cluster/euclidean_columns.h"
+#include "common/simd.h"
 
 namespace cc::detail {
 
@@ -86,24 +85,42 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
   // Pairs are linked when their distance in double is within tol, as everywhere else. Four pairs at a time in
   // float decide all but the pairs within a relative 4e-6 of tol (float rounding stays below 3e-7 of the squared
   // distance), which the double test settles; below 10 um of tolerance every pair takes the double test.
+  // Without SSE2 the same four lanes are tested one by one, in the same float arithmetic and order.
   const bool floatTest = tol >= 1e-5;
-  const __m128 sure4 = _mm_set1_ps(floatTest ? float(tol2 * (1 - 4e-6)) : -1.f);
-  const __m128 maybe4 = _mm_set1_ps(floatTest ? float(tol2 * (1 + 4e-6)) : INFINITY);
+#if CC_SSE2
+  using Splat = __m128;
+  auto splat = [](float v) { return _mm_set1_ps(v); };
+#else
+  using Splat = float;
+  auto splat = [](float v) { return v; };
+#endif
+  const Splat sure4 = splat(floatTest ? float(tol2 * (1 - 4e-6)) : -1.f);
+  const Splat maybe4 = splat(floatTest ? float(tol2 * (1 + 4e-6)) : INFINITY);
   auto exact = [&](uint32_t a, uint32_t b) {
     const double dx = double(xs[a]) - xs[b], dy = double(ys[a]) - ys[b], dz = double(zs[a]) - zs[b];
     return dx * dx + dy * dy + dz * dz <= tol2;
   };
   // Point a (at ax, ay, az, root ra) against b, b + 1, ... up to end, while the first of each four is at most
   // zhi high.
-  auto window = [&](uint32_t a, __m128 ax, __m128 ay, __m128 az, uint32_t& ra, uint32_t b, uint32_t end,
+  auto window = [&](uint32_t a, Splat ax, Splat ay, Splat az, uint32_t& ra, uint32_t b, uint32_t end,
                     double zhi) {
     for (; b < end && double(zs[b]) <= zhi; b += 4) {
+#if !CC_SSE2
+      int sure = 0, maybe = 0;
+      for (uint32_t l = 0; l < 4 && b + l < end; ++l) {
+        const float dx = xs[b + l] - ax, dy = ys[b + l] - ay, dz = zs[b + l] - az;
+        const float d2 = (dx * dx + dy * dy) + dz * dz;
+        if (d2 <= sure4) sure |= 1 << l;
+        else if (d2 <= maybe4) maybe |= 1 << l;
+      }
+#else
       const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&xs[b]), ax), dy = _mm_sub_ps(_mm_loadu_ps(&ys[b]), ay);
       const __m128 dz = _mm_sub_ps(_mm_loadu_ps(&zs[b]), az);
       const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
       const int valid = end - b >= 4 ? 15 : (1 << (end - b)) - 1;
       int sure = _mm_movemask_ps(_mm_cmple_ps(d2, sure4)) & valid;
       int maybe = _mm_movemask_ps(_mm_cmple_ps(d2, maybe4)) & valid & ~sure;
+#endif
       for (; sure; sure &= sure - 1) unite(ra, b + uint32_t(__builtin_ctz(unsigned(sure))));
       for (; maybe; maybe &= maybe - 1) {
         const uint32_t q = b + uint32_t(__builtin_ctz(unsigned(maybe)));
@@ -121,7 +138,7 @@ std::vector<uint32_t> rootsByColumnTable(const Map& map, const Indices& idx, dou
     for (int o = 0; o < 4; ++o) j[o] = start[c + fwdOffset[o]], e[o] = start[c + fwdOffset[o] + 1];
     for (uint32_t a = a0; a < a1; ++a) {
       const double za = zs[a], zlo = za - wtol, zhi = za + wtol;
-      const __m128 ax = _mm_set1_ps(xs[a]), ay = _mm_set1_ps(ys[a]), az = _mm_set1_ps(zs[a]);
+      const Splat ax = splat(xs[a]), ay = splat(ys[a]), az = splat(zs[a]);
       uint32_t ra = find(a);
       window(a, ax, ay, az, ra, a + 1, a1, zhi);
       for (int o = 0; o < 4; ++o) {

@@ -3,7 +3,8 @@
 // of similar plots. The candidates of one step are independent of each other once their random draws are made, so
 // their D^2 scans and their potentials run side by side, two per SSE2 register: every candidate still sums in the
 // sample's order, so picks and potentials are exactly those of one candidate after the other, at a fraction of
-// the time (the sums are chains of dependent additions that otherwise wait on each other).
+// the time (the sums are chains of dependent additions that otherwise wait on each other). Without SSE2 the
+// candidates take turns within each sample, lane by lane, which gives the same numbers.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -26,6 +27,17 @@ void drawPicks(const std::vector<double>& d2, const double* r, int count, size_t
   const size_t m = d2.size();
   alignas(16) double rv[kLanes];
   for (int t = 0; t < kLanes; ++t) rv[t] = t < count ? r[t] : HUGE_VAL;
+#if !CC_SSE2
+  for (int t = 0; t < count; ++t) pick[t] = m - 1;
+  int open = count;
+  for (size_t s = 0; s < m && open > 0; ++s) {
+    bool neg = false;
+    for (int t = 0; t < count; ++t) rv[t] -= d2[s], neg |= rv[t] < 0;
+    if (!neg || !(d2[s] > 0)) continue;
+    for (int t = 0; t < count; ++t)
+      if (rv[t] < 0) pick[t] = s, rv[t] = HUGE_VAL, --open;
+  }
+#else
   __m128d r0 = _mm_load_pd(rv), r1 = _mm_load_pd(rv + 2), r2 = _mm_load_pd(rv + 4), r3 = _mm_load_pd(rv + 6);
   for (int t = 0; t < count; ++t) pick[t] = m - 1;
   int open = count;
@@ -42,6 +54,7 @@ void drawPicks(const std::vector<double>& d2, const double* r, int count, size_t
       if (rv[t] < 0) pick[t] = s, rv[t] = HUGE_VAL, --open;
     r0 = _mm_load_pd(rv), r1 = _mm_load_pd(rv + 2), r2 = _mm_load_pd(rv + 4), r3 = _mm_load_pd(rv + 6);
   }
+#endif
 }
 
 // pot[t] = sum over the sample, in order, of min(d2[s], |x_s - c_t|^2) for the count candidate centres c.
@@ -51,6 +64,20 @@ void potentials(const std::vector<double>& sx, const std::vector<double>& d2, co
   alignas(16) double cv[D][kLanes];
   for (int d = 0; d < D; ++d)
     for (int t = 0; t < kLanes; ++t) cv[d][t] = c[size_t(t < count ? t : 0) * D + d];
+#if !CC_SSE2
+  double acc[kLanes] = {};
+  for (size_t s = 0; s < d2.size(); ++s)
+    for (int t = 0; t < count; ++t) {
+      const double e0 = sx[s * D] - cv[0][t], e1 = sx[s * D + 1] - cv[1][t];
+      double q = e0 * e0 + e1 * e1;
+      if constexpr (D == 3) {
+        const double e2 = sx[s * D + 2] - cv[2][t];
+        q += e2 * e2;
+      }
+      acc[t] += q < d2[s] ? q : d2[s];
+    }
+  for (int t = 0; t < count; ++t) pot[t] = acc[t];
+#else
   __m128d acc[kLanes / 2];
   for (auto& v : acc) v = _mm_setzero_pd();
   const int pairs = (count + 1) / 2;
@@ -74,6 +101,7 @@ void potentials(const std::vector<double>& sx, const std::vector<double>& d2, co
   alignas(16) double out[kLanes];
   for (int q = 0; q < kLanes / 2; ++q) _mm_store_pd(out + 2 * q, acc[q]);
   for (int t = 0; t < count; ++t) pot[t] = out[t];
+#endif
 }
 
 }  // namespace

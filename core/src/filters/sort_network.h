@@ -1,11 +1,22 @@
 // Branch-free SSE2 sorting networks for the few dozen squared distances a kNN query keeps (knn_grid.cpp): the
 // data-dependent branches of std::sort on such short arrays mispredict about every other comparison, and a scalar
 // network spends most of its time on loads and stores; eight registers of four lanes sort 32 floats in ~250 ops.
+// Without SSE2 (common/simd.h) the same two entry points sort with the standard library: the sorted values are
+// the same.
 #pragma once
-#include <emmintrin.h>
+#include <algorithm>
+
+#include "common/simd.h"
 
 namespace cc::detail {
 namespace sortnet {
+
+#if !CC_SSE2
+// a[0..n) sorted ascending, for n in [0, 32].
+inline void sortUpTo32(float* a, int n) { std::sort(a, a + n); }
+// The 32 smallest of a[0..n) sorted ascending into a[0..32), for n in [33, 64].
+inline void smallest32Of64(float* a, int n) { std::partial_sort(a, a + 32, a + n); }
+#else
 
 inline void ce(__m128& a, __m128& b) {
   const __m128 lo = _mm_min_ps(a, b);
@@ -99,6 +110,8 @@ inline void smallest32Of64(float* a, int n) {
 #pragma GCC unroll 8
   for (int i = 0; i < 8; ++i) _mm_storeu_ps(a + 4 * i, r[i]);
 }
+
+#endif
 
 }  // namespace sortnet
 }  // namespace cc::detail
