@@ -117,10 +117,11 @@ TEST(StatisticalOutlierEquivalence, KeptSetMatchesAllPairsKnn) {
 }
 
 // forEachKnn's k distances of every query against all pairs, sorted.
-void expectKnnMatchesAllPairs(const Map& m, const Indices& idx, int k) {
+void expectKnnMatchesAllPairs(const Map& m, const Indices& idx, int k,
+                              detail::KnnScan scan = detail::KnnScan::Widest) {
   std::vector<std::vector<float>> got(idx.size());
-  detail::forEachKnn(m, idx, k, noProgress(), "test",
-                     [&](size_t p, const float* d2) { got[p].assign(d2, d2 + k); });
+  detail::forEachKnn(
+      m, idx, k, noProgress(), "test", [&](size_t p, const float* d2) { got[p].assign(d2, d2 + k); }, scan);
   for (size_t a = 0; a < idx.size(); ++a) {
     std::vector<float> d2;
     for (size_t b = 0; b < idx.size(); ++b)
@@ -138,17 +139,17 @@ TEST(StatisticalOutlierEquivalence, EveryNeighbourDistanceMatchesAllPairs) {
 }
 
 TEST(StatisticalOutlierEquivalence, FourAndEightWideScansGiveTheSameDistances) {
-  // Machines without AVX2 take the four-wide scan: both must match all pairs and each other.
+  // Machines without AVX2 take the four-wide scan: both must match all pairs, and the outlier statistic (every
+  // bit of it) must be the same from each.
   const Map m = mixedCloud(1200, 11);
   const Indices idx = shuffledSubset(m, 12);
-  const bool wide = detail::setWideKnnScan(true);
-  expectKnnMatchesAllPairs(m, idx, 20);
-  const Indices keptWide = statisticalOutlierRemoval(m, idx);
-  detail::setWideKnnScan(false);
-  expectKnnMatchesAllPairs(m, idx, 20);
-  EXPECT_EQ(statisticalOutlierRemoval(m, idx), keptWide);
-  detail::setWideKnnScan(true);
-  if (!wide) GTEST_SKIP() << "no AVX2 here: only the four-wide scan was checked";
+  expectKnnMatchesAllPairs(m, idx, 20, detail::KnnScan::Widest);
+  expectKnnMatchesAllPairs(m, idx, 20, detail::KnnScan::FourWide);
+  for (int k : {1, 7, 20, 40})
+    EXPECT_EQ(detail::meanKnnDistances(m, idx, k, noProgress(), "test", detail::KnnScan::Widest),
+              detail::meanKnnDistances(m, idx, k, noProgress(), "test", detail::KnnScan::FourWide))
+        << "k " << k;
+  if (!detail::knnEightWideScanAvailable()) GTEST_SKIP() << "no AVX2 here: only the four-wide scan was checked";
 }
 
 TEST(StatisticalOutlierEquivalence, SmallestSelectionAndAllDuplicates) {

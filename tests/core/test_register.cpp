@@ -3,10 +3,13 @@
 // coordinates, and the alignment must undo it within the 1 cm and 0.05 degrees.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "core/register_util.h"
 #include "cropcloud/error.h"
 #include "cropcloud/register.h"
 #include "cropcloud/synth.h"
+#include "cropcloud/threads.h"
 
 namespace cc {
 namespace {
@@ -66,6 +69,33 @@ TEST(Icp, OrchardShiftedAndRotatedIsAlignedBackWithinOneCentimetreAndFiveHundred
 
 // A growing crop is no stable structure: flights of a wheat trial are aligned on the ground between the plots (the
 // generator's ground label), which fixes the height and the tilt; x, y and the heading stay where they were.
+// The normal equations are summed per fixed chunk of samples and the chunks added in order; on one thread they
+// once were one sum over every sample, so the transform changed in its last bits between one thread and several.
+TEST(Icp, TheSameBitsOnOneTwoAndThreeThreads) {
+  OrchardParams op;
+  op.common.points = 80000;
+  const OrchardScene scene = makeOrchard(op);
+  const Case c = splitAndMove(scene.map, motionAbout(centreOf(scene.map), handRotation(0.3, -0.2, 1.0),
+                                                       Eigen::Vector3d(0.2, -0.1, 0.05)));
+  IcpParams p;
+  p.maxCorrespondenceM = 1.0;
+  p.sampleSpacingM = 0.02;
+  std::vector<IcpResult> runs;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    setMaxThreads(threads);
+    runs.push_back(alignIcp(c.reference, allIndices(c.reference), c.moving, allIndices(c.moving), p));
+  }
+  setMaxThreads(0);
+  ASSERT_GT(runs[0].samples, 3u * 8192u);  // several chunks of icp.cpp's 8192 samples
+  for (size_t t = 1; t < runs.size(); ++t) {
+    EXPECT_EQ(std::memcmp(runs[t].transform.data(), runs[0].transform.data(), sizeof(double) * 16), 0) << t + 1;
+    EXPECT_EQ(runs[t].rmsM, runs[0].rmsM) << t + 1;
+    EXPECT_EQ(runs[t].constraint, runs[0].constraint) << t + 1;
+    EXPECT_EQ(runs[t].iterations, runs[0].iterations) << t + 1;
+    EXPECT_EQ(runs[t].inliers, runs[0].inliers) << t + 1;
+  }
+}
+
 TEST(Icp, WheatTrialGroundAtUtmFixesHeightAndTiltWithinOneCentimetre) {
   WheatPlotsParams wp;
   wp.rows = 5, wp.cols = 4;

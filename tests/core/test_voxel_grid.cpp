@@ -39,7 +39,7 @@ Map fieldCloud(size_t n, uint32_t seed) {
 
 // wholeMap: idx is every point and the index-free whole-map call is checked instead.
 void expectMatchesGrouping(const Map& m, const Indices& idx, double leaf, const std::string& what,
-                           bool wholeMap = false) {
+                           bool wholeMap = false, const detail::VoxelGridPaths& paths = {}) {
   std::vector<std::tuple<long, long, long>> cell(idx.size());
   for (size_t k = 0; k < idx.size(); ++k) {
     const Eigen::Vector3d c = (m.points[idx[k]].cast<double>() / leaf).array().floor();
@@ -48,7 +48,8 @@ void expectMatchesGrouping(const Map& m, const Indices& idx, double leaf, const 
   std::vector<size_t> order(idx.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cell[a] < cell[b]; });
-  const Map out = wholeMap ? voxelGrid(m, VoxelGridParams{leaf}) : voxelGrid(m, idx, {leaf});
+  const Map out = wholeMap ? detail::voxelGridWith(m, VoxelGridParams{leaf}, paths)
+                           : detail::voxelGridWith(m, idx, {leaf}, paths);
   size_t v = 0;
   for (size_t a = 0; a < order.size(); ++v) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -102,33 +103,32 @@ TEST(VoxelGridEquivalence, TheWholeMapCallMatchesAStableGrouping) {
 // Large selections sort in two rounds of bucket ranges; lowered thresholds run them here, including a round
 // boundary inside the first bucket range and rounds of very unequal sizes (a few far points).
 TEST(VoxelGridEquivalence, EightByteWordsMatchAStableGrouping) {
-  const int before = detail::setVoxelSplitWordBits(0);
+  detail::VoxelGridPaths eight;
+  eight.splitWordBits = 0;
   const Map m = fieldCloud(4000, 3);
   const Selections s = selectionsOf(m, 4);
   for (double leaf : {0.02, 0.3}) {
-    expectMatchesGrouping(m, s.all, leaf, "8-byte all, leaf " + std::to_string(leaf));
-    expectMatchesGrouping(m, s.all, leaf, "8-byte whole map, leaf " + std::to_string(leaf), true);
-    expectMatchesGrouping(m, s.shuffled, leaf, "8-byte shuffled, leaf " + std::to_string(leaf));
+    expectMatchesGrouping(m, s.all, leaf, "8-byte all, leaf " + std::to_string(leaf), false, eight);
+    expectMatchesGrouping(m, s.all, leaf, "8-byte whole map, leaf " + std::to_string(leaf), true, eight);
+    expectMatchesGrouping(m, s.shuffled, leaf, "8-byte shuffled, leaf " + std::to_string(leaf), false, eight);
   }
-  detail::setVoxelSplitWordBits(before);
 }
 
 TEST(VoxelGridEquivalence, SelectionsSortedInTwoRoundsMatchAStableGrouping) {
-  const int split = detail::setVoxelSplitWordBits(0);  // rounds are for 8-byte words
   const Map m = fieldCloud(400000, 11);
   const Selections s = selectionsOf(m, 12);
   for (size_t oneRound : {size_t(1000), size_t(300000)}) {
-    const size_t before = detail::setVoxelOneRoundPoints(oneRound);
+    detail::VoxelGridPaths rounds;
+    rounds.splitWordBits = 0;  // rounds are for 8-byte words
+    rounds.oneRoundPoints = oneRound;
     const std::string r = " (one round up to " + std::to_string(oneRound) + ")";
-    expectMatchesGrouping(m, s.all, 0.05, "all" + r);
-    expectMatchesGrouping(m, s.all, 0.05, "whole map" + r, true);
-    expectMatchesGrouping(m, s.increasing, 0.02, "increasing" + r);
-    expectMatchesGrouping(m, s.shuffled, 0.02, "shuffled" + r);
+    expectMatchesGrouping(m, s.all, 0.05, "all" + r, false, rounds);
+    expectMatchesGrouping(m, s.all, 0.05, "whole map" + r, true, rounds);
+    expectMatchesGrouping(m, s.increasing, 0.02, "increasing" + r, false, rounds);
+    expectMatchesGrouping(m, s.shuffled, 0.02, "shuffled" + r, false, rounds);
     const Map tiny = fieldCloud(3000, 13);
-    expectMatchesGrouping(tiny, allIndices(tiny), 0.3, "tiny" + r, true);
-    detail::setVoxelOneRoundPoints(before);
+    expectMatchesGrouping(tiny, allIndices(tiny), 0.3, "tiny" + r, true, rounds);
   }
-  detail::setVoxelSplitWordBits(split);
 }
 
 TEST(VoxelGridEquivalence, CloudsOfSeveralParallelPiecesMatchAStableGrouping) {
@@ -154,13 +154,12 @@ TEST(VoxelGridThreads, SameBitsOnOneTwoAndThreeThreads) {
       const Map two = voxelGrid(m, *idx, {leaf});
       setMaxThreads(3);
       const Map three = voxelGrid(m, *idx, {leaf});
-      const size_t before = detail::setVoxelOneRoundPoints(1000);
-      const int split = detail::setVoxelSplitWordBits(0);
-      const Map rounds = voxelGrid(m, *idx, {leaf});
+      detail::VoxelGridPaths twoRounds;
+      twoRounds.oneRoundPoints = 1000;
+      twoRounds.splitWordBits = 0;
+      const Map rounds = detail::voxelGridWith(m, *idx, {leaf}, twoRounds);
       setMaxThreads(1);
-      const Map roundsOne = voxelGrid(m, *idx, {leaf});
-      detail::setVoxelOneRoundPoints(before);
-      detail::setVoxelSplitWordBits(split);
+      const Map roundsOne = detail::voxelGridWith(m, *idx, {leaf}, twoRounds);
       setMaxThreads(0);
       EXPECT_TRUE(sameBits(one, rounds)) << "leaf " << leaf << ", two rounds";
       EXPECT_TRUE(sameBits(one, roundsOne)) << "leaf " << leaf << ", two rounds on one thread";

@@ -1,6 +1,7 @@
 // How many threads the core's parallel routines may use. Every parallel routine splits its work into pieces that
-// do not depend on the thread count and combines them in a fixed order, so results are identical for any limit;
-// the limit exists for batch jobs sharing a machine and for the tests that prove that identity.
+// do not depend on the thread count (parallelChunks, cropcloud/parallel.h) and combines them in a fixed order, so
+// results are identical for any limit; the limit exists for batch jobs sharing a machine and for the tests that
+// prove that identity.
 #pragma once
 
 namespace cc {

@@ -5,7 +5,7 @@
 #include "cropcloud/assemble.h"
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
-#include "filters/point_grid.h"
+#include "cropcloud/parallel.h"
 
 namespace cc {
 
@@ -57,7 +57,7 @@ Map assembleFrames(const std::vector<SensorFrames>& sensors, const PlatformMotio
       // The whole frame at one pose, or each point at its own.
       Eigen::Matrix4d framePose = Eigen::Matrix4d::Identity();
       if (!f.points.hasGpsTime()) framePose = platformPose(motion, f.timeS, f.name) * mount;
-      detail::parallelFor(n, [&](size_t b, size_t e) {
+      parallelChunks(n, 8192, [&](size_t b, size_t e, const std::atomic<bool>&) {
         for (size_t i = b; i < e; ++i) {
           const double t = f.points.hasGpsTime() ? f.points.gpsTime[i] : f.timeS;
           const Eigen::Matrix4d m = f.points.hasGpsTime() ? Eigen::Matrix4d(platformPose(motion, t, f.name) * mount) : framePose;
@@ -67,7 +67,7 @@ Map assembleFrames(const std::vector<SensorFrames>& sensors, const PlatformMotio
           out.points[at + i] = (w - out.offset).cast<float>();
           out.gpsTime[at + i] = t;
         }
-      }, 8192);
+      });
       for (size_t i = 0; i < n; ++i) {
         frameField.values[at + i] = double(fi);
         sensorField.values[at + i] = double(si + 1);

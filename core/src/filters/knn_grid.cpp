@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <atomic>
-#include <emmintrin.h>
-#include <immintrin.h>
 
+#include "common/simd.h"
 #include "cropcloud/error.h"
-#include "filters/point_grid.h"
+#include "cropcloud/parallel.h"
 #include "filters/radix_sort.h"
 #include "filters/sort_network.h"
 
@@ -167,9 +165,30 @@ void findBlock(const Grid& g, int ix, int iy, uint32_t iz, Block& blk) {
 // arithmetic is exactly dx*dx + (dy*dy + dz*dz) in single precision, four points at a time (the arrays are padded
 // so the last load stays inside; lanes past j1 are masked off). The query point itself is not skipped: its 0 is
 // dropped from the sorted result instead, which leaves the same values (a duplicate's 0 is a 0 too).
-inline size_t scan(const Grid& g, uint32_t j0, uint32_t j1, __m128 vx, __m128 vy, __m128 vz, __m128 vl, float* sel,
-                   size_t found) {
+// Without SSE2 the same sums one point at a time keep the same values in the same order.
+struct Query {
+  float x, y, z, limit2;
+#if CC_SSE2
+  __m128 vx, vy, vz, vl;
+  Query(float qx, float qy, float qz, float l2)
+      : x(qx), y(qy), z(qz), limit2(l2), vx(_mm_set1_ps(qx)), vy(_mm_set1_ps(qy)), vz(_mm_set1_ps(qz)),
+        vl(_mm_set1_ps(l2)) {}
+#else
+  Query(float qx, float qy, float qz, float l2) : x(qx), y(qy), z(qz), limit2(l2) {}
+#endif
+};
+
+inline size_t scan(const Grid& g, uint32_t j0, uint32_t j1, const Query& q, float* sel, size_t found) {
   const float *xs = g.xs.data(), *ys = g.ys.data(), *zs = g.zs.data();
+#if !CC_SSE2
+  for (uint32_t j = j0; j < j1; ++j) {
+    const float dx = xs[j] - q.x, dy = ys[j] - q.y, dz = zs[j] - q.z;
+    const float d = dx * dx + (dy * dy + dz * dz);
+    sel[found] = d, found += d <= q.limit2;
+  }
+  return found;
+#else
+  const __m128 vx = q.vx, vy = q.vy, vz = q.vz, vl = q.vl;
   for (uint32_t j = j0; j < j1; j += 4) {
     const __m128 dx = _mm_sub_ps(_mm_loadu_ps(xs + j), vx);
     const __m128 dy = _mm_sub_ps(_mm_loadu_ps(ys + j), vy);
@@ -187,6 +206,7 @@ inline size_t scan(const Grid& g, uint32_t j0, uint32_t j1, __m128 vx, __m128 vy
     sel[found] = t[3], found += (mask >> 3) & 1;
   }
   return found;
+#endif
 }
 
 // The ranges of sorted points of the block's cells whose box can hold a point within limit2 of q: d2x[a] is a
@@ -210,15 +230,15 @@ int blockRanges(const Block& blk, const float* d2x, const float* d2y, const floa
 
 size_t withinBlock(const Grid& g, const Block& blk, float qx, float qy, float qz, const float* d2x,
                    const float* d2y, const float* d2z, float limit2, float* sel) {
-  const __m128 vx = _mm_set1_ps(qx), vy = _mm_set1_ps(qy), vz = _mm_set1_ps(qz), vl = _mm_set1_ps(limit2);
+  const Query q(qx, qy, qz, limit2);
   uint32_t range[9][2];
   const int n = blockRanges(blk, d2x, d2y, d2z, limit2, range);
   size_t found = 0;
-  for (int r = 0; r < n; ++r) found = scan(g, range[r][0], range[r][1], vx, vy, vz, vl, sel, found);
+  for (int r = 0; r < n; ++r) found = scan(g, range[r][0], range[r][1], q, sel, found);
   return found;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if CC_AVX2_DISPATCH
 // The same scan eight points at a time where the processor has AVX2 (chosen at run time; the package targets
 // every x86-64). Without FMA enabled the compiler cannot fuse the multiply-adds, so every distance is the same
 // float as the four-wide scan's and the results are identical.
@@ -246,20 +266,14 @@ __attribute__((target("avx2"))) size_t withinBlockAvx2(const Grid& g, const Bloc
   return found;
 }
 
-bool cpuHasAvx2() {
-  __builtin_cpu_init();  // this runs in a static initialiser, possibly before libgcc's own
-  return __builtin_cpu_supports("avx2") != 0;
-}
-std::atomic<bool> gWideScan{cpuHasAvx2()};
-#else
-std::atomic<bool> gWideScan{false};
 #endif
 
 size_t withinBlockBest(const Grid& g, const Block& blk, float qx, float qy, float qz, const float* d2x,
-                       const float* d2y, const float* d2z, float limit2, float* sel) {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (gWideScan.load(std::memory_order_relaxed))
-    return withinBlockAvx2(g, blk, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+                       const float* d2y, const float* d2z, float limit2, float* sel, bool wide) {
+#if CC_AVX2_DISPATCH
+  if (wide) return withinBlockAvx2(g, blk, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+#else
+  (void)wide;
 #endif
   return withinBlock(g, blk, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
 }
@@ -267,7 +281,7 @@ size_t withinBlockBest(const Grid& g, const Block& blk, float qx, float qy, floa
 // Every point within limit2 of q, from the cells [jx0, jx1] x [jy0, jy1] x [z0, z1] (the ball's bounding box).
 size_t withinBox(const Grid& g, int jx0, int jx1, int jy0, int jy1, uint32_t z0, uint32_t z1, float qx, float qy,
                  float qz, float limit2, std::vector<float>& sel) {
-  const __m128 vx = _mm_set1_ps(qx), vy = _mm_set1_ps(qy), vz = _mm_set1_ps(qz), vl = _mm_set1_ps(limit2);
+  const Query q(qx, qy, qz, limit2);
   size_t found = 0;
   for (int jy = jy0; jy <= jy1; ++jy)
     for (int jx = jx0; jx <= jx1; ++jx) {
@@ -276,7 +290,7 @@ size_t withinBox(const Grid& g, int jx0, int jx1, int jy0, int jy1, uint32_t z0,
       cellBounds(g, col, z0, 1, p);
       cellBounds(g, col, int64_t(z1) + 1, 1, p + 1);
       if (sel.size() < found + (p[1] - p[0]) + 72) sel.resize(2 * (found + (p[1] - p[0]) + 72));
-      found = scan(g, p[0], p[1], vx, vy, vz, vl, sel.data(), found);
+      found = scan(g, p[0], p[1], q, sel.data(), found);
     }
   return found;
 }
@@ -313,13 +327,17 @@ const float* smallestSorted(float* sel, size_t found, int k, float limit2) {
     // growing as the radius to the power 2.5, leaves about 27 (a cheap pass over the few dozen values).
     const float t2 = limit2 * float(std::pow(27.0 / double(found), 0.8));
     float* out = sel + found + 4;
-    const __m128 vt = _mm_set1_ps(t2);
     size_t kept = 0;
+#if CC_SSE2
+    const __m128 vt = _mm_set1_ps(t2);
     for (size_t j = 0; j < found; j += 4) {
       int mask = _mm_movemask_ps(_mm_cmple_ps(_mm_loadu_ps(sel + j), vt));
       if (found - j < 4) mask &= (1 << (found - j)) - 1;
       for (int b = 0; b < 4; ++b) out[kept] = sel[j + size_t(b)], kept += (mask >> b) & 1;
     }
+#else
+    for (size_t j = 0; j < found; ++j) out[kept] = sel[j], kept += sel[j] <= t2;
+#endif
     if (kept >= size_t(k) && kept <= 64) sel = out, found = kept;
   }
   if (k <= 32 && found <= 32) {
@@ -342,7 +360,7 @@ void sideBounds(double v, double lo, double s, float* d2) {
 
 // Answers every point of one cell; done(sortedIndex, d2) receives the k smallest squared distances ascending.
 template <class Done>
-void queryCell(const Grid& g, size_t cell, int ix, int iy, int k, Scratch& s, Done& done) {
+void queryCell(const Grid& g, size_t cell, int ix, int iy, int k, bool wide, Scratch& s, Done& done) {
   const uint32_t iz = g.cellZ[cell];
   const uint32_t first = g.cellStart[cell], last = g.cellStart[cell + 1];
   findBlock(g, ix, iy, iz, s.block);
@@ -362,12 +380,12 @@ void queryCell(const Grid& g, size_t cell, int ix, int iy, int k, Scratch& s, Do
     sideBounds(qx, cx, g.s, d2x), sideBounds(qy, cy, g.s, d2y), sideBounds(qz, cz, g.s, d2z);
     float* sel = s.sel.data();
     float limit2 = std::min(s.guess2, blockLimit2);
-    size_t found = withinBlockBest(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+    size_t found = withinBlockBest(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel, wide);
     // k + 1 values: the query's own 0 is among them.
     const size_t want = size_t(k) + 1;
     while (found < want && limit2 < blockLimit2) {
       limit2 = std::min(grown(limit2, found, want, g.s), blockLimit2);
-      found = withinBlockBest(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel);
+      found = withinBlockBest(g, s.block, qx, qy, qz, d2x, d2y, d2z, limit2, sel, wide);
     }
     // Past the block's reach: every cell the grown ball touches, until k points are inside it.
     while (found < want) {
@@ -389,16 +407,18 @@ void queryCell(const Grid& g, size_t cell, int ix, int iy, int k, Scratch& s, Do
 }
 
 template <class Done>
-void knnAll(const Map& map, const Indices& idx, int k, Progress& progress, const char* stage, Done&& done) {
+void knnAll(const Map& map, const Indices& idx, int k, KnnScan scan, Progress& progress, const char* stage,
+            Done&& done) {
   if (k < 1 || size_t(k) >= idx.size()) throwUsage("k", "k must be at least 1 and below the point count");
+  const bool wide = scan == KnnScan::Widest && knnEightWideScanAvailable();
   const Grid g = buildGrid(map, idx, k);
   progress.check(0.1, stage);
   const size_t cells = g.cellZ.size(), batches = 16;
   for (size_t b = 0; b < batches; ++b) {
     const size_t lo = cells * b / batches, hi = cells * (b + 1) / batches;
-    parallelFor(
-        hi - lo,
-        [&](size_t a, size_t z) {
+    parallelChunks(
+        hi - lo, 512,
+        [&](size_t a, size_t z, const std::atomic<bool>&) {
           Scratch s;
           // Column of the chunk's first cell, then walk forward with the cells.
           size_t col = size_t(std::upper_bound(g.colStart.begin(), g.colStart.end(), uint32_t(lo + a)) -
@@ -406,44 +426,47 @@ void knnAll(const Map& map, const Indices& idx, int k, Progress& progress, const
           auto emit = [&](uint32_t sorted, const float* d2) { done(size_t(g.pos[sorted]), d2); };
           for (size_t c = lo + a; c < lo + z; ++c) {
             while (g.colStart[col + 1] <= c) ++col;
-            queryCell(g, c, int(col % size_t(g.nx)), int(col / size_t(g.nx)), k, s, emit);
+            queryCell(g, c, int(col % size_t(g.nx)), int(col / size_t(g.nx)), k, wide, s, emit);
           }
-        },
-        512);
+        });
     progress.check(0.1 + 0.9 * double(b + 1) / batches, stage);
   }
 }
 
 }  // namespace
 
-bool setWideKnnScan(bool wide) {
-#if defined(__x86_64__) && defined(__GNUC__)
-  const bool can = cpuHasAvx2();
+bool knnEightWideScanAvailable() {
+#if CC_AVX2_DISPATCH
+  static const bool avx2 = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return avx2;
 #else
-  const bool can = false;
+  return false;
 #endif
-  gWideScan.store(wide && can);
-  return wide && can;
 }
 
 void forEachKnn(const Map& map, const Indices& idx, int k, Progress& progress, const char* stage,
-                const std::function<void(size_t, const float*)>& done) {
-  knnAll(map, idx, k, progress, stage, done);
+                const std::function<void(size_t, const float*)>& done, KnnScan scan) {
+  knnAll(map, idx, k, scan, progress, stage, done);
 }
 
 std::vector<double> meanKnnDistances(const Map& map, const Indices& idx, int k, Progress& progress,
-                                     const char* stage) {
+                                     const char* stage, KnnScan scan) {
   std::vector<double> mean(idx.size());
-  knnAll(map, idx, k, progress, stage, [&](size_t position, const float* d2) {
+  knnAll(map, idx, k, scan, progress, stage, [&](size_t position, const float* d2) {
     // Square roots two at a time (the same correctly rounded values as std::sqrt), summed in the same order.
     double sum = 0;
     int q = 0;
+#if CC_SSE2
     for (; q + 1 < k; q += 2) {
       const __m128d r = _mm_sqrt_pd(_mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(d2 + q)))));
       sum += _mm_cvtsd_f64(r);
       sum += _mm_cvtsd_f64(_mm_unpackhi_pd(r, r));
     }
-    if (q < k) sum += std::sqrt(double(d2[q]));
+#endif
+    for (; q < k; ++q) sum += std::sqrt(double(d2[q]));
     mean[position] = sum / k;
   });
   return mean;

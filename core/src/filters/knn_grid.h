@@ -23,17 +23,21 @@ double sampledOccupancy(const Map& map, const Indices& idx, double cellM, size_t
 // distances from point idx[p] to the other points of idx, ascending (d2.size() == k; k < idx.size()). Squared
 // distances are computed in float as dx*dx + (dy*dy + dz*dz), as Eigen's squaredNorm does. Runs in parallel in
 // fixed chunks: done must only write to slots of its own position. Throws Usage on bad indices or k, Input on NaN.
-// Whether the eight-wide (AVX2) distance scan is used where the processor has it (the default); the answers are
-// the same either way. Returns whether it is now in use. For tests that check both scans.
-bool setWideKnnScan(bool wide);
-
+// scan: the distance loop; the answers are the same with either (tests check both).
+enum class KnnScan {
+  Widest,   // eight points at a time (AVX2) where the processor has it, else four (SSE2), else one
+  FourWide  // never the eight-wide scan
+};
 void forEachKnn(const Map& map, const Indices& idx, int k, Progress& progress, const char* stage,
-                const std::function<void(size_t position, const float* d2)>& done);
+                const std::function<void(size_t position, const float* d2)>& done, KnnScan scan = KnnScan::Widest);
+
+// Whether KnnScan::Widest takes the eight-wide scan on this processor and build.
+bool knnEightWideScanAvailable();
 
 // For each position p of idx, the mean of the square roots (in double) of the k smallest squared distances of
 // forEachKnn, summed in ascending order: the statistical outlier removal's per-point statistic, without a call
 // through std::function per point.
 std::vector<double> meanKnnDistances(const Map& map, const Indices& idx, int k, Progress& progress,
-                                     const char* stage);
+                                     const char* stage, KnnScan scan = KnnScan::Widest);
 
 }  // namespace cc::detail

@@ -10,7 +10,7 @@
 
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
-#include "filters/point_grid.h"
+#include "cropcloud/parallel.h"
 #include "filters/radix_sort.h"
 
 namespace cc {
@@ -101,9 +101,9 @@ Indices radiusOutlierRemoval(const Map& map, const Indices& idx, const RadiusOut
   const size_t cells = g.key.size(), batches = 16;
   for (size_t b = 0; b < batches; ++b) {
     const size_t lo = cells * b / batches, hi = cells * (b + 1) / batches;
-    detail::parallelFor(
-        hi - lo,
-        [&](size_t a, size_t z) {
+    parallelChunks(
+        hi - lo, 1024,
+        [&](size_t a, size_t z, const std::atomic<bool>&) {
           std::vector<uint32_t> block;
           for (size_t c = lo + a; c < lo + z; ++c) {
             const uint32_t first = g.start[c], last = g.start[c + 1];
@@ -140,8 +140,7 @@ Indices radiusOutlierRemoval(const Map& map, const Indices& idx, const RadiusOut
               keep[s] = count >= need;
             }
           }
-        },
-        1024);
+        });
     progress.check(0.1 + 0.9 * double(b + 1) / batches, "radius outlier removal");
   }
   std::vector<uint8_t> keepPos(idx.size(), 0);

@@ -5,10 +5,7 @@
 // Memory (issue 3: <= 32 bytes a point for the whole pipeline): a whole map needs no index array, and the words
 // take 5 bytes a point where they fit in 40 bits below the bucket bits (8-byte words of a large selection are
 // sorted in two rounds of bucket ranges instead, so they exist for only half of it at a time).
-#include <xmmintrin.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -16,7 +13,8 @@
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
 #include "common/huge_pages.h"
-#include "filters/point_grid.h"
+#include "common/simd.h"
+#include "cropcloud/parallel.h"
 #include "filters/radix_sort.h"
 #include "filters/voxel_grid.h"
 
@@ -30,9 +28,6 @@ constexpr size_t kPiece = size_t(1) << 18;
 constexpr int kTopBits = 12;
 // How many words ahead the averaging loop prefetches the points it will gather.
 constexpr size_t kAhead = 16;
-// Selections up to this many points sort in one round; larger ones in two, each over about half the words. The
-// second round costs one more pass computing every point's key (a few per cent of the call).
-std::atomic<size_t> gOneRoundPoints{size_t(1) << 21};
 
 // Every point of the map in order: what the whole-map call sorts, without an index array.
 struct AllPoints {
@@ -103,7 +98,7 @@ size_t averageRuns(const Map& map, size_t a, size_t e, size_t v, KeyAt keyAt, In
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     size_t b = a;
     for (; b < e && keyAt(b) == key; ++b) {
-      if (b + kAhead < e) _mm_prefetch(reinterpret_cast<const char*>(&map.points[indexAt(b + kAhead)]), _MM_HINT_T0);
+      if (b + kAhead < e) detail::prefetchRead(&map.points[indexAt(b + kAhead)]);
       const Eigen::Vector3f& p = map.points[indexAt(b)];
       sum += p.cast<double>();
     }
@@ -168,13 +163,14 @@ struct SplitWords {
     for (size_t i = a; i < e; ++i) put(i, words[i - a]);
   }
 };
-std::atomic<int> gSplitWordBits{40};
 
 // Words are (key below the bucket bits) << payloadBits | payload, payload the map index (selection increasing) or
 // the selection position: either way ascending payload within a key is selection order, every word is distinct.
+// Selections up to oneRoundPoints sort in one round; larger ones in two, each over about half the words.
+// The second round costs one more pass computing every point's key (a few per cent of the call).
 template <class Store, class Sel>
 Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bits, bool increasing,
-                    int payloadBits, bool wantFirst, Progress& progress) {
+                    int payloadBits, bool wantFirst, size_t oneRoundPoints, Progress& progress) {
   const size_t n = idx.size();
   const uint64_t payloadMask = (uint64_t(1) << payloadBits) - 1;
   const int top = std::min(bits, kTopBits), below = bits - top;
@@ -183,15 +179,14 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
   auto pieceEnd = [&](size_t c) { return std::min(n, (c + 1) * kPiece); };
 
   std::vector<uint32_t> count(pieces * buckets, 0);
-  detail::parallelFor(
-      pieces,
-      [&](size_t c0, size_t c1) {
+  parallelChunks(
+      pieces, 1,
+      [&](size_t c0, size_t c1, const std::atomic<bool>&) {
         for (size_t c = c0; c < c1; ++c) {
           uint32_t* h = count.data() + c * buckets;
           for (size_t k = c * kPiece; k < pieceEnd(c); ++k) ++h[keyOf(map.points[idx[k]]) >> below];
         }
-      },
-      1);
+      });
   // Bucket-major offsets, pieces in order within a bucket: the scatter keeps selection order in every bucket.
   std::vector<size_t> start(buckets + 1);
   size_t sum = 0;
@@ -207,7 +202,7 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
   progress.check(0.3, "voxel grid");
 
   const bool split = std::is_same_v<Store, SplitWords>;
-  const std::vector<size_t> rounds = roundRanges(start, buckets, !split && n > gOneRoundPoints.load() ? 2 : 1);
+  const std::vector<size_t> rounds = roundRanges(start, buckets, !split && n > oneRoundPoints ? 2 : 1);
   size_t cap = 0;
   for (size_t r = 0; r + 1 < rounds.size(); ++r) cap = std::max(cap, start[rounds[r + 1]] - start[rounds[r]]);
   Store store(cap);
@@ -219,9 +214,9 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
   for (size_t r = 0; r + 1 < rounds.size(); ++r) {
     const size_t b0 = rounds[r], b1 = rounds[r + 1], base = start[b0], m = start[b1] - base;
     if (m == 0) continue;
-    detail::parallelFor(
-        pieces,
-        [&](size_t c0, size_t c1) {
+    parallelChunks(
+        pieces, 1,
+        [&](size_t c0, size_t c1, const std::atomic<bool>&) {
           for (size_t c = c0; c < c1; ++c) {
             uint32_t* h = count.data() + c * buckets;
             for (size_t k = c * kPiece; k < pieceEnd(c); ++k) {
@@ -232,8 +227,7 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
               if (b - b0 < b1 - b0) store.put(h[b]++ - base, (key & belowMask) << payloadBits | (increasing ? idx[k] : k));
             }
           }
-        },
-        1);
+        });
     progress.check(0.3 + 0.6 * (double(r) + 0.3) / double(rounds.size() - 1), "voxel grid");
 
     // Tasks of whole buckets with enough words each to be worth a hand-off; runs of a key never cross buckets.
@@ -245,9 +239,9 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
     }
     const size_t tasks = taskBucket.size() - 1;
     std::vector<size_t> voxelsIn(tasks);
-    detail::parallelFor(
-        tasks,
-        [&](size_t t0, size_t t1) {
+    parallelChunks(
+        tasks, 1,
+        [&](size_t t0, size_t t1, const std::atomic<bool>&) {
           detail::RadixScratch scratch;
           std::vector<uint64_t> buffer;
           for (size_t t = t0; t < t1; ++t) {
@@ -262,17 +256,16 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
             }
             voxelsIn[t] = v;
           }
-        },
-        1);
+        });
     progress.check(0.3 + 0.6 * (double(r) + 0.7) / double(rounds.size() - 1), "voxel grid");
 
     std::vector<size_t> firstVoxel(tasks + 1, out.points.size());
     for (size_t t = 0; t < tasks; ++t) firstVoxel[t + 1] = firstVoxel[t] + voxelsIn[t];
     if (out.points.capacity() == 0) detail::reserveHuge(out.points, firstVoxel[tasks]);
     out.points.resize(firstVoxel[tasks]);
-    detail::parallelFor(
-        tasks,
-        [&](size_t t0, size_t t1) {
+    parallelChunks(
+        tasks, 1,
+        [&](size_t t0, size_t t1, const std::atomic<bool>&) {
           for (size_t t = t0; t < t1; ++t) {
             size_t v = firstVoxel[t];
             for (size_t b = taskBucket[t]; b < taskBucket[t + 1]; ++b) {
@@ -288,16 +281,14 @@ Voxels voxelsPacked(const Map& map, const Sel& idx, const CellKey& keyOf, int bi
                     [&](size_t s) {
                       if constexpr (!std::is_same_v<Sel, AllPoints>)
                         if (s + 2 * kAhead < e)
-                          _mm_prefetch(reinterpret_cast<const char*>(&idx[store.get(s + 2 * kAhead) & payloadMask]),
-                                       _MM_HINT_T0);
+                          detail::prefetchRead(&idx[store.get(s + 2 * kAhead) & payloadMask]);
                       return idx[store.get(s) & payloadMask];
                     },
                     out.points.data(), out.first.get());
               }
             }
           }
-        },
-        1);
+        });
   }
   return out;
 }
@@ -326,27 +317,27 @@ void pickFirst(const std::vector<T>& src, const uint32_t* first, size_t voxels, 
   if (src.empty()) return;
   detail::reserveHuge(dst, voxels);
   dst.resize(voxels);
-  detail::parallelFor(voxels, [&](size_t a, size_t e) {
+  parallelChunks(voxels, 16384, [&](size_t a, size_t e, const std::atomic<bool>&) {
     for (size_t v = a; v < e; ++v) {
-      if (v + kAhead < e) _mm_prefetch(reinterpret_cast<const char*>(&src[first[v + kAhead]]), _MM_HINT_T0);
+      if (v + kAhead < e) detail::prefetchRead(&src[first[v + kAhead]]);
       dst[v] = src[first[v]];
     }
   });
 }
 
 template <class Sel>
-Map voxelGridOf(const Map& map, const Sel& idx, const VoxelGridParams& params, Progress& progress) {
+Map voxelGridOf(const Map& map, const Sel& idx, const VoxelGridParams& params, const detail::VoxelGridPaths& paths,
+                Progress& progress) {
   if (!(params.leafM > 0) || !std::isfinite(params.leafM))
     throwUsage("--voxel", "the voxel size must be a positive number of metres", "e.g. 0.05");
   if (idx.empty()) throwUsage("selection", "the selection is empty; nothing to down-sample");
   const size_t n = idx.size();
   std::vector<PieceScan> scans((n + kPiece - 1) / kPiece);
-  detail::parallelFor(
-      scans.size(),
-      [&](size_t c0, size_t c1) {
+  parallelChunks(
+      scans.size(), 1,
+      [&](size_t c0, size_t c1, const std::atomic<bool>&) {
         for (size_t c = c0; c < c1; ++c) scans[c] = scanPiece(map, idx, c * kPiece, std::min(n, (c + 1) * kPiece));
-      },
-      1);
+      });
   // The first problem in selection order wins, as a serial scan would report it.
   Eigen::Array3f lo = Eigen::Array3f::Constant(INFINITY), hi = Eigen::Array3f::Constant(-INFINITY);
   bool increasing = true;
@@ -379,11 +370,13 @@ Map voxelGridOf(const Map& map, const Sel& idx, const VoxelGridParams& params, P
   for (const auto& f : map.extra) wantFirst |= !f.values.empty();
   const int payloadBits = detail::bitsFor(increasing ? idx.back() : n - 1);
   const int wordBits = bits - std::min(bits, kTopBits) + payloadBits;
-  Voxels vox = wordBits <= gSplitWordBits.load()
-                   ? voxelsPacked<SplitWords>(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, progress)
-               : bits + payloadBits <= 64
-                   ? voxelsPacked<WideWords>(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, progress)
-                   : voxelsWide(map, idx, keyOf, bits, wantFirst, progress);
+  const size_t oneRound = paths.oneRoundPoints;
+  Voxels vox =
+      wordBits <= paths.splitWordBits
+          ? voxelsPacked<SplitWords>(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, oneRound, progress)
+      : bits + payloadBits <= 64
+          ? voxelsPacked<WideWords>(map, idx, keyOf, bits, increasing, payloadBits, wantFirst, oneRound, progress)
+          : voxelsWide(map, idx, keyOf, bits, wantFirst, progress);
   progress.check(0.9, "voxel grid");
 
   Map out;
@@ -414,18 +407,25 @@ Map voxelGridOf(const Map& map, const Sel& idx, const VoxelGridParams& params, P
 
 }  // namespace
 
-size_t detail::setVoxelOneRoundPoints(size_t points) { return gOneRoundPoints.exchange(points); }
-int detail::setVoxelSplitWordBits(int bits) { return gSplitWordBits.exchange(bits); }
-
-Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params, Progress& progress) {
-  return voxelGridOf(map, idx, params, progress);
+Map detail::voxelGridWith(const Map& map, const Indices& idx, const VoxelGridParams& params,
+                          const VoxelGridPaths& paths, Progress& progress) {
+  return voxelGridOf(map, idx, params, paths, progress);
 }
 
-Map voxelGrid(const Map& map, const VoxelGridParams& params, Progress& progress) {
+Map detail::voxelGridWith(const Map& map, const VoxelGridParams& params, const VoxelGridPaths& paths,
+                          Progress& progress) {
   if (map.empty()) throwUsage("selection", "the map has no points; nothing to down-sample");
   if (map.size() > size_t(UINT32_MAX) + 1)
     throwUsage("selection", "the map has more points than a selection can index (2^32)");
-  return voxelGridOf(map, AllPoints{map.size()}, params, progress);
+  return voxelGridOf(map, AllPoints{map.size()}, params, paths, progress);
+}
+
+Map voxelGrid(const Map& map, const Indices& idx, const VoxelGridParams& params, Progress& progress) {
+  return detail::voxelGridWith(map, idx, params, {}, progress);
+}
+
+Map voxelGrid(const Map& map, const VoxelGridParams& params, Progress& progress) {
+  return detail::voxelGridWith(map, params, {}, progress);
 }
 
 }  // namespace cc

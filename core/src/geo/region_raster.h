@@ -8,9 +8,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "common/parallel.h"
 #include "common/scratch_array.h"
 #include "cropcloud/geo.h"
+#include "cropcloud/parallel.h"
 #include "cropcloud/progress.h"
 
 namespace cc::detail {
@@ -106,10 +106,15 @@ struct GroupedMembers {
   std::vector<size_t> start;  // regionCount + 1
 };
 
-// One pass over the map in parts (threads, 0 = every core): each part tags its members with their region in point
-// order, then scatters them into the grouped array at offsets given by the counts of the parts before it, so the
-// result is the same for any thread count. value(i) is called once per member point. Part 0 reports progress over
-// [0, progressShare) of the stage.
+// Points per chunk of a pass that tags points with their regions: at least kMemberBlock, and few enough chunks
+// (at most kMemberChunks) that their per-region counts stay small. Depends on the map's size only.
+constexpr size_t kMemberBlock = size_t(1) << 18, kMemberChunks = 64;
+inline size_t memberChunk(size_t n) { return std::max(kMemberBlock, (n + kMemberChunks - 1) / kMemberChunks); }
+
+// One pass over the map in fixed chunks (threads: 0 = maxThreads()): each chunk tags its members with their
+// region in point order, then scatters them into the grouped array at offsets given by the counts of the chunks
+// before it, so the result is the same for any thread count. value(i) is called once per member point. Progress
+// is reported over [0, progressShare) of the stage.
 template <class T, class ValueOf>
 GroupedMembers<T> collectMembers(const RegionRaster& raster, const Map& map, unsigned threads, Progress& progress,
                                  const char* stage, double progressShare, const ValueOf& value) {
@@ -117,48 +122,47 @@ GroupedMembers<T> collectMembers(const RegionRaster& raster, const Map& map, uns
     uint32_t region;
     T value;
   };
-  struct Part {
+  struct Chunk {
     ScratchArray<Tagged> tagged;
     size_t used = 0;
     std::vector<size_t> count;
   };
-  constexpr size_t kBlock = size_t(1) << 18;
-  const size_t n = map.size(), regions = raster.regionCount();
-  const unsigned parts = partCount(threads, n, kBlock);
-  std::vector<Part> ps(parts);
-  runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
-    const size_t a = n * part / parts, b = n * (part + 1) / parts;
-    Part& P = ps[part];
+  const size_t n = map.size(), regions = raster.regionCount(), chunk = memberChunk(n);
+  std::vector<Chunk> cs(chunkCount(n, chunk));
+  const ChunkRun tagging{threads, &progress, stage, 0.0, progressShare};
+  parallelChunks(n, chunk, tagging, [&](unsigned, size_t a, size_t b, const std::atomic<bool>& stop) {
+    Chunk& P = cs[a / chunk];
     P.count.assign(regions, 0);
     P.tagged = ScratchArray<Tagged>(b - a + 1024);  // one region a point unless regions overlap
     size_t last = SIZE_MAX;
     T v{};
-    for (size_t k0 = a; k0 < b && !stop; k0 += kBlock) {
-      if (part == 0) progress.check(progressShare * double(k0 - a) / double(b - a), stage);
-      raster.forEachMember(map, k0, std::min(b, k0 + kBlock), [&](size_t i, uint32_t r) {
+    for (size_t k0 = a; k0 < b && !stop; k0 += kMemberBlock)
+      raster.forEachMember(map, k0, std::min(b, k0 + kMemberBlock), [&](size_t i, uint32_t r) {
         if (i != last) v = value(i), last = i;
         if (P.used == P.tagged.size()) P.tagged.grow(P.used + 1, P.used);
         P.tagged[P.used++] = {r, v};
         ++P.count[r];
       });
-    }
   });
+  // Region-major offsets, chunks in order within a region: ascending points in every region.
   GroupedMembers<T> out;
   out.start.assign(regions + 1, 0);
+  std::vector<size_t> at(cs.size() * regions);
   for (size_t r = 0; r < regions; ++r) {
-    size_t total = 0;
-    for (const Part& P : ps) total += P.count[r];
-    out.start[r + 1] = out.start[r] + total;
+    size_t pos = out.start[r];
+    for (size_t c = 0; c < cs.size(); ++c) at[c * regions + r] = pos, pos += cs[c].count[r];
+    out.start[r + 1] = pos;
   }
   out.values = ScratchArray<T>(out.start[regions]);
-  runParts(parts, [&](unsigned part, const std::atomic<bool>&) {
-    std::vector<size_t> at(out.start.begin(), out.start.end() - 1);
-    for (unsigned q = 0; q < part; ++q)
-      for (size_t r = 0; r < regions; ++r) at[r] += ps[q].count[r];
-    const Part& P = ps[part];
-    T* dst = out.values.data();
-    for (size_t k = 0; k < P.used; ++k) dst[at[P.tagged[k].region]++] = P.tagged[k].value;
-  });
+  parallelChunks(
+      cs.size(), 1,
+      [&](size_t c, size_t, const std::atomic<bool>&) {
+        size_t* next = at.data() + c * regions;
+        const Chunk& P = cs[c];
+        T* dst = out.values.data();
+        for (size_t k = 0; k < P.used; ++k) dst[next[P.tagged[k].region]++] = P.tagged[k].value;
+      },
+      threads);
   return out;
 }
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "filters/point_grid.h"
+#include "cropcloud/parallel.h"
 
 namespace cc::detail {
 
@@ -71,10 +71,10 @@ void transpose(const std::vector<float>& in, int nx, int ny, std::vector<float>&
 // Filters every line of a (lines x n) array; lines are independent, so any split gives the same values.
 void filterLines(const std::vector<float>& in, std::vector<float>& out, int n, int lines, int h, bool takeMin) {
   out.resize(in.size());
-  parallelFor(size_t(lines), [&](size_t a, size_t b) {
+  parallelChunks(size_t(lines), 64, [&](size_t a, size_t b, const std::atomic<bool>&) {
     std::vector<int> q;
     for (size_t l = a; l < b; ++l) filterLine(&in[l * size_t(n)], &out[l * size_t(n)], n, h, takeMin, q);
-  }, 64);
+  });
 }
 }  // namespace
 

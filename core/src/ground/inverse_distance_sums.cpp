@@ -1,12 +1,11 @@
 #include "ground/inverse_distance_sums.h"
 
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "common/simd.h"
 #include "cropcloud/error.h"
-#include "filters/point_grid.h"
+#include "cropcloud/parallel.h"
 #include "filters/radix_sort.h"
 
 namespace cc::detail {
@@ -283,8 +282,18 @@ class Walk {
   }
 
   // The all-pairs sum over the points of S in its float arithmetic (squared norm, root, floor, quotient), four
-  // points at a time; lanes are added in a fixed order.
+  // points at a time; lanes are added in a fixed order. Without SSE2 the same lanes are summed one point at a time.
   double exactLeaf(uint32_t s, const Node& S) const {
+#if !CC_SSE2
+    float part[4] = {0, 0, 0, 0};
+    const float qx = t_.xs[s], qy = t_.ys[s], qz = t_.zs[s], r2 = L_.r2f, fl = float(L_.floor);
+    for (uint32_t i = S.begin; i < S.end; ++i) {
+      if (i == s) continue;
+      const float dx = t_.xs[i] - qx, dy = t_.ys[i] - qy, dz = t_.zs[i] - qz;
+      const float d2 = dx * dx + (dy * dy + dz * dz);
+      if (d2 <= r2) part[(i - S.begin) & 3] += t_.w[i] / std::max(std::sqrt(d2), fl);
+    }
+#else
     const __m128 qx = _mm_set1_ps(t_.xs[s]), qy = _mm_set1_ps(t_.ys[s]), qz = _mm_set1_ps(t_.zs[s]);
     const __m128 r2 = _mm_set1_ps(L_.r2f), fl = _mm_set1_ps(float(L_.floor));
     const __m128i self = _mm_set1_epi32(int(s)), step = _mm_set1_epi32(4);
@@ -302,6 +311,7 @@ class Walk {
     }
     alignas(16) float part[4];
     _mm_store_ps(part, sum);
+#endif
     return (double(part[0]) + part[1]) + (double(part[2]) + part[3]);
   }
 
@@ -349,16 +359,15 @@ std::vector<double> inverseDistanceSums(const Map& map, const Indices& idx, cons
   frontier(t, 0, 2048, units);
   for (size_t b = 0; b < batches; ++b) {
     const size_t lo = units.size() * b / batches, hi = units.size() * (b + 1) / batches;
-    parallelFor(
-        hi - lo,
-        [&](size_t u0, size_t u1) {
+    parallelChunks(
+        hi - lo, 1,
+        [&](size_t u0, size_t u1, const std::atomic<bool>&) {
           Walk walk(t, L, a, g, sortedJ);
           for (size_t u = lo + u0; u < lo + u1; ++u) {
             walk.interact(units[u], 0);
             walk.expand(units[u]);
           }
-        },
-        1);
+        });
     progress.check(from + (0.1 + 0.9 * double(b + 1) / batches) * (to - from), stage);
   }
   std::vector<double> J(n);

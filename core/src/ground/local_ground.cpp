@@ -11,8 +11,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/ground.h"
 #include "common/huge_pages.h"
-#include "common/parallel.h"
-#include "filters/point_grid.h"
+#include "cropcloud/parallel.h"
 #include "ground/dtm_grid.h"
 #include "ground/plane_fit.h"
 #include "ground/plateaus.h"
@@ -82,7 +81,7 @@ CellPoints groupByCell(const Map& map, const Indices& idx, const Frame& f) {
 // body(cellBegin, cellEnd) over every cell in fixed pieces of rows; bodies write only to their own cells.
 void forCellRows(const Frame& f, const std::function<void(size_t, size_t)>& body) {
   const size_t rowsPerPiece = std::max<size_t>(1, 16384 / size_t(f.nx));
-  detail::parallelFor(size_t(f.ny), [&](size_t a, size_t b) { body(a * f.nx, b * f.nx); }, rowsPerPiece);
+  parallelChunks(size_t(f.ny), rowsPerPiece, [&](size_t a, size_t b, const std::atomic<bool>&) { body(a * f.nx, b * f.nx); });
 }
 
 // Sum over every point of fn(point), as partial sums per fixed piece of rows added in order: the same on any
@@ -93,7 +92,7 @@ std::pair<double, size_t> sumOverPoints(const Frame& f, const CellPoints& cp, Fn
   const size_t pieces = (size_t(f.ny) + rowsPerPiece - 1) / rowsPerPiece;
   std::vector<double> sums(pieces, 0.0);
   std::vector<size_t> counts(pieces, 0);
-  detail::parallelFor(pieces, [&](size_t a, size_t b) {
+  parallelChunks(pieces, 1, [&](size_t a, size_t b, const std::atomic<bool>&) {
     for (size_t piece = a; piece < b; ++piece) {
       const size_t c0 = piece * rowsPerPiece * f.nx, c1 = std::min(size_t(f.ny), (piece + 1) * rowsPerPiece) * f.nx;
       double s = 0;
@@ -101,7 +100,7 @@ std::pair<double, size_t> sumOverPoints(const Frame& f, const CellPoints& cp, Fn
       for (uint32_t q = cp.start[c0]; q < cp.start[c1]; ++q) fn(cp.pts[q], s, n);
       sums[piece] = s, counts[piece] = n;
     }
-  }, 1);
+  });
   double s = 0;
   size_t n = 0;
   for (size_t piece = 0; piece < pieces; ++piece) s += sums[piece], n += counts[piece];
@@ -227,76 +226,73 @@ constexpr size_t kMomentCells = 65536;
 
 // Node values from least-squares planes through the candidates (residual within [-lo, hi] of the current
 // surface) of the (2k + 1) x (2k + 1) cells around each node, raised by lift; nodes with too few candidates keep
-// the current value; refitted = how many nodes were refitted. Node rows
-// go in fixed parts, one per thread, each in blocks of rows with the moments of the block and the rows around
-// it: a cell's moments depend on its points only, so the result is the same for any parts and blocks.
-// scratch holds one moment buffer per part, kept by the caller across passes: fresh pages cost more than the sums.
+// the current value; refitted = how many nodes were refitted. Node rows go in fixed chunks of rows, each with
+// the moments of the chunk and the rows around it: a cell's moments depend on its points only, so the result is
+// the same for any chunks and threads. scratch holds two moment buffers per worker, kept by the caller across
+// passes: fresh pages cost more than the sums.
 Raster refineNodes(const CellPoints& cp, const Frame& f, const Raster& dtm, double lo, double hi, double lift, int k,
                    std::vector<std::vector<std::array<double, 9>>>& scratch, size_t& refitted) {
   Raster out = dtm;
-  const int blockRows = int(std::max<size_t>(1, kMomentCells / size_t(f.nx)));
-  const unsigned parts = detail::partCount(0, size_t(f.ny), size_t(blockRows));
-  scratch.resize(std::max<size_t>(scratch.size(), 2 * size_t(parts)));
-  std::vector<size_t> counts(parts, 0);
-  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
-    auto& mom = scratch[2 * part];
-    auto& rowSums = scratch[2 * part + 1];
-    const int end = int(size_t(f.ny) * (part + 1) / parts);
-    for (int j0 = int(size_t(f.ny) * part / parts); j0 < end && !stop; j0 += blockRows) {
-      const int j1 = std::min(end, j0 + blockRows), r0 = std::max(0, j0 - k), r1 = std::min(f.ny, j1 + k);
-      cellMoments(cp, f, dtm, lo, hi, r0, r1, mom);
-      if (k > 1) {
-        // Wide patches in two passes, along x then along y, each shifting the moments to the node as it adds
-        // them: 2 (2k + 1) cells a node instead of (2k + 1)^2.
-        rowSums.resize(mom.size());
-        for (int b = r0; b < r1; ++b)
-          for (int i = 0; i < f.nx; ++i) {
-            std::array<double, 9> h{};
-            for (int a = std::max(0, i - k); a <= std::min(f.nx - 1, i + k); ++a) {
-              const auto& m = mom[size_t(b - r0) * f.nx + a];
-              if (m[0] == 0) continue;
-              const double dx = (a - i) * f.cell;
-              h[0] += m[0], h[1] += m[1] + dx * m[0], h[2] += m[2], h[3] += m[3];
-              h[4] += m[4] + 2 * dx * m[1] + dx * dx * m[0], h[5] += m[5] + dx * m[2], h[6] += m[6];
-              h[7] += m[7] + dx * m[3], h[8] += m[8];
-            }
-            rowSums[size_t(b - r0) * f.nx + i] = h;
-          }
-      }
-      for (int j = j0; j < j1; ++j)
+  const size_t blockRows = std::max<size_t>(1, kMomentCells / size_t(f.nx)), rows = size_t(f.ny);
+  scratch.resize(std::max<size_t>(scratch.size(), 2 * size_t(chunkWorkers(rows, blockRows))));
+  std::vector<size_t> counts(chunkCount(rows, blockRows), 0);
+  parallelChunks(rows, blockRows, {}, [&](unsigned worker, size_t rowBegin, size_t rowEnd, const std::atomic<bool>&) {
+    auto& mom = scratch[2 * worker];
+    auto& rowSums = scratch[2 * worker + 1];
+    size_t& count = counts[rowBegin / blockRows];
+    const int j0 = int(rowBegin), j1 = int(rowEnd), r0 = std::max(0, j0 - k), r1 = std::min(f.ny, j1 + k);
+    cellMoments(cp, f, dtm, lo, hi, r0, r1, mom);
+    if (k > 1) {
+      // Wide patches in two passes, along x then along y, each shifting the moments to the node as it adds
+      // them: 2 (2k + 1) cells a node instead of (2k + 1)^2.
+      rowSums.resize(mom.size());
+      for (int b = r0; b < r1; ++b)
         for (int i = 0; i < f.nx; ++i) {
-          double n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
-          if (k > 1) {
-            for (int b = std::max(0, j - k); b <= std::min(f.ny - 1, j + k); ++b) {
-              const auto& m = rowSums[size_t(b - r0) * f.nx + i];
-              if (m[0] == 0) continue;
-              const double dy = (b - j) * f.cell;  // y' = y + dy; x is already the node's
-              n += m[0], sz += m[3], sx += m[1], sxx += m[4], sxz += m[7];
-              sy += m[2] + dy * m[0];
-              syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
-              sxy += m[5] + dy * m[1];
-              syz += m[8] + dy * m[3];
-            }
-          } else {
-            for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
-              for (int a = std::max(0, i - 1); a <= std::min(f.nx - 1, i + 1); ++a) {
-                const auto& m = mom[size_t(b - r0) * f.nx + a];
-                if (m[0] == 0) continue;
-                // Shift the neighbour's moments to this node: x' = x + dx.
-                const double dx = (a - i) * f.cell, dy = (b - j) * f.cell;
-                n += m[0], sz += m[3];
-                sx += m[1] + dx * m[0], sy += m[2] + dy * m[0];
-                sxx += m[4] + 2 * dx * m[1] + dx * dx * m[0];
-                syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
-                sxy += m[5] + dx * m[2] + dy * m[1] + dx * dy * m[0];
-                sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
-              }
+          std::array<double, 9> h{};
+          for (int a = std::max(0, i - k); a <= std::min(f.nx - 1, i + k); ++a) {
+            const auto& m = mom[size_t(b - r0) * f.nx + a];
+            if (m[0] == 0) continue;
+            const double dx = (a - i) * f.cell;
+            h[0] += m[0], h[1] += m[1] + dx * m[0], h[2] += m[2], h[3] += m[3];
+            h[4] += m[4] + 2 * dx * m[1] + dx * dx * m[0], h[5] += m[5] + dx * m[2], h[6] += m[6];
+            h[7] += m[7] + dx * m[3], h[8] += m[8];
           }
-          if (n < 4) continue;
-          out.at(i, j) = float(nodePlaneZ(f, k, dtm.at(i, j), lo, hi, n, sx, sy, sz, sxx, sxy, syy, sxz, syz) + lift);
-          ++counts[part];
+          rowSums[size_t(b - r0) * f.nx + i] = h;
         }
     }
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i < f.nx; ++i) {
+        double n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+        if (k > 1) {
+          for (int b = std::max(0, j - k); b <= std::min(f.ny - 1, j + k); ++b) {
+            const auto& m = rowSums[size_t(b - r0) * f.nx + i];
+            if (m[0] == 0) continue;
+            const double dy = (b - j) * f.cell;  // y' = y + dy; x is already the node's
+            n += m[0], sz += m[3], sx += m[1], sxx += m[4], sxz += m[7];
+            sy += m[2] + dy * m[0];
+            syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
+            sxy += m[5] + dy * m[1];
+            syz += m[8] + dy * m[3];
+          }
+        } else {
+          for (int b = std::max(0, j - 1); b <= std::min(f.ny - 1, j + 1); ++b)
+            for (int a = std::max(0, i - 1); a <= std::min(f.nx - 1, i + 1); ++a) {
+              const auto& m = mom[size_t(b - r0) * f.nx + a];
+              if (m[0] == 0) continue;
+              // Shift the neighbour's moments to this node: x' = x + dx.
+              const double dx = (a - i) * f.cell, dy = (b - j) * f.cell;
+              n += m[0], sz += m[3];
+              sx += m[1] + dx * m[0], sy += m[2] + dy * m[0];
+              sxx += m[4] + 2 * dx * m[1] + dx * dx * m[0];
+              syy += m[6] + 2 * dy * m[2] + dy * dy * m[0];
+              sxy += m[5] + dx * m[2] + dy * m[1] + dx * dy * m[0];
+              sxz += m[7] + dx * m[3], syz += m[8] + dy * m[3];
+            }
+        }
+        if (n < 4) continue;
+        out.at(i, j) = float(nodePlaneZ(f, k, dtm.at(i, j), lo, hi, n, sx, sy, sz, sxx, sxy, syy, sxz, syz) + lift);
+        ++count;
+      }
   });
   refitted = 0;
   for (size_t c : counts) refitted += c;
@@ -474,7 +470,7 @@ GroundModel fitLocal(const Map& map, const Indices& idx, const LocalGroundParams
   const size_t pieces = (idx.size() + kPiece - 1) / kPiece;
   std::vector<uint8_t> isGround(idx.size());
   std::vector<double> sum2(pieces, 0.0);
-  detail::parallelFor(pieces, [&](size_t a, size_t b) {
+  parallelChunks(pieces, 1, [&](size_t a, size_t b, const std::atomic<bool>&) {
     for (size_t piece = a; piece < b; ++piece) {
       double s = 0;
       for (size_t k = piece * kPiece; k < std::min(idx.size(), (piece + 1) * kPiece); ++k) {
@@ -484,7 +480,7 @@ GroundModel fitLocal(const Map& map, const Indices& idx, const LocalGroundParams
       }
       sum2[piece] = s;
     }
-  }, 1);
+  });
   g.isGround.assign(map.size(), 0);
   for (size_t k = 0; k < idx.size(); ++k)
     if (isGround[k]) g.isGround[idx[k]] = 1, ++g.groundPoints;

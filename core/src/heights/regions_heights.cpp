@@ -3,9 +3,9 @@
 #include <atomic>
 #include <limits>
 
-#include "common/parallel.h"
 #include "cropcloud/error.h"
 #include "cropcloud/heights.h"
+#include "cropcloud/parallel.h"
 #include "geo/region_raster.h"
 #include "heights/height_stats.h"
 
@@ -26,20 +26,17 @@ std::vector<HeightStats> regionsHeights(const Map& map, const std::vector<Region
 
   const size_t regions = raster.regionCount();
   std::vector<HeightStats> stats(regions);
-  std::atomic<size_t> next{0};
-  detail::runParts(detail::partCount(params.threads, regions, 1), [&](unsigned part, const std::atomic<bool>& stop) {
-    for (size_t r = next++; r < regions && !stop; r = next++) {
-      if (part == 0) progress.check(0.8 + 0.2 * double(r) / double(regions), "heights in regions");
-      const size_t count = heights.start[r + 1] - heights.start[r];
-      if (count == 0) {
-        HeightStats& s = stats[r];
-        s.maxM = s.meanM = s.minM = std::numeric_limits<double>::quiet_NaN();
-        s.percentiles = params.percentiles;
-        s.valuesM.assign(params.percentiles.size(), std::numeric_limits<double>::quiet_NaN());
-        continue;
-      }
-      stats[r] = detail::heightStatsOfSpan(heights.values.data() + heights.start[r], count, params);
+  const ChunkRun run{params.threads, &progress, "heights in regions", 0.8, 1.0};
+  parallelChunks(regions, 1, run, [&](unsigned, size_t r, size_t, const std::atomic<bool>&) {
+    const size_t count = heights.start[r + 1] - heights.start[r];
+    if (count == 0) {
+      HeightStats& s = stats[r];
+      s.maxM = s.meanM = s.minM = std::numeric_limits<double>::quiet_NaN();
+      s.percentiles = params.percentiles;
+      s.valuesM.assign(params.percentiles.size(), std::numeric_limits<double>::quiet_NaN());
+      return;
     }
+    stats[r] = detail::heightStatsOfSpan(heights.values.data() + heights.start[r], count, params);
   });
   return stats;
 }

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cstring>
 #include <exception>
-#include <thread>
 
 #include "cropcloud/threads.h"
 #include "cropcloud/error.h"
+#include "cropcloud/parallel.h"
 #include "io_laz/byte_order.h"
 #include "io_laz/chunk_decode.h"
 #include "io_laz/item_codecs.h"
@@ -154,10 +154,8 @@ void decodeLazPoints(const LazSource& src, const LazInfo& info, const LazPointLa
       jobs[j].chunk = chunks[first + j];
       jobs[j].index = first + j;
     }
-    std::vector<std::thread> helpers;
-    for (size_t j = 1; j < n; ++j) helpers.emplace_back(runJob, std::cref(src), std::cref(info), rl, std::ref(jobs[j]));
-    runJob(src, info, rl, jobs[0]);
-    for (auto& t : helpers) t.join();
+    parallelChunks(
+        n, 1, [&](size_t j, size_t, const std::atomic<bool>&) { runJob(src, info, rl, jobs[j]); }, threads);
     for (size_t j = 0; j < n; ++j) {
       ChunkJob& job = jobs[j];
       if (job.error) std::rethrow_exception(job.error);

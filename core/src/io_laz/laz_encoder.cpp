@@ -1,9 +1,8 @@
 #include "io_laz/laz_encoder.h"
 
 #include <algorithm>
-#include <thread>
 
-#include "cropcloud/threads.h"
+#include "cropcloud/parallel.h"
 #include "cropcloud/error.h"
 #include "io_laz/byte_order.h"
 #include "io_laz/item_encoders.h"
@@ -114,18 +113,13 @@ std::vector<std::vector<uint8_t>> encodeLazChunks(const uint8_t* records, uint64
   const uint64_t chunkSize = info.chunkSize;
   const uint64_t chunks = (count + chunkSize - 1) / chunkSize;
   std::vector<std::vector<uint8_t>> done(static_cast<size_t>(chunks));
-  const unsigned threads = (opt.threads ? opt.threads : maxThreads());
-  for (uint64_t first = 0; first < chunks; first += threads) {
-    const uint64_t batch = std::min<uint64_t>(threads, chunks - first);
-    const auto work = [&](uint64_t j) {
-      const uint64_t c = first + j, begin = c * chunkSize, n = std::min(chunkSize, count - begin);
-      done[size_t(c)] = encodeChunk(info, records + begin * rl, n, rl);
-    };
-    std::vector<std::thread> helpers;
-    for (uint64_t j = 1; j < batch; ++j) helpers.emplace_back(work, j);
-    work(0);
-    for (auto& t : helpers) t.join();
-  }
+  parallelChunks(
+      size_t(chunks), 1,
+      [&](size_t c, size_t, const std::atomic<bool>&) {
+        const uint64_t begin = c * chunkSize, n = std::min(chunkSize, count - begin);
+        done[c] = encodeChunk(info, records + begin * rl, n, rl);
+      },
+      opt.threads);
   return done;
 }
 

@@ -9,9 +9,9 @@
 #include <limits>
 #include <Eigen/Dense>
 
-#include "common/parallel.h"
 #include "cropcloud/error.h"
 #include "cropcloud/heights.h"
+#include "cropcloud/parallel.h"
 #include "cropcloud/plots.h"
 #include "plots/region_members.h"
 
@@ -279,16 +279,13 @@ RegionHeights measureRegions(const Map& map, const std::vector<Region>& regions,
   const plots_detail::RegionMembers members =
       plots_detail::assignRegionMembers(map, regions, ringM, p.threads, progress);
   out.regions.resize(regions.size());
-  // Regions are independent: each part takes the next region and writes only its own row.
-  std::atomic<size_t> next{0};
-  detail::runParts(detail::partCount(p.threads, regions.size(), 1), [&](unsigned part, const std::atomic<bool>& stop) {
-    Scratch scratch;
-    for (size_t i = next++; i < regions.size() && !stop; i = next++) {
-      if (part == 0) progress.check(0.5 + 0.5 * double(i) / double(regions.size()), "plot heights");
-      const Eigen::Vector2d centre = regionCentroid(regions[i]) - map.offset.head<2>();
-      measureOne(map, members.inside.of(i), members.inside.size(i), members.ring.of(i), members.ring.size(i), centre,
-                 field, p, threshold, scratch, out.regions[i]);
-    }
+  // Regions are independent: each chunk is one region and writes only its own row; scratch is per worker.
+  std::vector<Scratch> scratch(chunkWorkers(regions.size(), 1, p.threads));
+  const ChunkRun run{p.threads, &progress, "plot heights", 0.5, 1.0};
+  parallelChunks(regions.size(), 1, run, [&](unsigned worker, size_t i, size_t, const std::atomic<bool>&) {
+    const Eigen::Vector2d centre = regionCentroid(regions[i]) - map.offset.head<2>();
+    measureOne(map, members.inside.of(i), members.inside.size(i), members.ring.of(i), members.ring.size(i), centre,
+               field, p, threshold, scratch[worker], out.regions[i]);
   });
   return out;
 }

@@ -5,8 +5,8 @@
 #include <atomic>
 #include <cmath>
 
-#include "common/parallel.h"
 #include "cropcloud/error.h"
+#include "cropcloud/parallel.h"
 
 namespace cc::plots_detail {
 namespace {
@@ -14,7 +14,7 @@ namespace {
 // A point this close to an edge is inside: boxes are closed (a point on a shared edge belongs to both boxes).
 constexpr double kEdgeM = 1e-6;
 
-// One part's hits, tagged region << 32 | point, in point order.
+// One chunk's hits, tagged region << 32 | point, in point order.
 struct Hits {
   detail::ScratchArray<uint64_t> tagged;
   size_t used = 0;
@@ -26,23 +26,25 @@ struct Hits {
   }
 };
 
-// Concatenates the parts' hits per region in part order: ascending point order within each region.
-Members merge(const std::vector<Hits>& parts, size_t regions) {
+// Concatenates the chunks' hits per region in chunk order: ascending point order within each region.
+Members merge(const std::vector<Hits>& chunks, size_t regions, unsigned threads) {
   Members m;
   m.start.assign(regions + 1, 0);
+  std::vector<size_t> at(chunks.size() * regions);
   for (size_t k = 0; k < regions; ++k) {
-    size_t total = 0;
-    for (const Hits& h : parts) total += h.count[k];
-    m.start[k + 1] = m.start[k] + total;
+    size_t pos = m.start[k];
+    for (size_t c = 0; c < chunks.size(); ++c) at[c * regions + k] = pos, pos += chunks[c].count[k];
+    m.start[k + 1] = pos;
   }
   m.values = detail::ScratchArray<uint32_t>(m.start[regions]);
-  detail::runParts(unsigned(parts.size()), [&](unsigned part, const std::atomic<bool>&) {
-    std::vector<size_t> at(m.start.begin(), m.start.end() - 1);
-    for (unsigned q = 0; q < part; ++q)
-      for (size_t k = 0; k < regions; ++k) at[k] += parts[q].count[k];
-    const Hits& h = parts[part];
-    for (size_t e = 0; e < h.used; ++e) m.values[at[h.tagged[e] >> 32]++] = uint32_t(h.tagged[e]);
-  });
+  parallelChunks(
+      chunks.size(), 1,
+      [&](size_t c, size_t, const std::atomic<bool>&) {
+        size_t* next = at.data() + c * regions;
+        const Hits& h = chunks[c];
+        for (size_t e = 0; e < h.used; ++e) m.values[next[h.tagged[e] >> 32]++] = uint32_t(h.tagged[e]);
+      },
+      threads);
   return m;
 }
 
@@ -168,19 +170,19 @@ RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& reg
     }
   }
   const double ring2 = ring > 0 ? ring * ring : -1.0;
+  // Chunks of at least kBlock points and at most 64 of them (each holds a count per region): fixed by n alone.
   constexpr size_t kBlock = size_t(1) << 18;
-  const unsigned parts = detail::partCount(threads, n, kBlock);
-  std::vector<Hits> inHits(parts), ringHits(parts);
-  detail::runParts(parts, [&](unsigned part, const std::atomic<bool>& stop) {
-    const size_t a = n * part / parts, b = n * (part + 1) / parts;
-    Hits &I = inHits[part], &R = ringHits[part];
+  const size_t chunk = std::max(kBlock, (n + 63) / 64);
+  std::vector<Hits> inHits(chunkCount(n, chunk)), ringHits(inHits.size());
+  const ChunkRun run{threads, &progress, "points in plots", 0.0, 0.5};
+  parallelChunks(n, chunk, run, [&](unsigned, size_t a, size_t b, const std::atomic<bool>& stop) {
+    Hits &I = inHits[a / chunk], &R = ringHits[a / chunk];
     I.count.assign(nr, 0);
     R.count.assign(nr, 0);
     I.tagged = detail::ScratchArray<uint64_t>(b - a + 1024);
     if (ring > 0) R.tagged = detail::ScratchArray<uint64_t>((b - a) / 8 + 1024);
     std::vector<uint32_t> near;
     for (size_t i = a; i < b && !stop; ++i) {
-      if (part == 0 && ((i - a) & 0xFFFFF) == 0) progress.check(0.5 * double(i - a) / double(b - a), "points in plots");
       const double x = map.points[i].x(), y = map.points[i].y();
       const double fx = (x - gx0) / bin, fy = (y - gy0) / bin;
       if (!(fx >= 0 && fy >= 0 && fx < bx && fy < by)) continue;
@@ -217,8 +219,8 @@ RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& reg
         for (uint32_t k : near) R.push(k, i);
     }
   });
-  m.inside = merge(inHits, nr);
-  m.ring = merge(ringHits, nr);
+  m.inside = merge(inHits, nr, threads);
+  m.ring = merge(ringHits, nr, threads);
   return m;
 }
 

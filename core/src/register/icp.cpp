@@ -10,7 +10,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/filters.h"
 #include "cropcloud/register.h"
-#include "filters/point_grid.h"
+#include "cropcloud/parallel.h"
 #include "register/kd_tree.h"
 
 namespace cc {
@@ -80,7 +80,7 @@ struct Normals {
 };
 
 void ensureNormals(const detail::KdTree& tree, int k, const std::vector<uint32_t>& slots, Normals& cache) {
-  detail::parallelFor(slots.size(), [&](size_t b, size_t e) {
+  parallelChunks(slots.size(), 16384, [&](size_t b, size_t e, const std::atomic<bool>&) {
     std::vector<std::pair<float, uint32_t>> nb;
     for (size_t i = b; i < e; ++i) {
       const uint32_t s = slots[i];
@@ -121,13 +121,13 @@ Pairs evaluate(const std::vector<Eigen::Vector3d>& samples, const Eigen::Matrix3
   pr.residual.assign(n, NAN);
   pr.moved.resize(n);
   const float maxD2 = float(p.maxCorrespondenceM * p.maxCorrespondenceM);
-  detail::parallelFor(n, [&](size_t b, size_t e) {
+  parallelChunks(n, kChunk, [&](size_t b, size_t e, const std::atomic<bool>&) {
     for (size_t i = b; i < e; ++i) {
       pr.moved[i] = r * samples[i] + t;
       float d2;
       pr.slot[i] = tree.nearest(pr.moved[i].cast<float>(), maxD2, d2);
     }
-  }, kChunk);
+  });
   std::vector<uint32_t> missing;
   for (int64_t s : pr.slot)
     if (s >= 0 && !normals.done[size_t(s)]) missing.push_back(uint32_t(s)), normals.done[size_t(s)] = 2;
@@ -172,7 +172,7 @@ Step solveStep(const Pairs& pr, const detail::KdTree& tree, const Normals& norma
   const size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<Eigen::Matrix<double, 6, 6>> as(chunks, Eigen::Matrix<double, 6, 6>::Zero());
   std::vector<Eigen::Matrix<double, 6, 1>> bs(chunks, Eigen::Matrix<double, 6, 1>::Zero());
-  detail::parallelFor(n, [&](size_t b, size_t e) {
+  parallelChunks(n, kChunk, [&](size_t b, size_t e, const std::atomic<bool>&) {
     auto& a = as[b / kChunk];
     auto& bb = bs[b / kChunk];
     for (size_t i = b; i < e; ++i) {
@@ -184,7 +184,7 @@ Step solveStep(const Pairs& pr, const detail::KdTree& tree, const Normals& norma
       a.selfadjointView<Eigen::Lower>().rankUpdate(j);
       bb += j * pr.residual[i];
     }
-  }, kChunk);
+  });
   Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
   for (size_t k = 0; k < chunks; ++k) a += as[k], b += bs[k];
