@@ -1,6 +1,6 @@
-// cropcloud: the desktop application. `cropcloud [MAP|PROJECT]`, or `cropcloud --screenshot PATH [--top]
-// [--colour MODE] MAP [PROJECT]` to render and exit (errors go to stderr with a non-zero exit code; no dialog ever
-// blocks). scripts/make_screenshots.sh makes the user guide's pictures this way.
+// cropcloud: the desktop application. `cropcloud [--threads N] [MAP|PROJECT]`, or `cropcloud --screenshot PATH
+// [--top] [--colour MODE] MAP [PROJECT]` to render and exit (errors go to stderr with a non-zero exit code; no
+// dialog ever blocks). scripts/make_screenshots.sh makes the user guide's pictures this way.
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -17,6 +17,7 @@
 #include "MainWindow.h"
 #include "actions/FileActions.h"
 #include "actions/ViewActions.h"
+#include "cropcloud/threads.h"
 #include "jobs/JobRunner.h"
 #include "view/CloudView.h"
 #include "view/ScenePresenter.h"
@@ -81,6 +82,9 @@ struct CommandLine {
   QCommandLineOption top{"top", "With --screenshot: the top (plan) view instead of the 3D view"};
   QCommandLineOption colour{"colour", "With --screenshot: colour by elevation, height, intensity, classification, "
                                       "rgb or plot", "MODE"};
+  // The CLI's option, in the same words: the view's own loops and the core routines the jobs run share the limit.
+  QCommandLineOption threads{"threads", "Threads for the parallel routines (default: CROPCLOUD_THREADS or every "
+                                        "hardware thread); results are identical for any count", "N"};
   void describe(QCommandLineParser& parser) const {
     parser.setApplicationDescription("cropcloud: LiDAR maps of fields for agronomists");
     parser.addHelpOption();
@@ -88,6 +92,7 @@ struct CommandLine {
     parser.addOption(shot);
     parser.addOption(top);
     parser.addOption(colour);
+    parser.addOption(threads);
   }
 };
 
@@ -120,6 +125,16 @@ int main(int argc, char** argv) {
   parser.process(app);
   const QStringList args = parser.positionalArguments();
   const QCommandLineOption &shot = cl.shot, &top = cl.top, &colour = cl.colour;
+  if (parser.isSet(cl.threads)) {
+    bool ok = false;
+    const unsigned n = parser.value(cl.threads).toUInt(&ok);
+    if (!ok || n < 1 || n > 1024) {
+      std::fprintf(stderr, "cropcloud: --threads %s: not a thread count; give a whole number from 1 to 1024\n",
+                   qPrintable(parser.value(cl.threads)));
+      return 1;
+    }
+    cc::setMaxThreads(n);
+  }
 
   cc::ui::MainWindow window;
   window.show();

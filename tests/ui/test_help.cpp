@@ -7,6 +7,7 @@
 #include <QTest>
 
 #include "actions/HelpActions.h"
+#include "cropcloud/threads.h"
 #include "ui_fixture.h"
 
 namespace cc::test {
@@ -26,6 +27,23 @@ void HelpTest::aboutShowsVersionsAndLicences() {
   QVERIFY(text.contains("VTK 9."));
   for (const char* licence : {"LGPL-3.0", "BSD-3-Clause", "MPL-2.0"}) QVERIFY2(text.contains(licence), licence);
   box->accept();
+}
+
+void HelpTest::aboutShowsTheThreadLimitInForce() {
+  auto w = makeWindow();
+  auto* about = w->window->findChild<QAction*>("actionAbout");
+  QVERIFY(about);
+  for (unsigned n : {3u, 1u}) {
+    setMaxThreads(n);  // what main_gui does with --threads N
+    about->trigger();
+    auto* box = w->window->findChild<QMessageBox*>("aboutBox");
+    QVERIFY(box);
+    const QString text = box->text();
+    box->setObjectName("seen");  // the next trigger's box is the one found next
+    box->accept();
+    QVERIFY2(text.contains(QString("up to %1 threads").arg(n)), qPrintable(text));
+  }
+  setMaxThreads(0);
 }
 
 void HelpTest::userGuideOpensTheLocalGuide() {

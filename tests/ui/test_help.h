@@ -1,5 +1,5 @@
 // Help menu through the real window: About names the CMake project version and the libraries' versions and
-// licences; User guide asks the desktop to open an existing local guide page (a file: URL handler stands in for
+// licences, and the thread limit in force (what --threads and CROPCLOUD_THREADS set); User guide asks the desktop to open an existing local guide page (a file: URL handler stands in for
 // the browser).
 #pragma once
 #include <QObject>
@@ -14,6 +14,7 @@ class HelpTest : public QObject {
 
  private slots:
   void aboutShowsVersionsAndLicences();
+  void aboutShowsTheThreadLimitInForce();
   void userGuideOpensTheLocalGuide();
 
  private:

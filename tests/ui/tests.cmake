@@ -29,6 +29,15 @@ set_tests_properties(ui_tests PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME gui_help_without_display
          COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:cropcloud> --help)
 set_tests_properties(gui_help_without_display PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "--screenshot <PATH>")
+# --threads as the CLI has it: listed in the help, a count that is not one refused before any window opens.
+add_test(NAME gui_help_lists_threads
+         COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:cropcloud> --help)
+set_tests_properties(gui_help_lists_threads PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "--threads <N>")
+foreach(bad 0 many 2000)
+  add_test(NAME gui_threads_refuses_${bad} COMMAND env QT_QPA_PLATFORM=offscreen $<TARGET_FILE:cropcloud> --threads ${bad})
+  set_tests_properties(gui_threads_refuses_${bad} PROPERTIES TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "--threads ${bad}: not a thread count")
+endforeach()
 
 # The user guide's screenshots: scripts/make_screenshots.sh writes every one into a scratch folder and png_check
 # rejects blank renders; the same script regenerates docs/screenshots.

@@ -13,6 +13,7 @@
 #include <vtkVersion.h>
 
 #include "Dialogs.h"
+#include "cropcloud/threads.h"
 
 // Set for this file only by ui/CMakeLists.txt, so a version bump recompiles one file.
 #ifndef CROPCLOUD_VERSION
@@ -53,9 +54,11 @@ QString HelpActions::aboutText() {
             "<tr><td>nlohmann-json, CLI11, oneTBB, Qhull</td><td>MIT, BSD-3-Clause, Apache-2.0, Qhull</td></tr>"
             "</table>"
             "<p>Each library is used under its own licence; see /usr/share/doc/&lt;package&gt;/copyright. "
-            "cropcloud's own licence has not been declared yet.</p>")
+            "cropcloud's own licence has not been declared yet.</p>"
+            "<p>Parallel work uses up to %7 threads (<tt>--threads N</tt> or <tt>CROPCLOUD_THREADS</tt>).</p>")
       .arg(QStringLiteral(CROPCLOUD_VERSION), QStringLiteral(QT_VERSION_STR), QString::fromLatin1(qVersion()),
-           QString::fromLatin1(vtkVersion::GetVTKVersion()), QStringLiteral(CROPCLOUD_PCL_VERSION), eigen);
+           QString::fromLatin1(vtkVersion::GetVTKVersion()), QStringLiteral(CROPCLOUD_PCL_VERSION), eigen,
+           QString::number(cc::maxThreads()));
 }
 
 QString HelpActions::userGuidePath() {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <thread>
 #include <cmath>
 #include <map>
 #include <vtkColorTransferFunction.h>
@@ -12,6 +11,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkVariant.h>
 
+#include "cropcloud/parallel.h"
 #include "cropcloud/units.h"
 
 namespace cc::ui {
@@ -31,22 +31,9 @@ vtkSmartPointer<vtkColorTransferFunction> ramp(double lo, double hi) {
   return f;
 }
 
-// f(begin, end) over [0, n) in fixed blocks spread over the cores; colouring 20 M points is worth it.
-template <class F>
-void parallelRanges(size_t n, F&& f) {
-  constexpr size_t kBlock = size_t(1) << 20;
-  const size_t blocks = (n + kBlock - 1) / kBlock;
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t b = next++; b < blocks; b = next++) f(b * kBlock, std::min(n, (b + 1) * kBlock));
-  };
-  const unsigned threads =
-      static_cast<unsigned>(std::min<size_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u), blocks));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-}
+// Points per chunk of the colouring loops, spread over the threads (--threads, CROPCLOUD_THREADS): colouring
+// 20 M points is worth it.
+constexpr size_t kColourChunk = size_t(1) << 20;
 
 // 1st and 99th percentiles of a sample of values (a stride sample keeps this fast on 20 M points).
 template <class V>
@@ -80,7 +67,7 @@ Colouring continuous(size_t n, const V& value, const QString& title) {
   rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
   unsigned char* out = rgb->GetPointer(0);
   const double scale = 255.0 / (hi - lo);
-  parallelRanges(n, [&](size_t begin, size_t end) {
+  parallelChunks(n, kColourChunk, [&](size_t begin, size_t end, const std::atomic<bool>&) {
     for (size_t i = begin; i < end; ++i) {
       const float v = value(i);
       const int k = std::isfinite(v) ? std::clamp(static_cast<int>((v - lo) * scale), 0, 255) : 0;
@@ -154,7 +141,7 @@ Colouring categorical(const std::vector<int>& labels, const QString& title, bool
   if (flat) {
     std::vector<std::array<unsigned char, 3>> table(static_cast<size_t>(span));
     for (const auto& [l, c] : colour) table[static_cast<size_t>(l - lo)] = c;
-    parallelRanges(labels.size(), [&](size_t begin, size_t end) {
+    parallelChunks(labels.size(), kColourChunk, [&](size_t begin, size_t end, const std::atomic<bool>&) {
       for (size_t i = begin; i < end; ++i) {
         const auto& c = table[static_cast<size_t>(labels[i] - lo)];
         std::copy(c.begin(), c.end(), out + 3 * i);

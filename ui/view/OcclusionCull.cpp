@@ -4,7 +4,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
+
+#include "cropcloud/parallel.h"
 
 namespace cc::ui {
 namespace {
@@ -70,39 +71,23 @@ class Projector {
   double halfW_, halfH_, halfSize_, tolScale_;
 };
 
-template <class F>
-void forEachChunk(size_t chunks, unsigned threads, F&& f) {
-  std::atomic<size_t> next{0};
-  auto work = [&](unsigned t) {
-    for (size_t c = next++; c < chunks; c = next++) f(t, c);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
-}
-
 }  // namespace
 
 std::vector<uint32_t> frontPoints(const float* xyz, size_t count, const std::vector<uint8_t>& visible,
                                   const CullView& view) {
   const int w = std::max(1, view.widthPx), h = std::max(1, view.heightPx);
   const Projector proj(view);
-  const size_t chunks = (count + kChunk - 1) / kChunk;
-  const unsigned threads =
-      static_cast<unsigned>(std::min<size_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u), chunks));
   auto drawn = [&](size_t i) { return visible.empty() || visible[i]; };
 
   // Pass 1: nearest depth per pixel over the pixels each point certainly paints (centre inside the view volume,
-  // where the GPU is sure to draw it). One buffer per thread, merged by min: the order of points does not matter.
-  std::vector<std::vector<float>> depth(std::max(threads, 1u));
-  forEachChunk(chunks, threads, [&](unsigned t, size_t c) {
-    std::vector<float>& buf = depth[t];
+  // where the GPU is sure to draw it). One buffer per worker, merged by min: the order of points does not matter.
+  std::vector<std::vector<float>> depth(chunkWorkers(count, kChunk));
+  parallelChunks(count, kChunk, {}, [&](unsigned worker, size_t begin, size_t end, const std::atomic<bool>&) {
+    std::vector<float>& buf = depth[worker];
     if (buf.empty()) buf.assign(size_t(w) * h, kEmpty);
-    const size_t end = std::min(count, (c + 1) * kChunk);
     Projected p;
     int x0, x1, y0, y1;
-    for (size_t i = c * kChunk; i < end; ++i) {
+    for (size_t i = begin; i < end; ++i) {
       if (!drawn(i) || !proj.project(xyz + 3 * i, p)) continue;
       if (p.xPx < 0 || p.xPx > w || p.yPx < 0 || p.yPx > h) continue;
       const double tol = proj.tolerance(p.depthM);
@@ -123,13 +108,12 @@ std::vector<uint32_t> frontPoints(const float* xyz, size_t count, const std::vec
       for (size_t k = 0; k < nearest.size(); ++k) nearest[k] = std::min(nearest[k], depth[t][k]);
 
   // Pass 2: keep a point when, in some pixel it may touch, nothing certainly nearer covers that pixel.
-  std::vector<std::vector<uint32_t>> kept(chunks);
-  forEachChunk(chunks, threads, [&](unsigned, size_t c) {
-    const size_t end = std::min(count, (c + 1) * kChunk);
-    std::vector<uint32_t>& out = kept[c];
+  std::vector<std::vector<uint32_t>> kept(chunkCount(count, kChunk));
+  parallelChunks(count, kChunk, [&](size_t begin, size_t end, const std::atomic<bool>&) {
+    std::vector<uint32_t>& out = kept[begin / kChunk];
     Projected p;
     int x0, x1, y0, y1;
-    for (size_t i = c * kChunk; i < end; ++i) {
+    for (size_t i = begin; i < end; ++i) {
       if (!drawn(i) || !proj.project(xyz + 3 * i, p)) continue;
       const double tol = proj.tolerance(p.depthM);
       if (p.depthM < view.nearM - tol || p.depthM > view.farM + tol) continue;

@@ -2,28 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
 #include <cmath>
 #include <limits>
 
+#include "cropcloud/parallel.h"
+
 namespace cc::ui {
-namespace {
-
-// f(chunk) for chunks 0..count-1 spread over the cores.
-template <class F>
-void parallelChunks(size_t count, F&& f) {
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t c = next++; c < count; c = next++) f(c);
-  };
-  const unsigned threads = static_cast<unsigned>(std::min<size_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u), count));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-}
-
-}  // namespace
 
 PickIndex::PickIndex(const Map& map) : map_(&map) {
   const Bounds b = localBounds(map);
@@ -37,20 +21,20 @@ PickIndex::PickIndex(const Map& map) : map_(&map) {
   nx_ = std::min(static_cast<int>(w / cell_) + 1, 1 << 14);
   ny_ = std::min(static_cast<int>(h / cell_) + 1, 1 << 14);
   cell_ = std::max(w / (nx_ - 0.5), h / (ny_ - 0.5));
-  // A counting sort over contiguous chunks of points, one per core: each chunk counts its cells, the prefix sums give
-  // every chunk its slots in each cell, and chunks scatter side by side. Stable, so the order is that of a serial
-  // sort whatever the chunking; on 20 M points this is most of the index's cost.
+  // A counting sort over contiguous chunks of points spread over the threads (--threads, CROPCLOUD_THREADS): each
+  // chunk counts its cells, the prefix sums give every chunk its slots in each cell, and chunks scatter side by
+  // side. Stable, so the order is that of a serial sort whatever the chunking; on 20 M points this is most of the
+  // index's cost. At most 8 chunks of at least 1 M points: each holds a count per cell (4 bytes a cell).
   const size_t n = map.size(), cells = static_cast<size_t>(nx_) * ny_;
-  const size_t cores = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
-  const size_t chunk = std::max<size_t>(size_t(1) << 20, (n + cores - 1) / cores);
-  const size_t chunks = (n + chunk - 1) / chunk;
+  const size_t chunk = std::max<size_t>(size_t(1) << 20, (n + 7) / 8);
+  const size_t chunks = chunkCount(n, chunk);
   std::vector<uint32_t> cellOf(n);
   std::vector<std::vector<uint32_t>> counts(chunks);
   const double inv = 1.0 / cell_;
-  parallelChunks(chunks, [&](size_t c) {
-    std::vector<uint32_t>& count = counts[c];
+  parallelChunks(n, chunk, [&](size_t begin, size_t end, const std::atomic<bool>&) {
+    std::vector<uint32_t>& count = counts[begin / chunk];
     count.assign(cells, 0);
-    for (size_t i = c * chunk, end = std::min(n, (c + 1) * chunk); i < end; ++i) {
+    for (size_t i = begin; i < end; ++i) {
       const int cx = std::clamp(static_cast<int>((map.points[i].x() - x0_) * inv), 0, nx_ - 1);
       const int cy = std::clamp(static_cast<int>((map.points[i].y() - y0_) * inv), 0, ny_ - 1);
       cellOf[i] = static_cast<uint32_t>(cy * nx_ + cx);
@@ -70,9 +54,9 @@ PickIndex::PickIndex(const Map& map) : map_(&map) {
   }
   start_[cells] = total;
   order_.resize(n);
-  parallelChunks(chunks, [&](size_t c) {
-    std::vector<uint32_t>& fill = counts[c];
-    for (size_t i = c * chunk, end = std::min(n, (c + 1) * chunk); i < end; ++i)
+  parallelChunks(n, chunk, [&](size_t begin, size_t end, const std::atomic<bool>&) {
+    std::vector<uint32_t>& fill = counts[begin / chunk];
+    for (size_t i = begin; i < end; ++i)
       order_[fill[cellOf[i]]++] = static_cast<uint32_t>(i);
   });
 }
