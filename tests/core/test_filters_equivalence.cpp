@@ -149,7 +149,8 @@ TEST(StatisticalOutlierEquivalence, FourAndEightWideScansGiveTheSameDistances) {
     EXPECT_EQ(detail::meanKnnDistances(m, idx, k, noProgress(), "test", detail::KnnScan::Widest),
               detail::meanKnnDistances(m, idx, k, noProgress(), "test", detail::KnnScan::FourWide))
         << "k " << k;
-  if (!detail::knnEightWideScanAvailable()) GTEST_SKIP() << "no AVX2 here: only the four-wide scan was checked";
+  if (!detail::knnEightWideScanAvailable())
+    GTEST_SKIP() << "no eight-wide scan here (no AVX2, or a CROPCLOUD_NO_SIMD build): only the four-wide one was checked";
 }
 
 TEST(StatisticalOutlierEquivalence, SmallestSelectionAndAllDuplicates) {

@@ -56,7 +56,8 @@ TEST(ParallelChunks, BoundariesDependOnlyOnTheSizeAndTheChunk) {
 
 TEST(ParallelChunks, NothingRunsForNoItemsAndAZeroChunkIsRefused) {
   int calls = 0;
-  parallelChunks(0, 16, [&](size_t, size_t, const std::atomic<bool>&) { ++calls; }, 4);
+  parallelChunks(
+      0, 16, [&](size_t, size_t, const std::atomic<bool>&) { ++calls; }, 4);
   EXPECT_EQ(calls, 0);
   EXPECT_EQ(chunkCount(0, 16), 0u);
   try {

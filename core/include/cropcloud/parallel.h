@@ -42,8 +42,7 @@ struct ChunkRun {
 // As above, and body learns which worker runs it: worker in [0, chunkWorkers(n, chunk, run.threads)), 0 being the
 // calling thread. A worker runs one chunk at a time, so scratch memory indexed by worker needs no lock; which
 // worker gets which chunk varies from run to run.
-using WorkerChunkBody =
-    std::function<void(unsigned worker, size_t begin, size_t end, const std::atomic<bool>& stop)>;
+using WorkerChunkBody = std::function<void(unsigned worker, size_t begin, size_t end, const std::atomic<bool>& stop)>;
 void parallelChunks(size_t n, size_t chunk, const ChunkRun& run, const WorkerChunkBody& body);
 
 }  // namespace cc

@@ -27,9 +27,8 @@ unsigned chunkWorkers(size_t n, size_t chunk, unsigned threads) {
 void parallelChunks(size_t n, size_t chunk, const ChunkBody& body, unsigned threads) {
   ChunkRun run;
   run.threads = threads;
-  parallelChunks(n, chunk, run, [&body](unsigned, size_t b, size_t e, const std::atomic<bool>& stop) {
-    body(b, e, stop);
-  });
+  parallelChunks(n, chunk, run,
+                 [&body](unsigned, size_t b, size_t e, const std::atomic<bool>& stop) { body(b, e, stop); });
 }
 
 void parallelChunks(size_t n, size_t chunk, const ChunkRun& run, const WorkerChunkBody& body) {
