@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "cropcloud/progress.h"
+
 namespace cc {
+struct Map;
 
 enum class PlotNumbering { RowMajor, Serpentine };
 // Where plot number 1 is, in grid terms: the corner at (row 1 | row R, col 1 | col C).
@@ -64,6 +67,28 @@ std::string plotId(int row, int col, int rows, int cols);
 std::vector<PlotCell> plotCells(const PlotGrid& grid);
 // Only the enabled cells, in plot-number order.
 std::vector<PlotCell> enabledPlots(const PlotGrid& grid);
+
+// The grid frame, in the original frame (the geometry above). The lattice is the un-nudged boxes: its extent and
+// centre ignore nudges, so a nudged box neither moves the grid's centre nor its rotation pivot.
+Eigen::Vector2d gridAxisU(const PlotGrid& grid);    // (cos angle, sin angle): along the plot length
+Eigen::Vector2d gridAxisV(const PlotGrid& grid);    // u turned 90 degrees counter-clockwise: across the rows
+Eigen::Vector2d gridExtent(const PlotGrid& grid);   // ((cols-1)*colPitch + length, (rows-1)*rowPitch + width)
+Eigen::Vector2d gridCentre(const PlotGrid& grid);   // origin + half the extent along u and v
+// (u, v) of an original-frame point measured from the grid's origin along its axes.
+Eigen::Vector2d gridCoordinates(const PlotGrid& grid, const Eigen::Vector2d& xy);
+// The grid moved so that its centre is at centre (angle, sizes and nudges kept): what Lay grid does on a map.
+PlotGrid centredGrid(PlotGrid grid, const Eigen::Vector2d& centre);
+// The grid turned by deltaRad (counter-clockwise) about gridCentre; the angle stays in [-pi, pi]. Nudges are offsets
+// in the map frame and turn with it, so each box keeps its place within the grid.
+PlotGrid rotatedGrid(PlotGrid grid, double deltaRad);
+// r*cols+c of the box (nudged; enabled or not) holding the original-frame point xy, -1 when none does. Boxes are
+// closed, edges included to 1 um as core's plot membership; where boxes overlap the lowest r*cols+c wins.
+int cellAt(const PlotGrid& grid, const Eigen::Vector2d& xy);
+// Per map point: plotNumber - 1 of the enabled plot holding it, -1 outside every enabled plot. The membership is
+// measurePlots' own (closed boxes, 1 um), so a label's points are exactly the points its table row counts, wherever
+// a nudge put the box; a point in overlapping plots (which measurePlots counts in each) takes the lowest plot
+// number. Independent of the thread count; throws Usage on an invalid grid, Cancelled through progress.
+std::vector<int> plotLabels(const Map& map, const PlotGrid& grid, Progress& progress = noProgress());
 
 // JSON (a self-describing object, "type": "cropcloud.plot_grid"; version 1, or 2 when it holds the detection's
 // threshold or confidence, which a version-1 reader would drop) for the CLI's GRID.json and for the project file

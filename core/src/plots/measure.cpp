@@ -6,6 +6,7 @@
 #include "cropcloud/error.h"
 #include "cropcloud/plots.h"
 #include "plots/plot_geometry.h"
+#include "plots/region_members.h"
 
 namespace cc {
 namespace {
@@ -51,12 +52,7 @@ PlotTable measurePlots(const Map& map, const PlotGrid& gridIn, const GroundModel
   t.crs = grid.crs.empty() ? map.crs : grid.crs;
   t.canopyThresholdM = p.canopyThresholdM > 0 ? p.canopyThresholdM : 0.0;
   const std::vector<PlotCell> cells = enabledPlots(grid);
-  std::vector<Region> boxes(cells.size());
-  for (size_t i = 0; i < cells.size(); ++i) {
-    boxes[i].id = cells[i].id;
-    boxes[i].polygons.push_back({Ring(cells[i].corners.begin(), cells[i].corners.end()), {}});
-  }
-  RegionHeights heights = measureRegions(map, boxes, field, p, progress);
+  RegionHeights heights = measureRegions(map, plots_detail::plotRegions(cells), field, p, progress);
   t.notes = std::move(heights.notes);
   t.plots.resize(cells.size());
   for (size_t i = 0; i < cells.size(); ++i) {

@@ -81,8 +81,7 @@ std::vector<std::pair<int, int>> numberingOrder(const PlotGrid& g) {
 std::vector<PlotCell> plotCells(const PlotGrid& g) {
   validatePlotGrid(g);
   std::vector<PlotCell> cells(g.cellCount());
-  const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad));
-  const Eigen::Vector2d v(-u.y(), u.x());
+  const Eigen::Vector2d u = gridAxisU(g), v = gridAxisV(g);
   for (int r = 0; r < g.rows; ++r)
     for (int c = 0; c < g.cols; ++c) {
       PlotCell& cell = cells[size_t(r) * g.cols + c];

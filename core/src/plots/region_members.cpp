@@ -97,6 +97,15 @@ double edgeDistance2(const LocalRegion& r, double x, double y) {
 
 }  // namespace
 
+std::vector<Region> plotRegions(const std::vector<PlotCell>& cells) {
+  std::vector<Region> boxes(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    boxes[i].id = cells[i].id;
+    boxes[i].polygons.push_back({Ring(cells[i].corners.begin(), cells[i].corners.end()), {}});
+  }
+  return boxes;
+}
+
 RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& regions, double ringM, unsigned threads,
                                   Progress& progress) {
   const double ring = std::max(0.0, ringM);

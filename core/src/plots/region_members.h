@@ -8,6 +8,7 @@
 #include "common/scratch_array.h"
 #include "cropcloud/geo.h"
 #include "cropcloud/map.h"
+#include "cropcloud/plot_grid.h"
 #include "cropcloud/progress.h"
 
 namespace cc::plots_detail {
@@ -30,5 +31,9 @@ struct RegionMembers {
 // on the thread count.
 RegionMembers assignRegionMembers(const Map& map, const std::vector<Region>& regions, double ringM, unsigned threads,
                                   Progress& progress);
+
+// The boxes of plot cells as regions (id, one ring of the four corners), in the cells' order: what measurePlots
+// measures and plotLabels colours, built once so both see the same boxes.
+std::vector<Region> plotRegions(const std::vector<PlotCell>& cells);
 
 }  // namespace cc::plots_detail
