@@ -30,7 +30,9 @@ PlotGrid turned() {
 }
 
 // The original-frame point at grid coordinates (a, b) of turned(): O + a u + b v, written out.
-Eigen::Vector2d at(double a, double b) { return O + Eigen::Vector2d(a * s3 / 2 - b / 2, a / 2 + b * s3 / 2); }
+Eigen::Vector2d at(double a, double b) {
+  return O + Eigen::Vector2d(a * s3 / 2 - b / 2, a / 2 + b * s3 / 2);
+}
 
 void expectNear(const Eigen::Vector2d& got, const Eigen::Vector2d& want, double tol, const char* what) {
   EXPECT_NEAR(got.x(), want.x(), tol) << what;
@@ -97,7 +99,7 @@ TEST(GridFrame, CellAtJustInsideAndOutsideTheEdges) {
   PlotGrid g = turned();
   // R02C03 (index 5) spans u [9, 13] and v [2, 3.5]; its neighbours end at u = 8.5 and v = 1.5.
   EXPECT_EQ(cellAt(g, at(9.001, 2.5)), 5);
-  EXPECT_EQ(cellAt(g, at(8.999, 2.5)), -1);  // in the alley
+  EXPECT_EQ(cellAt(g, at(8.999, 2.5)), -1);    // in the alley
   EXPECT_EQ(cellAt(g, at(9 - 5e-7, 2.5)), 5);  // the edge, to 1 um, is the box's
   EXPECT_EQ(cellAt(g, at(9 - 5e-6, 2.5)), -1);
   EXPECT_EQ(cellAt(g, at(12.999, 3.499)), 5);
@@ -145,15 +147,15 @@ PlotGrid edited() {
 TEST(GridFrame, PlotLabelsOfPointsPlacedInKnownBoxes) {
   const PlotGrid g = edited();
   std::vector<std::pair<Eigen::Vector2d, int>> placed = {
-      {{2, -2.9}, 0},  {{2, -1.6}, 0},  {{0.1, -2}, 0},  // plot 1, far from its lattice place (a 3 x 3 look missed it)
-      {{2, 0.5}, -1},                                     // where plot 1 was
-      {{6, 0.7}, 1},                                      // plot 2
-      {{11, 0.7}, -1},                                    // R01C03, disabled
-      {{11, 2.7}, 2},                                     // R02C03, plot 3
-      {{7, 2.7}, 3},                                      // R02C02, plot 4
-      {{4.8, 2.7}, 3},  // in R02C02 and the nudged R02C01 (plot 5): the lower number wins
-      {{2, 2.7}, 4},    // R02C01, plot 5
-      {{0.5, 2.7}, -1}, // left of R02C01, which now starts at u = 1
+      {{2, -2.9}, 0},   {{2, -1.6}, 0}, {{0.1, -2}, 0},  // plot 1, far from its lattice place (a 3 x 3 look missed it)
+      {{2, 0.5}, -1},                                    // where plot 1 was
+      {{6, 0.7}, 1},                                     // plot 2
+      {{11, 0.7}, -1},                                   // R01C03, disabled
+      {{11, 2.7}, 2},                                    // R02C03, plot 3
+      {{7, 2.7}, 3},                                     // R02C02, plot 4
+      {{4.8, 2.7}, 3},   // in R02C02 and the nudged R02C01 (plot 5): the lower number wins
+      {{2, 2.7}, 4},     // R02C01, plot 5
+      {{0.5, 2.7}, -1},  // left of R02C01, which now starts at u = 1
       {{20, 20}, -1}};
   std::vector<Eigen::Vector3d> pts;
   for (const auto& [ab, label] : placed) {

@@ -18,9 +18,13 @@ Eigen::Vector2d rotate(const Eigen::Vector2d& p, double a) {
 
 }  // namespace
 
-Eigen::Vector2d gridAxisU(const PlotGrid& g) { return {std::cos(g.angleRad), std::sin(g.angleRad)}; }
+Eigen::Vector2d gridAxisU(const PlotGrid& g) {
+  return {std::cos(g.angleRad), std::sin(g.angleRad)};
+}
 
-Eigen::Vector2d gridAxisV(const PlotGrid& g) { return {-std::sin(g.angleRad), std::cos(g.angleRad)}; }
+Eigen::Vector2d gridAxisV(const PlotGrid& g) {
+  return {-std::sin(g.angleRad), std::cos(g.angleRad)};
+}
 
 Eigen::Vector2d gridExtent(const PlotGrid& g) {
   return {(g.cols - 1) * g.colPitchM + g.plotLengthM, (g.rows - 1) * g.rowPitchM + g.plotWidthM};
