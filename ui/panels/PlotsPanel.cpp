@@ -411,14 +411,9 @@ void PlotsPanel::layGridByHand() {
   g.rowPitchM = rowPitch_->value();
   g.angleRad = angle_->value() * M_PI / 180.0;
   g.crs = model_->map()->crs;
-  // Centred on the map: the grid's own centre (half its extent along u and v) rotated onto the map's centre.
+  // Centred on the map.
   const Bounds b = originalBounds(*model_->map());
-  const Eigen::Vector2d centre = 0.5 * (b.min + b.max).head<2>();
-  const Eigen::Vector2d half(0.5 * ((g.cols - 1) * g.colPitchM + g.plotLengthM),
-                             0.5 * ((g.rows - 1) * g.rowPitchM + g.plotWidthM));
-  const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
-  g.origin = centre - half.x() * u - half.y() * v;
-  commitGrid(g, tr("Lay plot grid"));
+  commitGrid(centredGrid(g, 0.5 * (b.min + b.max).head<2>()), tr("Lay plot grid"));
 }
 
 void PlotsPanel::exportGeoJson() {

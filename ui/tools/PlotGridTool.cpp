@@ -3,33 +3,14 @@
 #include <cmath>
 
 #include "ProjectModel.h"
-#include "cropcloud/geo.h"
 #include "view/Overlay.h"
 
 namespace cc::ui {
 namespace {
-Eigen::Vector2d axisU(const PlotGrid& g) { return {std::cos(g.angleRad), std::sin(g.angleRad)}; }
-Eigen::Vector2d axisV(const PlotGrid& g) { return {-std::sin(g.angleRad), std::cos(g.angleRad)}; }
-double extentU(const PlotGrid& g) { return (g.cols - 1) * g.colPitchM + g.plotLengthM; }
-double extentV(const PlotGrid& g) { return (g.rows - 1) * g.rowPitchM + g.plotWidthM; }
-Eigen::Vector2d centreOf(const PlotGrid& g) {
-  return g.origin + 0.5 * extentU(g) * axisU(g) + 0.5 * extentV(g) * axisV(g);
-}
 // The handle sits beyond the middle of the grid's far side across the rows, clear of the plots (and of the colour
 // legend at the view's right edge).
-double handleDistanceM(const PlotGrid& g) { return std::max(1.0, 0.08 * extentV(g)); }
-double handleRadiusM(const PlotGrid& g) { return std::max(0.3, 0.015 * std::max(extentU(g), extentV(g))); }
-Eigen::Vector2d rotate(const Eigen::Vector2d& p, double a) {
-  return {std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y()};
-}
-PlotGrid rotated(PlotGrid g, double da) {
-  const Eigen::Vector2d c = centreOf(g);
-  g.origin = c + rotate(g.origin - c, da);
-  g.angleRad = std::remainder(g.angleRad + da, 2 * M_PI);
-  // Nudges are offsets in the map frame: they turn with the grid so each box keeps its place within it.
-  for (Eigen::Vector2d& n : g.nudges) n = rotate(n, da);
-  return g;
-}
+double handleDistanceM(const PlotGrid& g) { return std::max(1.0, 0.08 * gridExtent(g).y()); }
+double handleRadiusM(const PlotGrid& g) { return std::max(0.3, 0.015 * gridExtent(g).maxCoeff()); }
 }  // namespace
 
 PlotGridTool::PlotGridTool(ProjectModel* model, QObject* parent) : Tool(parent), model_(model) {
@@ -51,28 +32,22 @@ const PlotGrid* PlotGridTool::base() const {
 std::optional<Eigen::Vector2d> PlotGridTool::centre() const {
   const PlotGrid* g = base();
   if (!g || !model_->hasMap()) return std::nullopt;
-  return toLocal(centreOf(*g));
+  return toLocal(gridCentre(*g));
 }
 
 std::optional<Eigen::Vector2d> PlotGridTool::rotationHandle() const {
   const PlotGrid* g = base();
   if (!g || !model_->hasMap()) return std::nullopt;
-  return toLocal(centreOf(*g) + (0.5 * extentV(*g) + handleDistanceM(*g)) * axisV(*g));
+  return toLocal(gridCentre(*g) + (0.5 * gridExtent(*g).y() + handleDistanceM(*g)) * gridAxisV(*g));
 }
 
 int PlotGridTool::cellAt(const PlotGrid& g, const Eigen::Vector2d& local) const {
-  const Eigen::Vector2d p = local + model_->map()->offset.head<2>();
-  const std::vector<PlotCell> cells = plotCells(g);
-  for (size_t k = 0; k < cells.size(); ++k)
-    if (pointInRing(Ring(cells[k].corners.begin(), cells[k].corners.end()), p.x(), p.y()))
-      return (cells[k].row - 1) * g.cols + (cells[k].col - 1);
-  return -1;
+  return cc::cellAt(g, local + model_->map()->offset.head<2>());
 }
 
 bool PlotGridTool::insideExtent(const PlotGrid& g, const Eigen::Vector2d& local) const {
-  const Eigen::Vector2d d = local + model_->map()->offset.head<2>() - g.origin;
-  const double u = d.dot(axisU(g)), v = d.dot(axisV(g));
-  return u >= 0 && v >= 0 && u <= extentU(g) && v <= extentV(g);
+  const Eigen::Vector2d uv = gridCoordinates(g, local + model_->map()->offset.head<2>()), e = gridExtent(g);
+  return uv.x() >= 0 && uv.y() >= 0 && uv.x() <= e.x() && uv.y() <= e.y();
 }
 
 void PlotGridTool::deactivate() {
@@ -120,9 +95,9 @@ PlotGrid PlotGridTool::dragged(const Eigen::Vector2d& p) const {
     g.normalise();
     g.nudges[static_cast<size_t>(cell_)] += delta;
   } else if (drag_ == Drag::Rotate) {
-    const Eigen::Vector2d c = toLocal(centreOf(start_));
+    const Eigen::Vector2d c = toLocal(gridCentre(start_));
     const Eigen::Vector2d a = pressLocal_ - c, b = p - c;
-    if (a.norm() > 1e-6 && b.norm() > 1e-6) g = rotated(g, std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+    if (a.norm() > 1e-6 && b.norm() > 1e-6) g = rotatedGrid(g, std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
   }
   return g;
 }
@@ -269,8 +244,8 @@ void PlotGridTool::drawPreview(Overlay& o, double z) const {
     }
   }
   // The rotation handle: a spoke from the far side's middle to a ring with a cross in it.
-  const Eigen::Vector2d v = axisV(shown), c = centreOf(shown);
-  const Eigen::Vector2d edge = c + 0.5 * extentV(shown) * v;
+  const Eigen::Vector2d v = gridAxisV(shown), c = gridCentre(shown);
+  const Eigen::Vector2d edge = c + 0.5 * gridExtent(shown).y() * v;
   const Eigen::Vector2d handle = edge + handleDistanceM(shown) * v;
   const double r = handleRadiusM(shown);
   o.segment(at(edge), at(handle - r * v), colours::yellow);
