@@ -21,6 +21,7 @@
 #include "actions/ViewActions.h"
 #include "commands/ProjectCommands.h"
 #include "cropcloud/ground_quality.h"
+#include "cropcloud/plot_grid.h"
 #include "cropcloud/units.h"
 #include "jobs/JobRunner.h"
 #include "panels/AnnotationsPanel.h"
@@ -104,8 +105,46 @@ MainWindow::MainWindow(QWidget* parent)
           if (model_->project().zref.mode == ZRef::Mode::Ground) dialogs_.error(tr("Ground fitting failed"), msg);
         });
   });
+  connect(model_, &ProjectModel::plotLabelsNeeded, this, &MainWindow::computePlotLabels);
   updateTitle();
   resize(1500, 950);
+}
+
+namespace {
+QString plotLabelsJob() { return MainWindow::tr("Colouring points by plot"); }
+
+// A labels job's progress that also reads as cancelled once a newer request replaced it: a burst of grid edits
+// leaves one job working, and a superseded one ends quietly (a cancelled job calls neither done nor failed).
+class SupersededProgress : public Progress {
+ public:
+  SupersededProgress(Progress& job, const std::atomic<unsigned>& latest, unsigned mine)
+      : job_(job), latest_(latest), mine_(mine) {}
+  void report(double fraction, std::string_view stage) override { job_.report(fraction, stage); }
+  bool cancelled() const override { return job_.cancelled() || latest_.load() != mine_; }
+
+ private:
+  Progress& job_;
+  const std::atomic<unsigned>& latest_;
+  unsigned mine_;
+};
+}  // namespace
+
+void MainWindow::computePlotLabels() {
+  if (!model_->hasMap() || !model_->plotGrid() || model_->plotLabelsCurrent()) return;
+  std::shared_ptr<const Map> map = model_->map();
+  const PlotGrid grid = *model_->plotGrid();
+  const std::string json = model_->project().plotGridJson;
+  const std::shared_ptr<std::atomic<unsigned>> latest = labelsRequest_;
+  const unsigned mine = ++*latest;
+  jobs_->run<std::vector<int>>(
+      plotLabelsJob(),
+      [map, grid, latest, mine](Progress& job) {
+        SupersededProgress p(job, *latest, mine);
+        return cc::plotLabels(*map, grid, p);
+      },
+      // The model takes them only if the map and the grid are still these.
+      [this, map, json](std::vector<int>& labels) { model_->setPlotLabels(map, json, std::move(labels)); },
+      [this](const QString& message) { dialogs_.error(tr("Colour by plot"), message); });
 }
 
 MainWindow::~MainWindow() {
@@ -178,7 +217,10 @@ void MainWindow::buildDocks() {
 void MainWindow::buildAnnotationDocks(QDockWidget* tabWith) {
   // The plot grid tool's edits are measured and stored by the Plots panel, like its spin boxes' edits.
   connect(tools_->plotGridTool(), &PlotGridTool::gridEdited, plots_, &PlotsPanel::commitGrid);
-  connect(jobs_, &JobRunner::jobFinished, tools_->plotGridTool(), &PlotGridTool::clearPending);
+  // (Not when the plot colouring's job ends: an edit sent meanwhile has not landed.)
+  connect(jobs_, &JobRunner::jobFinished, tools_->plotGridTool(), [this](const QString& title) {
+    if (title != plotLabelsJob()) tools_->plotGridTool()->clearPending();
+  });
   annotations_ = new AnnotationsPanel(model_, tools_->annotateTool(), this);
   auto* d = new QDockWidget(tr("Annotations"), this);
   d->setObjectName("annotationsDock");

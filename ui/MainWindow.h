@@ -2,6 +2,8 @@
 // menu and toolbar behaviour lives in actions/, document handling in DocumentController.
 #pragma once
 #include <QMainWindow>
+#include <atomic>
+#include <memory>
 
 #include "Dialogs.h"
 
@@ -68,6 +70,8 @@ class MainWindow : public QMainWindow {
   void wireStatusBar();
   void updateTitle();
   void fitGround(const QString& method);
+  // Runs core's plotLabels for the model's map and grid (ProjectModel::plotLabelsNeeded).
+  void computePlotLabels();
   Dialogs dialogs_;
   ProjectModel* model_;
   CloudView* view_;
@@ -89,6 +93,7 @@ class MainWindow : public QMainWindow {
   QLabel *coords_, *count_;
   QProgressBar* progress_;
   QPushButton* cancel_;
+  std::shared_ptr<std::atomic<unsigned>> labelsRequest_ = std::make_shared<std::atomic<unsigned>>(0);  // the latest
 };
 
 }  // namespace cc::ui

@@ -47,6 +47,9 @@ void ProjectModel::setMap(LoadedMap m) {
   // every view redraws against the map it was built for.
   if (loaded_.map && !same) resetProject(Project{}, QString());
   loaded_ = std::move(m);
+  // Labels of the map shown before would index other points; the views redraw on mapChanged below.
+  plotLabels_.clear();
+  labelsMap_.reset();
   // Models fitted on the map shown before are not this map's.
   fitted_.clear();
   fitFailed_.clear();
@@ -65,7 +68,7 @@ void ProjectModel::setMap(LoadedMap m) {
   emit mapChanged();
   recomputeGround();
   recomputeTrees();
-  recomputePlotLabels();
+  requestPlotLabels();
 }
 
 void ProjectModel::syncShownMapUnit() {
@@ -91,7 +94,7 @@ void ProjectModel::resetProject(const Project& p, const QString& path) {
   selectedPlot_ = -1;
   selectedSelection_ = -1;
   if (!project_.plotGridJson.empty()) grid_ = plotGridFromJson(project_.plotGridJson, path.toStdString());
-  recomputePlotLabels();
+  requestPlotLabels();
   selectedAnnotation_ = -1;
   emit projectReset();
   emit plotGridChanged();
@@ -309,41 +312,37 @@ void ProjectModel::setPlotGrid(const std::string& gridJson, const PlotTable& tab
   selectedPlot_ = -1;
   for (size_t k = 0; k < plotTable_.plots.size() && !selectedId.empty(); ++k)
     if (plotTable_.plots[k].cell.id == selectedId) selectedPlot_ = static_cast<int>(k);
-  recomputePlotLabels();
+  requestPlotLabels();
   emit plotGridChanged();
   if (selectedPlot_ != before) emit selectedPlotChanged(selectedPlot_);
 }
 
-void ProjectModel::recomputePlotLabels() {
-  plotLabels_.clear();
-  if (!grid_ || !loaded_.map) return;
-  const Map& m = *loaded_.map;
-  const PlotGrid& g = *grid_;
-  const std::vector<PlotCell> cells = plotCells(g);
-  const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
-  const Eigen::Vector2d origin = g.origin - m.offset.head<2>();
-  // A point's cell follows from its grid-frame coordinates; the 3 x 3 neighbourhood is tested because nudged
-  // boxes can stray into their neighbours' pitch.
-  auto inside = [&](const PlotCell& c, const Eigen::Vector2d& p) {
-    const Eigen::Vector2d centre = c.centre - m.offset.head<2>();
-    const Eigen::Vector2d d = p - centre;
-    return std::abs(d.dot(u)) <= 0.5 * g.plotLengthM && std::abs(d.dot(v)) <= 0.5 * g.plotWidthM;
-  };
-  plotLabels_.assign(m.size(), -1);
-  for (size_t i = 0; i < m.size(); ++i) {
-    const Eigen::Vector2d p(m.points[i].x(), m.points[i].y());
-    const Eigen::Vector2d d = p - origin;
-    const int c0 = int(std::floor(d.dot(u) / g.colPitchM)), r0 = int(std::floor(d.dot(v) / g.rowPitchM));
-    for (int r = r0 - 1; r <= r0 + 1 && plotLabels_[i] < 0; ++r)
-      for (int c = c0 - 1; c <= c0 + 1; ++c) {
-        if (r < 0 || c < 0 || r >= g.rows || c >= g.cols) continue;
-        const PlotCell& cell = cells[size_t(r) * g.cols + c];
-        if (cell.enabled && inside(cell, p)) {
-          plotLabels_[i] = cell.plotNumber - 1;
-          break;
-        }
-      }
+bool ProjectModel::plotLabelsCurrent() const {
+  if (!grid_ || !loaded_.map) return plotLabels_.empty();
+  return labelsMap_.lock() == loaded_.map && labelsGrid_ == project_.plotGridJson;
+}
+
+void ProjectModel::requestPlotLabels() {
+  if (!grid_ || !loaded_.map) {
+    labelsMap_.reset();
+    labelsGrid_.clear();
+    if (plotLabels_.empty()) return;
+    plotLabels_.clear();
+    emit plotLabelsChanged();
+    return;
   }
+  if (!plotLabelsCurrent()) emit plotLabelsNeeded();
+}
+
+bool ProjectModel::setPlotLabels(const std::shared_ptr<const Map>& map, const std::string& gridJson,
+                                 std::vector<int> labels) {
+  if (!grid_ || !map || map != loaded_.map || gridJson != project_.plotGridJson || labels.size() != map->size())
+    return false;
+  plotLabels_ = std::move(labels);
+  labelsMap_ = map;
+  labelsGrid_ = gridJson;
+  emit plotLabelsChanged();
+  return true;
 }
 
 void ProjectModel::setPlotTableFor(const std::string& gridJson, const PlotTable& table) {

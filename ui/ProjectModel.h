@@ -62,8 +62,16 @@ class ProjectModel : public QObject {
   const std::optional<PlotGrid>& plotGrid() const { return grid_; }
   const PlotTable& plotTable() const { return plotTable_; }
   int selectedPlot() const { return selectedPlot_; }
-  // Per point: plot number - 1 of the enabled plot holding it, -1 outside every plot (for ColourBy::Plot).
+  // Per point: plot number - 1 of the enabled plot holding it, -1 outside every plot (for ColourBy::Plot): core's
+  // plotLabels, computed off the UI thread (plotLabelsNeeded; MainWindow runs the job, setPlotLabels hands them
+  // back). While they are computed the grid before's labels stay on the same map; another map has none until its
+  // own arrive. Always empty or one entry per point of map().
   const std::vector<int>& plotLabels() const { return plotLabels_; }
+  // Whether plotLabels() are those of the map and grid shown (empty ones are, without a grid).
+  bool plotLabelsCurrent() const;
+  // The labels a job computed for map and the grid gridJson; ignored (false) unless both are still the ones shown,
+  // so an older job never overwrites a newer grid's labels.
+  bool setPlotLabels(const std::shared_ptr<const Map>& map, const std::string& gridJson, std::vector<int> labels);
   void selectPlot(int index);  // index into plotTable().plots, -1 = none
 
   // Whole-document operations (not undoable; they clear the undo stack).
@@ -128,6 +136,9 @@ class ProjectModel : public QObject {
   void selectedTreeChanged(int index);
   void parametersChanged();
   void plotGridChanged();
+  // The map or the grid changed and plotLabels() are not theirs: MainWindow computes them as a job.
+  void plotLabelsNeeded();
+  void plotLabelsChanged();
   void selectedPlotChanged(int index);
   void selectionsChanged();
   void selectedSelectionChanged(int index);
@@ -144,7 +155,7 @@ class ProjectModel : public QObject {
   void recomputeGround();
   void requestGroundIfNeeded();
   void recomputeTrees();
-  void recomputePlotLabels();
+  void requestPlotLabels();
   Project project_;
   LoadedMap loaded_;
   std::optional<ProjectGround> ground_;
@@ -160,6 +171,8 @@ class ProjectModel : public QObject {
   std::optional<PlotGrid> grid_;
   PlotTable plotTable_;
   std::vector<int> plotLabels_;
+  std::weak_ptr<const Map> labelsMap_;  // the map and grid (JSON) plotLabels_ were computed for
+  std::string labelsGrid_;
   int selectedPlot_ = -1;
   int selectedSelection_ = -1;
   int selectedAnnotation_ = -1;

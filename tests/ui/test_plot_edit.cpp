@@ -164,4 +164,71 @@ void PlotEditTest::moveRotateToggleNudge() {
   QCOMPARE(model->plotGrid()->nudge(1, 3), before);
 }
 
+void PlotEditTest::nudgeBeyondAPitchColoursTheMovedBox() {
+  auto w = makeWindow();
+  QVERIFY(w);
+  QVERIFY2(openWithGrid(*w), qPrintable(w->errors.join("\n")));
+  ui::MainWindow& mw = *w->window;
+  ui::ProjectModel* model = mw.model();
+  QVERIFY(waitForJobs(*w));
+  QVERIFY(model->plotLabelsCurrent());
+  QCOMPARE(model->plotLabels().size(), model->map()->size());
+  mw.tools()->plotGrid()->trigger();
+  renderNow(mw);
+  const PlotGrid g0 = *model->plotGrid();
+  const Eigen::Vector2d offset = model->map()->offset.head<2>();
+  const Eigen::Vector2d c23 = plotCentre(mw, "R02C03") - offset;
+  const double wpp = mw.view()->pickAt(mw.view()->worldToWidget(lift(mw, c23))).worldPerPixel;
+  QVERIFY(wpp > 0 && wpp < 0.2);
+  // Shift+drag R02C03 by 1.5 column pitches along its row: it lands over R02C04 and the alley beyond, where a
+  // look at the 3 x 3 cells around a point's own cell never reaches back to column 3.
+  const Eigen::Vector2d shift = 1.5 * g0.colPitchM * gridAxisU(g0);
+  dragFromTo(mw, lift(mw, c23), lift(mw, c23 + shift), Qt::ShiftModifier);
+  QVERIFY(waitForJobs(*w));
+  const PlotGrid g = *model->plotGrid();
+  QVERIFY2((g.nudge(1, 2) - shift).norm() <= 1.5 * wpp,
+           qPrintable(QString("nudged %1, %2").arg(g.nudge(1, 2).x()).arg(g.nudge(1, 2).y())));
+  QVERIFY(model->plotLabelsCurrent());
+  const std::vector<int>& labels = model->plotLabels();
+  const Map& map = *model->map();
+  QCOMPARE(labels.size(), map.size());
+  const auto& plots = model->plotTable().plots;
+  int k = -1;
+  for (size_t i = 0; i < plots.size(); ++i)
+    if (plots[i].cell.id == "R02C03") k = int(i);
+  QVERIFY(k >= 0);
+  QCOMPARE(plots[size_t(k)].cell.plotNumber, k + 1);
+  // Every point of the moved box, tested here in its own frame; R02C03 (plot 8, row-major) is numbered before
+  // R02C04 (9), so it keeps the points they share.
+  const Eigen::Vector2d corner = plotCells(g)[size_t(1 * g.cols + 2)].corners[0];
+  const Eigen::Vector2d u = gridAxisU(g), v = gridAxisV(g);
+  size_t labelled = 0, inBox = 0, farPart = 0, wrong = 0;
+  for (size_t i = 0; i < map.size(); ++i) {
+    labelled += labels[i] == k;
+    const Eigen::Vector2d p(double(map.points[i].x()) + offset.x(), double(map.points[i].y()) + offset.y());
+    const double a = (p - corner).dot(u), b = (p - corner).dot(v);
+    if (a < 0 || a > g.plotLengthM || b < 0 || b > g.plotWidthM) continue;
+    ++inBox;
+    wrong += labels[i] != k;
+    farPart += labels[i] == k && gridCoordinates(g, p).x() >= 4 * g.colPitchM;  // past columns 2..4's pitches
+  }
+  QCOMPARE(labelled, plots[size_t(k)].nPoints);  // the colouring and the table count the same points
+  QVERIFY2(wrong <= inBox / 1000, qPrintable(QString("%1 of the box's %2 points not labelled").arg(wrong).arg(inBox)));
+  QVERIFY2(farPart > 100, qPrintable(QString("%1 points past a 3 x 3 look").arg(farPart)));
+  // Undo: the labels follow the grid back; none of the plot's points is left where the box was moved to.
+  model->undoStack()->undo();
+  QVERIFY(waitForJobs(*w));
+  QVERIFY(model->plotLabelsCurrent());
+  QCOMPARE(model->plotLabels().size(), map.size());
+  size_t after = 0, farAfter = 0;
+  for (size_t i = 0; i < map.size(); ++i) {
+    if (model->plotLabels()[i] != k) continue;
+    ++after;
+    const Eigen::Vector2d p(double(map.points[i].x()) + offset.x(), double(map.points[i].y()) + offset.y());
+    farAfter += gridCoordinates(*model->plotGrid(), p).x() >= 4 * g.colPitchM;
+  }
+  QCOMPARE(after, model->plotTable().plots[size_t(k)].nPoints);
+  QCOMPARE(farAfter, size_t(0));
+}
+
 }  // namespace cc::test

@@ -227,6 +227,11 @@ void RealDataTest::planViewLeavesTheScaleBarFree() {
   grid.enabled.clear(), grid.nudges.clear(), grid.confidence.clear();
   model->undoStack()->push(new ui::SetPlotGridCommand(model, plotGridToJson(grid), {}, "grid"));
   QVERIFY(model->plotGrid()->rows * model->plotGrid()->cols > 16);
+  // The plot colouring is a job: until it ends the detected grid's labels (one plot, a legend) are shown.
+  t.restart();
+  while ((w->window->jobs()->busy() || !model->plotLabelsCurrent()) && t.elapsed() < 60000 && w->errors.isEmpty())
+    QTest::qWait(30);
+  QVERIFY(model->plotLabelsCurrent());
   colourBy(*w->window, ui::ColourBy::Plot);
   const QRect after = projectedBox(*w->window);
   QVERIFY2(after.bottom() < h - 40, qPrintable(QString("without a legend the map reaches y = %1 of %2").arg(after.bottom()).arg(h)));

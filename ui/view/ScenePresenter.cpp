@@ -16,9 +16,10 @@ ScenePresenter::ScenePresenter(ProjectModel* model, CloudView* view, QObject* pa
   zref_.attach(view_->renderer());
   trees_.attach(view_->renderer());
   plots_.attach(view_->renderer());
-  connect(model_, &ProjectModel::plotGridChanged, this, [this] {
+  connect(model_, &ProjectModel::plotGridChanged, this, &ScenePresenter::redrawOverlays);
+  // The plot colouring follows the labels, which a job computes after each grid or map change.
+  connect(model_, &ProjectModel::plotLabelsChanged, this, [this] {
     if (colourBy_ == ColourBy::Plot) recolour();
-    redrawOverlays();
   });
   connect(model_, &ProjectModel::selectedPlotChanged, this, &ScenePresenter::redrawOverlays);
   annotations_.attach(view_->renderer());
