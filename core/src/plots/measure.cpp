@@ -14,7 +14,7 @@ namespace {
 void neighbourQa(const PlotGrid& g, double tol, std::vector<PlotMeasurement>& plots) {
   using plots_detail::convexIntersectionArea;
   auto box = [&](const PlotCell& c, double grow) {
-    const Eigen::Vector2d u(std::cos(g.angleRad), std::sin(g.angleRad)), v(-u.y(), u.x());
+    const Eigen::Vector2d u = gridAxisU(g), v = gridAxisV(g);
     const Eigen::Vector2d a = u * (0.5 * g.plotLengthM + grow), b = v * (0.5 * g.plotWidthM + grow);
     return std::vector<Eigen::Vector2d>{c.centre - a - b, c.centre + a - b, c.centre + a + b, c.centre - a + b};
   };
