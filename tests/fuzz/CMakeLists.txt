@@ -11,7 +11,7 @@ set(CORE ${ROOT}/core/src)
 set(SAN -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g -O1)
 
 add_library(fuzz_common STATIC ${CORE}/common/error.cpp ${CORE}/common/progress.cpp ${CORE}/common/map.cpp
-            ${CORE}/common/threads.cpp ${CORE}/geo/units.cpp)
+            ${CORE}/common/threads.cpp ${CORE}/common/parallel.cpp ${CORE}/geo/units.cpp)
 # The LAZ codec (io_laz): the LAS reader decodes LAZ through it, and fuzz_laz drives it directly.
 set(LAZ_CODEC arith_models arith_encoder int_codec item_common items_point10 items_point10_v1 items_point14 items_wavepacket
               item_common_enc items_point10_enc items_point14_enc chunk_table laz_source laz_vlr laz_decoder
